@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(whitted VERSION 0.1.0 DESCRIPTION "Header-only Whitted-style ray tracing of analytic scenes" LANGUAGES CXX)
+
+set(WHITTED_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(WHITTED_BUILD_TESTS "Build the Catch2 tests" ${WHITTED_TOP_LEVEL})
+option(WHITTED_BUILD_EXAMPLES "Build whitted-render (and, later, the viewer)" ${WHITTED_TOP_LEVEL})
+option(WHITTED_BUILD_BENCHMARKS "Build the Google Benchmark suites" ${WHITTED_TOP_LEVEL})
+option(WHITTED_NATIVE "Compile the project's own programs for this CPU (-march=native)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# --- whitted::whitted: the core headers, no third-party dependency -------------------------
+find_package(Threads REQUIRED)
+add_library(whitted INTERFACE)
+add_library(whitted::whitted ALIAS whitted)
+target_include_directories(whitted INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(whitted INTERFACE cxx_std_20)
+target_link_libraries(whitted INTERFACE Threads::Threads)
+set(whitted_export_targets whitted)
+
+# --- whitted::image_io: EXR/PNG through OpenImageIO ------------------------------------------
+include(WhittedOpenImageIO)
+if(TARGET OpenImageIO::OpenImageIO)
+    add_library(whitted_image_io INTERFACE)
+    add_library(whitted::image_io ALIAS whitted_image_io)
+    set_target_properties(whitted_image_io PROPERTIES EXPORT_NAME image_io)
+    target_link_libraries(whitted_image_io INTERFACE whitted OpenImageIO::OpenImageIO)
+    list(APPEND whitted_export_targets whitted_image_io)
+else()
+    message(STATUS "whitted: OpenImageIO not found; whitted::image_io and whitted-render are not built "
+                   "(install libopenimageio-dev, or run scripts/setup.sh)")
+endif()
+
+# --- Warnings as errors on the project's own targets ---------------------------------------
+add_library(whitted_project_options INTERFACE)
+target_compile_options(whitted_project_options INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
+    -Wdouble-promotion -Wimplicit-fallthrough -Werror)
+if(WHITTED_NATIVE)
+    target_compile_options(whitted_project_options INTERFACE -march=native)
+endif()
+
+# --- Install and export ---------------------------------------------------------------------
+install(DIRECTORY include/whitted DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${whitted_export_targets} EXPORT whittedTargets)
+set(whitted_cmake_dir ${CMAKE_INSTALL_DATADIR}/cmake/whitted)
+install(EXPORT whittedTargets NAMESPACE whitted:: DESTINATION ${whitted_cmake_dir})
+configure_package_config_file(cmake/whittedConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/whittedConfig.cmake INSTALL_DESTINATION ${whitted_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/whittedConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/whittedConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/whittedConfigVersion.cmake
+    cmake/WhittedOpenImageIO.cmake
+    DESTINATION ${whitted_cmake_dir})
+
+# --- Project programs -------------------------------------------------------------------------
+if(WHITTED_BUILD_EXAMPLES OR WHITTED_BUILD_TESTS OR WHITTED_BUILD_BENCHMARKS)
+    add_subdirectory(examples/scenes)
+endif()
+if(WHITTED_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
+if(WHITTED_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(WHITTED_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+if(TARGET whitted::image_io)
+    add_subdirectory(render)
+endif()

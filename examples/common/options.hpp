@@ -1,0 +1,111 @@
+#pragma once
+// Command-line flags shared by whitted-render and whitted-viewer. Parsing is strict: a bad
+// number, an unknown flag or a missing value is a one-line error naming the flag.
+
+#include <charconv>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <whitted/render/settings.hpp>
+
+namespace whitted::cli {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+template <class Number>
+Number parse_number(std::string_view flag, std::string_view text) {
+    Number value{};
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size())
+        throw UsageError(std::string(flag) + ": '" + std::string(text) + "' is not a valid number");
+    return value;
+}
+
+/// The flags both programs accept.
+struct CommonOptions {
+    std::string scene = "lab-demo";
+    int width = 640;
+    int height = 480;
+    double time = 0.0;
+    int threads = 0;
+    bool double_precision = false;
+    Settings settings{};
+    std::optional<double> yaw, pitch, distance;  // override the scene's camera rig
+};
+
+inline constexpr std::string_view common_flags_help =
+    "  --scene NAME            scene to render (default lab-demo)\n"
+    "  --width W, --height H   image size in pixels (default 640x480)\n"
+    "  --time T                animation time in seconds (default 0)\n"
+    "  --max-depth N           reflection bounces (default 5)\n"
+    "  --min-contribution X    smallest weight of a secondary ray (default 0.01)\n"
+    "  --octaves N             noise octaves of procedural materials (default 4)\n"
+    "  --no-shadows            light every point as if unblocked\n"
+    "  --no-reflections        cast no reflected rays\n"
+    "  --precision float|double  scalar type of the tracer (default float)\n"
+    "  --threads N             worker threads (default: all cores)\n"
+    "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n";
+
+/// Consumes a common flag at args[i] (and its value), advancing i; false if it is not one.
+inline bool parse_common_flag(std::span<const std::string_view> args, std::size_t& i, CommonOptions& o) {
+    const std::string_view flag = args[i];
+    auto value = [&]() -> std::string_view {
+        if (i + 1 >= args.size()) throw UsageError(std::string(flag) + ": missing value");
+        return args[++i];
+    };
+    if (flag == "--scene") o.scene = std::string(value());
+    else if (flag == "--width") o.width = parse_number<int>(flag, value());
+    else if (flag == "--height") o.height = parse_number<int>(flag, value());
+    else if (flag == "--time") o.time = parse_number<double>(flag, value());
+    else if (flag == "--threads") o.threads = parse_number<int>(flag, value());
+    else if (flag == "--max-depth") o.settings.max_depth = parse_number<int>(flag, value());
+    else if (flag == "--min-contribution") o.settings.min_contribution = parse_number<double>(flag, value());
+    else if (flag == "--octaves") o.settings.material.noise_octaves = parse_number<int>(flag, value());
+    else if (flag == "--no-shadows") o.settings.shadows = false;
+    else if (flag == "--no-reflections") o.settings.reflections = false;
+    else if (flag == "--yaw") o.yaw = parse_number<double>(flag, value());
+    else if (flag == "--pitch") o.pitch = parse_number<double>(flag, value());
+    else if (flag == "--distance") o.distance = parse_number<double>(flag, value());
+    else if (flag == "--precision") {
+        const std::string_view p = value();
+        if (p == "float") o.double_precision = false;
+        else if (p == "double") o.double_precision = true;
+        else throw UsageError("--precision: '" + std::string(p) + "' is neither float nor double");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// Checks what a single flag cannot: ranges and combinations.
+inline void validate(const CommonOptions& o) {
+    if (o.width < 1 || o.width > 16384 || o.height < 1 || o.height > 16384)
+        throw UsageError("--width/--height: image size must lie in [1, 16384]");
+    if (o.threads < 0 || o.threads > 1024) throw UsageError("--threads: must lie in [0, 1024]");
+    if (!(o.time == o.time) || o.time > 1e9 || o.time < -1e9) throw UsageError("--time: must be a finite number");
+    if (o.distance && !(*o.distance > 0.0)) throw UsageError("--distance: must be positive");
+    try {
+        o.settings.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+}
+
+/// The scene's rig with the command line's overrides applied.
+template <class Rig>
+Rig apply_camera_overrides(Rig rig, const CommonOptions& o) {
+    using T = decltype(rig.yaw);
+    if (o.yaw) rig.yaw = T(*o.yaw);
+    if (o.pitch) rig.pitch = T(*o.pitch);
+    if (o.distance) rig.distance = T(*o.distance);
+    rig.orbit(T(0), T(0));  // clamps the pitch
+    return rig;
+}
+
+}  // namespace whitted::cli

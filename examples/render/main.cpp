@@ -1,0 +1,91 @@
+// whitted-render: renders a lab scene to an image file (linear float EXR, or 8-bit sRGB PNG).
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <whitted/io/image_io.hpp>
+#include <whitted/whitted.hpp>
+
+#include "common/options.hpp"
+#include "scenes/lab_scenes.hpp"
+
+namespace {
+
+constexpr const char* program = "whitted-render";
+
+void print_help() {
+    std::printf("usage: %s --out FILE [options]\n\nRenders a scene to FILE: .exr is written as linear float RGB,\n"
+                ".png (and other 8-bit formats) as sRGB.\n\noptions:\n"
+                "  --out FILE              output image (required)\n%.*s"
+                "  --help                  this text\n\nscenes:\n",
+                program, int(whitted::cli::common_flags_help.size()), whitted::cli::common_flags_help.data());
+    for (const auto& info : whitted::scenes::lab_scene_list())
+        std::printf("  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(), int(info.summary.size()),
+                    info.summary.data());
+}
+
+struct Options {
+    whitted::cli::CommonOptions common;
+    std::filesystem::path out;
+    bool help = false;
+};
+
+Options parse(int argc, char** argv) {
+    std::vector<std::string_view> args(argv + 1, argv + argc);
+    Options o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (whitted::cli::parse_common_flag(args, i, o.common)) continue;
+        if (args[i] == "--help" || args[i] == "-h") o.help = true;
+        else if (args[i] == "--out") {
+            if (i + 1 >= args.size()) throw whitted::cli::UsageError("--out: missing value");
+            o.out = std::string(args[++i]);
+        } else {
+            throw whitted::cli::UsageError("unknown flag '" + std::string(args[i]) + "' (see --help)");
+        }
+    }
+    if (o.help) return o;
+    if (o.out.empty()) throw whitted::cli::UsageError("--out FILE is required (see --help)");
+    whitted::cli::validate(o.common);
+    return o;
+}
+
+template <class T>
+void render_to_file(const Options& o) {
+    using Clock = std::chrono::steady_clock;
+    whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](const auto& lab) {
+        const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
+        const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
+        whitted::Image image(o.common.width, o.common.height);
+        const auto start = Clock::now();
+        whitted::render(lab.scene, camera, o.common.settings, image, {.threads = o.common.threads});
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        whitted::write_image(image, o.out);
+        std::printf("%s: %s %dx%d (%s) in %.1f ms -> %s\n", program, o.common.scene.c_str(), o.common.width,
+                    o.common.height, sizeof(T) == 4 ? "float" : "double", ms, o.out.string().c_str());
+    });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options o = parse(argc, argv);
+        if (o.help) {
+            print_help();
+            return 0;
+        }
+        if (o.common.double_precision) render_to_file<double>(o);
+        else render_to_file<float>(o);
+        return 0;
+    } catch (const whitted::cli::UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 1;
+    }
+}

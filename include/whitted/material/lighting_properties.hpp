@@ -1,0 +1,48 @@
+#pragma once
+// What a material says about one surface point: the Phong coefficients the integrator needs.
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "rgb.hpp"
+
+namespace whitted {
+
+template <class T>
+struct LightingProperties {
+    Rgb<T> ambient{T(0.1)};
+    Rgb<T> diffuse{T(0.7)};
+    Rgb<T> specular{T(0.3)};
+    T shininess = T(32);     ///< Phong exponent
+    T reflectivity = T(0);   ///< weight of the mirror-reflected ray
+
+    friend constexpr bool operator==(const LightingProperties&, const LightingProperties&) = default;
+};
+
+/// The property set `weight` of the way from `a` to `b` (weight 0 gives a, 1 gives b).
+/// Every coefficient blends linearly, the Phong exponent included, so a blend of two glossy
+/// surfaces stays between them.
+template <class T>
+constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const LightingProperties<T>& b, T weight) {
+    return {lerp(a.ambient, b.ambient, weight), lerp(a.diffuse, b.diffuse, weight),
+            lerp(a.specular, b.specular, weight), lerp(a.shininess, b.shininess, weight),
+            lerp(a.reflectivity, b.reflectivity, weight)};
+}
+
+/// Throws std::invalid_argument naming the first bad coefficient; `who` names the material.
+template <class T>
+void validate(const LightingProperties<T>& p, const char* who) {
+    auto fail = [&](const char* what) {
+        throw std::invalid_argument(std::string(who) + ": " + what);
+    };
+    auto colour_ok = [](const Rgb<T>& c) { return is_finite(c) && c.r >= 0 && c.g >= 0 && c.b >= 0; };
+    using std::isfinite;
+    if (!colour_ok(p.ambient)) fail("ambient colour must be finite and non-negative");
+    if (!colour_ok(p.diffuse)) fail("diffuse colour must be finite and non-negative");
+    if (!colour_ok(p.specular)) fail("specular colour must be finite and non-negative");
+    if (!(p.shininess >= T(0)) || !isfinite(p.shininess)) fail("shininess must be finite and non-negative");
+    if (!(p.reflectivity >= T(0) && p.reflectivity <= T(1))) fail("reflectivity must lie in [0, 1]");
+}
+
+}  // namespace whitted

@@ -1,0 +1,30 @@
+#pragma once
+// The Material concept and what a material is asked about.
+
+#include <concepts>
+
+#include "../math/vec3.hpp"
+#include "lighting_properties.hpp"
+
+namespace whitted {
+
+/// A surface point as a material sees it.
+template <class T>
+struct SurfacePoint {
+    Vec3<T> world;   ///< position in the world
+    Vec3<T> local;   ///< position in the object's own frame: patterns follow the object
+    Vec3<T> normal;  ///< unit outward normal in the world
+};
+
+/// Quality knobs that materials honour.
+struct MaterialOptions {
+    int noise_octaves = 4;  ///< fractal noise octaves (fewer is faster and smoother)
+};
+
+template <class M>
+concept Material = requires(const M& m, const SurfacePoint<typename M::Scalar>& p, const MaterialOptions& o) {
+    typename M::Scalar;
+    { m.properties(p, o) } -> std::same_as<LightingProperties<typename M::Scalar>>;
+};
+
+}  // namespace whitted

@@ -1,0 +1,42 @@
+#pragma once
+// Axis-aligned bounding box.
+
+#include <initializer_list>
+
+#include "vec3.hpp"
+
+namespace whitted {
+
+template <class T>
+struct Bounds3 {
+    Vec3<T> lower{infinity<T>()};
+    Vec3<T> upper{-infinity<T>()};
+
+    constexpr bool empty() const { return lower.x > upper.x || lower.y > upper.y || lower.z > upper.z; }
+    constexpr void extend(const Vec3<T>& p) { lower = min(lower, p); upper = max(upper, p); }
+    constexpr bool contains(const Vec3<T>& p) const {
+        return p.x >= lower.x && p.y >= lower.y && p.z >= lower.z && p.x <= upper.x &&
+               p.y <= upper.y && p.z <= upper.z;
+    }
+    constexpr Vec3<T> corner(int i) const {
+        return {(i & 1) ? upper.x : lower.x, (i & 2) ? upper.y : lower.y, (i & 4) ? upper.z : lower.z};
+    }
+
+    static constexpr Bounds3 of(std::initializer_list<Vec3<T>> points) {
+        Bounds3 b;
+        for (const auto& p : points) b.extend(p);
+        return b;
+    }
+};
+
+template <class T>
+constexpr Bounds3<T> intersection(const Bounds3<T>& a, const Bounds3<T>& b) {
+    return {max(a.lower, b.lower), min(a.upper, b.upper)};
+}
+
+template <class T>
+constexpr Bounds3<T> hull(const Bounds3<T>& a, const Bounds3<T>& b) {
+    return {min(a.lower, b.lower), max(a.upper, b.upper)};
+}
+
+}  // namespace whitted

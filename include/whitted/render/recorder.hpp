@@ -1,0 +1,61 @@
+#pragma once
+// Observers of the integrator. `trace` reports each ray it casts to a recorder; the default
+// `NoRecorder` has empty inline members, so a normal render pays nothing for the hooks. The
+// viewer's click-to-explain and the ray counters of the benchmarks are recorders.
+
+#include <cstdint>
+#include <string_view>
+
+#include "../material/lighting_properties.hpp"
+#include "../math/ray.hpp"
+
+namespace whitted {
+
+enum class RayKind : std::uint8_t { primary, reflection, shadow };
+
+constexpr std::string_view to_string(RayKind kind) {
+    switch (kind) {
+        case RayKind::primary: return "primary";
+        case RayKind::reflection: return "reflection";
+        case RayKind::shadow: return "shadow";
+    }
+    return "?";
+}
+
+/// What the integrator found where a ray hit.
+template <class T>
+struct SurfaceRecord {
+    std::string_view object_name;
+    T distance;
+    Vec3<T> point;
+    Vec3<T> normal;  ///< shading normal, facing the incoming ray
+    LightingProperties<T> properties;
+};
+
+struct NoRecorder {
+    template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, T /*weight*/) {}
+    template <class T> void surface(const SurfaceRecord<T>&) {}
+    template <class T> void light(int /*index*/, bool /*blocked*/, std::string_view /*blocker*/, const Rgb<T>&) {}
+    template <class T> void end_ray(const Rgb<T>&) {}
+};
+
+/// Counts rays by kind; cheap enough to leave on in benchmarks.
+struct RayCounter {
+    std::uint64_t primary = 0, reflection = 0, shadow = 0;
+
+    template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, T) {
+        if (kind == RayKind::primary) ++primary;
+        else ++reflection;
+    }
+    template <class T> void surface(const SurfaceRecord<T>&) {}
+    template <class T> void light(int, bool, std::string_view, const Rgb<T>&) { ++shadow; }
+    template <class T> void end_ray(const Rgb<T>&) {}
+
+    std::uint64_t total() const { return primary + reflection + shadow; }
+    RayCounter& operator+=(const RayCounter& o) {
+        primary += o.primary; reflection += o.reflection; shadow += o.shadow;
+        return *this;
+    }
+};
+
+}  // namespace whitted

@@ -1,0 +1,74 @@
+#pragma once
+// The render loop: the image is cut into square tiles that worker threads take one at a time
+// from an atomic counter (dynamic scheduling: a tile full of reflections does not hold up the
+// others). Each thread writes only its own tiles' pixels, and nothing is allocated per pixel.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "camera.hpp"
+#include "image.hpp"
+#include "integrator.hpp"
+
+namespace whitted {
+
+struct RenderOptions {
+    int threads = 0;     ///< 0: one per hardware thread
+    int tile_size = 16;  ///< pixels per tile side
+};
+
+inline int resolve_thread_count(int requested) {
+    if (requested > 0) return requested;
+    return std::max(1, int(std::thread::hardware_concurrency()));
+}
+
+/// Runs body(tile_x0, tile_y0, tile_x1, tile_y1, thread_index) over all tiles of a
+/// width × height image on `threads` threads (the calling thread is one of them).
+template <class Body>
+void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&& body) {
+    const int tiles_x = (width + tile_size - 1) / tile_size;
+    const int tiles_y = (height + tile_size - 1) / tile_size;
+    const int tile_count = tiles_x * tiles_y;
+    std::atomic<int> next{0};
+    auto work = [&](int thread_index) {
+        for (int tile = next.fetch_add(1, std::memory_order_relaxed); tile < tile_count;
+             tile = next.fetch_add(1, std::memory_order_relaxed)) {
+            const int x0 = (tile % tiles_x) * tile_size;
+            const int y0 = (tile / tiles_x) * tile_size;
+            body(x0, y0, std::min(x0 + tile_size, width), std::min(y0 + tile_size, height), thread_index);
+        }
+    };
+    threads = std::clamp(threads, 1, std::max(1, tile_count));
+    std::vector<std::jthread> workers;
+    workers.reserve(std::size_t(threads - 1));
+    for (int i = 1; i < threads; ++i) workers.emplace_back(work, i);
+    work(0);
+}
+
+/// Renders one sample through each pixel centre. `recorders[i]` (if given) observes thread i.
+template <class SceneT, class Recorder = NoRecorder>
+void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
+            Image& image, const RenderOptions& options = {}, std::vector<Recorder>* recorders = nullptr) {
+    using T = typename SceneT::Scalar;
+    settings.validate();
+    const int threads = resolve_thread_count(options.threads);
+    if (recorders) recorders->assign(std::size_t(threads), Recorder{});
+    const T inv_w = T(1) / T(image.width());
+    const T inv_h = T(1) / T(image.height());
+    parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
+                       [&](int x0, int y0, int x1, int y1, int thread_index) {
+                           Recorder local;
+                           Recorder& recorder = recorders ? (*recorders)[std::size_t(thread_index)] : local;
+                           for (int y = y0; y < y1; ++y)
+                               for (int x = x0; x < x1; ++x) {
+                                   const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);
+                                   const Rgb<T> c = trace(scene, ray, settings, recorder);
+                                   image.at(x, y) = Rgb<float>(c);
+                               }
+                       });
+}
+
+}  // namespace whitted

@@ -1,0 +1,127 @@
+#pragma once
+// A scene whose object types are known at compile time.
+//
+// Objects of each type sit in one contiguous array; queries loop over the arrays with a fold
+// expression, so each intersection call is a direct (inlinable) call: no virtual dispatch and
+// no variant visit per object. A hit records which array and which element it came from, and
+// `visit` resolves that back to the typed object once per hit.
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "../material/rgb.hpp"
+#include "../math/ray.hpp"
+#include "light.hpp"
+#include "object.hpp"
+
+namespace whitted {
+
+template <class T>
+struct SceneHit {
+    T t = infinity<T>();
+    std::uint32_t type_index = 0;    ///< which object type (position in the scene's type list)
+    std::uint32_t object_index = 0;  ///< which object of that type
+    SurfaceId surface = no_surface;
+
+    constexpr bool hit() const { return t < infinity<T>(); }
+};
+
+template <class T, class... Objects>
+class Scene {
+    static_assert(sizeof...(Objects) > 0, "a scene needs at least one object type");
+    static_assert((std::is_same_v<T, typename Objects::Scalar> && ...),
+                  "every object of a scene must use the scene's scalar type");
+
+public:
+    using Scalar = T;
+    static constexpr std::size_t type_count = sizeof...(Objects);
+    template <std::size_t I>
+    using ObjectType = std::tuple_element_t<I, std::tuple<Objects...>>;
+
+    Rgb<T> background{T(0)};
+    Rgb<T> ambient_light{T(1)};
+
+    template <class O>
+    void add(O object) {
+        std::get<std::vector<O>>(objects_).push_back(std::move(object));
+    }
+    void add(const PointLight<T>& light) {
+        if (!is_finite(light.position) || !is_finite(light.color))
+            throw std::invalid_argument("whitted::Scene: light with non-finite position or colour");
+        lights_.push_back(light);
+    }
+
+    template <class O>
+    const std::vector<O>& objects() const { return std::get<std::vector<O>>(objects_); }
+    template <std::size_t I>
+    const std::vector<ObjectType<I>>& objects() const { return std::get<I>(objects_); }
+    const std::vector<PointLight<T>>& lights() const { return lights_; }
+    std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
+
+    /// Nearest hit with 0 < t <= tmax.
+    SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
+        SceneHit<T> best;
+        best.t = tmax;
+        bool found = false;
+        for_each_type([&]<std::size_t I>() {
+            const auto& list = std::get<I>(objects_);
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                const ShapeHit<T> h = list[k].shape.intersect(ray, best.t);
+                if (h.hit() && h.t <= best.t) {
+                    best = {h.t, std::uint32_t(I), std::uint32_t(k), h.surface};
+                    found = true;
+                }
+            }
+        });
+        return found ? best : SceneHit<T>{};
+    }
+
+    /// Whether anything lies on the ray with 0 < t <= tmax (shadow rays).
+    bool occluded(const Ray<T>& ray, T tmax) const {
+        bool blocked = false;
+        for_each_type([&]<std::size_t I>() {
+            if (blocked) return;
+            for (const auto& object : std::get<I>(objects_)) {
+                if (object.shape.intersect(ray, tmax).hit()) {
+                    blocked = true;
+                    return;
+                }
+            }
+        });
+        return blocked;
+    }
+
+    /// Calls f(object) with the typed object a hit refers to, and returns what f returns.
+    template <class F>
+    decltype(auto) visit(const SceneHit<T>& hit, F&& f) const {
+        return visit_impl<0>(hit, f);
+    }
+
+private:
+    template <class F>
+    static constexpr void for_each_type(F&& f) {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (f.template operator()<I>(), ...);
+        }(std::index_sequence_for<Objects...>{});
+    }
+
+    template <std::size_t I, class F>
+    decltype(auto) visit_impl(const SceneHit<T>& hit, F& f) const {
+        if constexpr (I + 1 == type_count) {
+            return f(std::get<I>(objects_)[hit.object_index]);
+        } else {
+            if (hit.type_index == I) return f(std::get<I>(objects_)[hit.object_index]);
+            return visit_impl<I + 1>(hit, f);
+        }
+    }
+
+    std::tuple<std::vector<Objects>...> objects_;
+    std::vector<PointLight<T>> lights_;
+};
+
+}  // namespace whitted

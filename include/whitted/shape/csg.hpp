@@ -1,0 +1,197 @@
+#pragma once
+// Constructive solid geometry by ray casting (Roth, 1982): each operand reports the spans of
+// the line inside it, and the combination is computed on those intervals exactly, with no
+// epsilon and no stepping from hit to hit. The result is again a Shape, so trees nest.
+//
+// Results are regularised: spans of zero length that an operation produces (two solids that
+// touch, A − A) are dropped, so A − A is empty and touching solids do not sprout surfaces.
+// Surfaces are numbered left operand first; the normal at a boundary is its operand's outward
+// normal, negated for the subtracted operand of a difference.
+
+#include <algorithm>
+#include <optional>
+
+#include "shape.hpp"
+
+namespace whitted {
+
+namespace csg_detail {
+
+template <class T, std::size_t N>
+constexpr SpanList<T, N> renumbered(const SpanList<T, N>& list, SurfaceId offset) {
+    SpanList<T, N> out = list;
+    for (std::size_t i = 0; i < out.count; ++i) {
+        Span<T>& s = out.spans[i];
+        if (s.enter.surface != no_surface) s.enter.surface = SurfaceId(s.enter.surface + offset);
+        if (s.exit.surface != no_surface) s.exit.surface = SurfaceId(s.exit.surface + offset);
+    }
+    return out;
+}
+
+template <class T>
+constexpr const Boundary<T>& later(const Boundary<T>& a, const Boundary<T>& b) { return b.t > a.t ? b : a; }
+template <class T>
+constexpr const Boundary<T>& earlier(const Boundary<T>& a, const Boundary<T>& b) { return b.t < a.t ? b : a; }
+
+/// Spans inside both lists.
+template <std::size_t N, class T, std::size_t NA, std::size_t NB>
+constexpr SpanList<T, N> intersect_spans(const SpanList<T, NA>& a, const SpanList<T, NB>& b) {
+    SpanList<T, N> out;
+    std::size_t i = 0, j = 0;
+    while (i < a.count && j < b.count) {
+        const Span<T>& x = a.spans[i];
+        const Span<T>& y = b.spans[j];
+        const Boundary<T>& enter = later(x.enter, y.enter);
+        const Boundary<T>& exit = earlier(x.exit, y.exit);
+        if (enter.t < exit.t) out.push({enter, exit});
+        // Advance whichever span ends first; both are sorted and disjoint.
+        if (x.exit.t < y.exit.t) ++i;
+        else ++j;
+    }
+    return out;
+}
+
+/// Spans inside either list.
+template <std::size_t N, class T, std::size_t NA, std::size_t NB>
+constexpr SpanList<T, N> unite_spans(const SpanList<T, NA>& a, const SpanList<T, NB>& b) {
+    SpanList<T, N> out;
+    std::size_t i = 0, j = 0;
+    while (i < a.count || j < b.count) {
+        const bool take_a = j == b.count || (i < a.count && a.spans[i].enter.t <= b.spans[j].enter.t);
+        const Span<T>& next = take_a ? a.spans[i++] : b.spans[j++];
+        if (out.count > 0 && next.enter.t <= out.spans[out.count - 1].exit.t) {
+            Boundary<T>& last_exit = out.spans[out.count - 1].exit;
+            if (next.exit.t > last_exit.t) last_exit = next.exit;
+        } else if (next.enter.t < next.exit.t) {
+            out.push(next);
+        }
+    }
+    return out;
+}
+
+/// Spans of the complement of a list: the gaps between its spans, bounded by ±∞.
+template <class T, std::size_t N>
+constexpr SpanList<T, N + 1> complement_spans(const SpanList<T, N>& list) {
+    SpanList<T, N + 1> out;
+    Boundary<T> gap_start{-infinity<T>(), no_surface};
+    for (const Span<T>& s : list) {
+        if (gap_start.t < s.enter.t) out.push({gap_start, s.enter});
+        gap_start = s.exit;
+    }
+    if (gap_start.t < infinity<T>()) out.push({gap_start, {infinity<T>(), no_surface}});
+    return out;
+}
+
+template <class A, class B>
+std::optional<Bounds3<typename A::Scalar>> intersection_bounds(const A& a, const B& b) {
+    const auto ba = a.bounds();
+    const auto bb = b.bounds();
+    if (ba && bb) return intersection(*ba, *bb);
+    if (ba) return ba;
+    if (bb) return bb;
+    // Two unbounded operands may still bound each other (a cone capped by a half-space).
+    if constexpr (requires { clipped_bounds(a, b); }) return clipped_bounds(a, b);
+    else if constexpr (requires { clipped_bounds(b, a); }) return clipped_bounds(b, a);
+    else return std::nullopt;
+}
+
+}  // namespace csg_detail
+
+/// Common base of the three operations: operands, surface numbering, dispatch of normals.
+template <Shape A, Shape B, bool NegateB>
+class CsgPair {
+public:
+    using Scalar = typename A::Scalar;
+    using T = Scalar;
+    static_assert(std::is_same_v<Scalar, typename B::Scalar>, "CSG operands must share a scalar type");
+    static constexpr std::size_t surface_count = A::surface_count + B::surface_count;
+
+    CsgPair(A a, B b) : a_(std::move(a)), b_(std::move(b)) {}
+
+    const A& left() const { return a_; }
+    const B& right() const { return b_; }
+
+    Vec3<T> normal(const Vec3<T>& p, SurfaceId surface) const {
+        if (surface < A::surface_count) return a_.normal(p, surface);
+        const Vec3<T> n = b_.normal(p, SurfaceId(surface - A::surface_count));
+        return NegateB ? -n : n;
+    }
+    /// Materials follow the first operand's frame.
+    Vec3<T> local_point(const Vec3<T>& p) const { return a_.local_point(p); }
+
+protected:
+    auto right_spans(const Ray<T>& ray) const {
+        return csg_detail::renumbered(b_.spans(ray), SurfaceId(A::surface_count));
+    }
+
+    A a_;
+    B b_;
+};
+
+template <Shape A, Shape B>
+class Intersection : public CsgPair<A, B, false> {
+    using Base = CsgPair<A, B, false>;
+
+public:
+    using typename Base::Scalar;
+    using T = Scalar;
+    // Each overlap ends where a span of A or of B ends, so at most |A| + |B| − 1 overlaps.
+    static constexpr std::size_t max_spans = A::max_spans + B::max_spans - 1;
+    using Base::Base;
+
+    SpanList<T, max_spans> spans(const Ray<T>& ray) const {
+        const auto a = this->a_.spans(ray);
+        if (a.empty()) return {};
+        return csg_detail::intersect_spans<max_spans>(a, this->right_spans(ray));
+    }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && this->b_.contains(p); }
+    std::optional<Bounds3<T>> bounds() const { return csg_detail::intersection_bounds(this->a_, this->b_); }
+};
+
+template <Shape A, Shape B>
+class Union : public CsgPair<A, B, false> {
+    using Base = CsgPair<A, B, false>;
+
+public:
+    using typename Base::Scalar;
+    using T = Scalar;
+    static constexpr std::size_t max_spans = A::max_spans + B::max_spans;
+    using Base::Base;
+
+    SpanList<T, max_spans> spans(const Ray<T>& ray) const {
+        return csg_detail::unite_spans<max_spans>(this->a_.spans(ray), this->right_spans(ray));
+    }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    bool contains(const Vec3<T>& p) const { return this->a_.contains(p) || this->b_.contains(p); }
+    std::optional<Bounds3<T>> bounds() const {
+        const auto ba = this->a_.bounds();
+        const auto bb = this->b_.bounds();
+        if (ba && bb) return hull(*ba, *bb);
+        return std::nullopt;
+    }
+};
+
+/// A − B = A ∩ complement(B).
+template <Shape A, Shape B>
+class Difference : public CsgPair<A, B, true> {
+    using Base = CsgPair<A, B, true>;
+
+public:
+    using typename Base::Scalar;
+    using T = Scalar;
+    // The complement of B has |B| + 1 spans; intersecting with A gives |A| + |B| at most.
+    static constexpr std::size_t max_spans = A::max_spans + B::max_spans;
+    using Base::Base;
+
+    SpanList<T, max_spans> spans(const Ray<T>& ray) const {
+        const auto a = this->a_.spans(ray);
+        if (a.empty()) return {};
+        return csg_detail::intersect_spans<max_spans>(a, csg_detail::complement_spans(this->right_spans(ray)));
+    }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && !this->b_.contains(p); }
+    std::optional<Bounds3<T>> bounds() const { return this->a_.bounds(); }
+};
+
+}  // namespace whitted

@@ -1,0 +1,79 @@
+#pragma once
+// Plane n·p = d, taken as the boundary of the half-space n·p <= d below it: the solid is the
+// side the normal points away from. That makes a plane a CSG operand (a `HalfSpace`) and gives
+// its inside test a meaning; as a floor it is simply a surface whose normal points up.
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "../math/bounds.hpp"
+#include "../math/ray.hpp"
+#include "span.hpp"
+
+namespace whitted {
+
+template <class T>
+class Plane {
+public:
+    using Scalar = T;
+    static constexpr std::size_t max_spans = 1;
+    static constexpr std::size_t surface_count = 1;
+
+    /// The plane through `point` with outward normal `normal` (any length but zero).
+    Plane(const Vec3<T>& normal, const Vec3<T>& point) {
+        using std::isfinite;
+        const T len = length(normal);
+        if (!(len > T(0)) || !isfinite(len))
+            throw std::invalid_argument("whitted::Plane: normal must be non-zero and finite");
+        if (!is_finite(point)) throw std::invalid_argument("whitted::Plane: non-finite point");
+        normal_ = normal / len;
+        offset_ = dot(normal_, point);
+        // A frame in the plane for materials: u, v tangent, origin at the foot of the origin.
+        const Vec3<T> helper = std::fabs(normal_.x) < T(0.9) ? Vec3<T>{1, 0, 0} : Vec3<T>{0, 1, 0};
+        tangent_u_ = normalize(cross(helper, normal_));
+        tangent_v_ = cross(normal_, tangent_u_);
+    }
+
+    const Vec3<T>& unit_normal() const { return normal_; }
+    T offset() const { return offset_; }
+    T signed_distance(const Vec3<T>& p) const { return dot(normal_, p) - offset_; }
+
+    SpanList<T, 1> spans(const Ray<T>& ray) const {
+        // n·(o + t·d) <= d  ⇔  t·(n·d) <= d − n·o.
+        const T along = dot(normal_, ray.direction);
+        const T gap = offset_ - dot(normal_, ray.origin);
+        const T t = gap / along;
+        SpanList<T, 1> list;
+        if (along > T(0)) list.push({{-infinity<T>(), no_surface}, {t, 0}});
+        else if (along < T(0)) list.push({{t, 0}, {infinity<T>(), no_surface}});
+        else if (gap >= T(0)) list.push({{-infinity<T>(), no_surface}, {infinity<T>(), no_surface}});
+        return list;
+    }
+
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
+        const T t = (offset_ - dot(normal_, ray.origin)) / dot(normal_, ray.direction);
+        const bool hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
+        return hit ? ShapeHit<T>{t, 0} : ShapeHit<T>{};
+    }
+
+    Vec3<T> normal(const Vec3<T>&, SurfaceId = 0) const { return normal_; }
+    bool contains(const Vec3<T>& p) const { return dot(normal_, p) <= offset_; }
+    Vec3<T> local_point(const Vec3<T>& p) const {
+        const Vec3<T> rel = p - normal_ * offset_;
+        return {dot(rel, tangent_u_), dot(rel, tangent_v_), dot(rel, normal_)};
+    }
+    std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
+
+private:
+    Vec3<T> normal_{0, 0, 1};
+    T offset_ = 0;
+    Vec3<T> tangent_u_{1, 0, 0};
+    Vec3<T> tangent_v_{0, 1, 0};
+};
+
+/// A plane and the solid below it are one and the same object here.
+template <class T>
+using HalfSpace = Plane<T>;
+
+}  // namespace whitted

@@ -1,0 +1,39 @@
+#pragma once
+// The Shape concept: what the scene, the integrator and CSG need of a solid.
+//
+//   spans(ray)            where the line o + t·d is inside the solid, for all real t
+//   intersect(ray, tmax)  the nearest boundary with 0 < t <= tmax (lab: lineTest)
+//   normal(p, surface)    unit outward normal at a point of the given surface (lab: getNormal)
+//   contains(p)           the inside test (lab: isInside)
+//   local_point(p)        p in the shape's own frame, where materials are evaluated
+//   bounds()              an axis-aligned box, or nullopt for unbounded solids
+//
+// A shape is a value type satisfying this concept, not a subclass: dispatch is resolved at
+// compile time.
+
+#include <concepts>
+#include <cstddef>
+#include <optional>
+
+#include "../math/bounds.hpp"
+#include "../math/ray.hpp"
+#include "span.hpp"
+
+namespace whitted {
+
+template <class S>
+concept Shape = requires(const S& shape, const Ray<typename S::Scalar>& ray,
+                         typename S::Scalar tmax, const Vec3<typename S::Scalar>& p,
+                         SurfaceId surface) {
+    typename S::Scalar;
+    { S::max_spans } -> std::convertible_to<std::size_t>;
+    { S::surface_count } -> std::convertible_to<std::size_t>;
+    { shape.spans(ray) };
+    { shape.intersect(ray, tmax) } -> std::same_as<ShapeHit<typename S::Scalar>>;
+    { shape.normal(p, surface) } -> std::same_as<Vec3<typename S::Scalar>>;
+    { shape.contains(p) } -> std::same_as<bool>;
+    { shape.local_point(p) } -> std::same_as<Vec3<typename S::Scalar>>;
+    { shape.bounds() } -> std::same_as<std::optional<Bounds3<typename S::Scalar>>>;
+};
+
+}  // namespace whitted

@@ -1,0 +1,70 @@
+#pragma once
+// What a ray query on a shape returns.
+//
+// Every shape describes where a line is inside it as a sorted list of closed parameter
+// intervals (spans). CSG combines those lists (Roth's ray casting), and the nearest hit is the
+// first span boundary in (0, tmax]. Each boundary remembers which of the solid's surfaces it
+// lies on, so the normal is computed once, for the hit that wins, from that surface alone.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "../math/scalar.hpp"
+
+namespace whitted {
+
+/// Index of one surface of a (possibly composite) shape; CSG numbers the surfaces of its
+/// first operand first.
+using SurfaceId = std::uint16_t;
+
+/// The boundary at ±∞ of an unbounded span lies on no surface.
+inline constexpr SurfaceId no_surface = std::numeric_limits<SurfaceId>::max();
+
+template <class T>
+struct Boundary {
+    T t;
+    SurfaceId surface;
+};
+
+template <class T>
+struct Span {
+    Boundary<T> enter;
+    Boundary<T> exit;
+};
+
+/// At most N spans, sorted and disjoint. N is known from the shape's type, so no query
+/// allocates.
+template <class T, std::size_t N>
+struct SpanList {
+    std::array<Span<T>, N> spans{};
+    std::size_t count = 0;
+
+    constexpr void push(const Span<T>& s) { spans[count++] = s; }
+    constexpr bool empty() const { return count == 0; }
+    constexpr const Span<T>* begin() const { return spans.data(); }
+    constexpr const Span<T>* end() const { return spans.data() + count; }
+};
+
+/// The nearest ray–surface hit: `t` is +∞ when there is none.
+template <class T>
+struct ShapeHit {
+    T t = infinity<T>();
+    SurfaceId surface = no_surface;
+
+    constexpr bool hit() const { return t < infinity<T>(); }
+};
+
+/// First boundary with 0 < t <= tmax. NaN boundaries compare false and are never returned.
+template <class T, std::size_t N>
+constexpr ShapeHit<T> first_hit(const SpanList<T, N>& list, T tmax) {
+    for (const Span<T>& s : list) {
+        if (s.enter.t > T(0) && s.enter.t <= tmax) return {s.enter.t, s.enter.surface};
+        if (s.exit.t > T(0) && s.exit.t <= tmax) return {s.exit.t, s.exit.surface};
+        if (s.exit.t > tmax) break;
+    }
+    return {};
+}
+
+}  // namespace whitted

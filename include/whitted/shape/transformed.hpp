@@ -1,0 +1,47 @@
+#pragma once
+// Any shape placed in the world by an affine transform. The ray is carried into the shape's
+// frame without renormalising its direction, so t means the same point in both frames and the
+// spans of the local shape are the spans of the placed one.
+
+#include <optional>
+
+#include "../math/transform.hpp"
+#include "shape.hpp"
+
+namespace whitted {
+
+template <Shape S>
+class Transformed {
+public:
+    using Scalar = typename S::Scalar;
+    using T = Scalar;
+    static constexpr std::size_t max_spans = S::max_spans;
+    static constexpr std::size_t surface_count = S::surface_count;
+
+    Transformed(S shape, const Transform<T>& to_world) : shape_(std::move(shape)), to_world_(to_world) {}
+
+    const S& shape() const { return shape_; }
+    const Transform<T>& to_world() const { return to_world_; }
+
+    auto spans(const Ray<T>& ray) const { return shape_.spans(to_world_.ray_to_local(ray)); }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
+        return shape_.intersect(to_world_.ray_to_local(ray), tmax);
+    }
+    Vec3<T> normal(const Vec3<T>& p, SurfaceId surface) const {
+        const Vec3<T> local_normal = shape_.normal(to_world_.point_to_local(p), surface);
+        return normalize(to_world_.normal_to_world(local_normal));
+    }
+    bool contains(const Vec3<T>& p) const { return shape_.contains(to_world_.point_to_local(p)); }
+    Vec3<T> local_point(const Vec3<T>& p) const { return shape_.local_point(to_world_.point_to_local(p)); }
+    std::optional<Bounds3<T>> bounds() const {
+        const auto local = shape_.bounds();
+        if (!local) return std::nullopt;
+        return to_world_.bounds_to_world(*local);
+    }
+
+private:
+    S shape_;
+    Transform<T> to_world_;
+};
+
+}  // namespace whitted

@@ -1,0 +1,36 @@
+#pragma once
+// The core of whitted: shapes, materials, scenes and the integrator. No third-party headers;
+// image files are in <whitted/io/image_io.hpp> (whitted::image_io).
+
+#include "math/bounds.hpp"
+#include "math/quadratic.hpp"
+#include "math/ray.hpp"
+#include "math/scalar.hpp"
+#include "math/transform.hpp"
+#include "math/vec3.hpp"
+
+#include "shape/cone.hpp"
+#include "shape/csg.hpp"
+#include "shape/plane.hpp"
+#include "shape/shape.hpp"
+#include "shape/span.hpp"
+#include "shape/sphere.hpp"
+#include "shape/transformed.hpp"
+
+#include "material/lighting_properties.hpp"
+#include "material/material.hpp"
+#include "material/rgb.hpp"
+#include "material/simple_material.hpp"
+
+#include "scene/light.hpp"
+#include "scene/object.hpp"
+#include "scene/scene.hpp"
+
+#include "render/camera.hpp"
+#include "render/image.hpp"
+#include "render/integrator.hpp"
+#include "render/ray_offset.hpp"
+#include "render/recorder.hpp"
+#include "render/render.hpp"
+#include "render/settings.hpp"
+#include "render/srgb.hpp"

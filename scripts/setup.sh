@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages whitted needs, only those that are missing.
+# Idempotent: a second run installs nothing and makes no network request.
+set -euo pipefail
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  catch2                     # tests (Catch2 v2)
+  libopenimageio-dev         # whitted::image_io (EXR/PNG)
+  openimageio-tools          # idiff/iinfo, used by tests
+  libembree-dev              # whitted::embree
+  libsdl2-dev                # the viewer
+  libbenchmark-dev           # bench/
+  xvfb x11-apps imagemagick  # headless window tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
