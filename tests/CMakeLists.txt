@@ -1,1 +1,36 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+# Core tests: no dependency beyond the core headers.
+add_executable(whitted-tests
+    test_main_helpers.hpp
+    test_vec_transform.cpp
+    test_quadratic.cpp
+    test_sphere.cpp
+    test_plane.cpp
+    test_camera.cpp
+    test_scene.cpp
+    test_integrator.cpp)
+target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
+
+if(TARGET whitted::image_io)
+    add_executable(whitted-io-tests test_image_io.cpp)
+    target_link_libraries(whitted-io-tests PRIVATE whitted::image_io Catch2::Catch2WithMain whitted_project_options)
+    catch_discover_tests(whitted-io-tests TEST_PREFIX "io: ")
+endif()
+
+if(TARGET whitted-render)
+    add_subdirectory(cli)
+endif()
+
+# The installed package: install this build into a scratch prefix, then configure and build a
+# separate project against it with find_package(whitted CONFIG REQUIRED).
+add_test(NAME "install: consumer project builds against the installed package"
+    COMMAND ${CMAKE_COMMAND}
+        -DBUILD_DIR=${PROJECT_BINARY_DIR}
+        -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check
+        -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+        -DGENERATOR=${CMAKE_GENERATOR}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)

@@ -1,0 +1,16 @@
+# whitted-render writes both formats, prints its render time, and leaves no partial files.
+file(REMOVE ${OUT_DIR}/ok.exr ${OUT_DIR}/ok.png)
+foreach(ext exr png)
+    execute_process(COMMAND ${RENDER} --width 32 --height 24 --out ${OUT_DIR}/ok.${ext}
+        RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT_DIR}/ok.${ext})
+        message(FATAL_ERROR "render to .${ext} failed (${rc}): ${err}")
+    endif()
+    if(NOT out MATCHES "in [0-9.]+ ms")
+        message(FATAL_ERROR "render time not printed: ${out}")
+    endif()
+endforeach()
+file(GLOB leftovers ${OUT_DIR}/*.partial)
+if(leftovers)
+    message(FATAL_ERROR "partial files left: ${leftovers}")
+endif()

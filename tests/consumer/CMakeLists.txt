@@ -1,0 +1,10 @@
+# A project outside whitted that uses the installed package, as a user would.
+cmake_minimum_required(VERSION 3.25)
+project(whitted_consumer LANGUAGES CXX)
+find_package(whitted CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE whitted::whitted)
+if(TARGET whitted::image_io)
+    add_executable(consumer_io main_io.cpp)
+    target_link_libraries(consumer_io PRIVATE whitted::image_io)
+endif()

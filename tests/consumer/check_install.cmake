@@ -1,0 +1,20 @@
+# Installs the build at BUILD_DIR into WORK_DIR/prefix, builds the consumer project against it
+# and runs it. Any failing step fails the test.
+file(REMOVE_RECURSE ${WORK_DIR})
+function(run)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "step failed (${rc}): ${ARGN}\n${out}\n${err}")
+    endif()
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build -G ${GENERATOR}
+    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${WORK_DIR}/build/consumer)
+if(EXISTS ${WORK_DIR}/build/consumer_io)
+    run(${WORK_DIR}/build/consumer_io ${WORK_DIR}/out.png)
+else()
+    message(FATAL_ERROR "whitted::image_io was not exported by the installed package")
+endif()
+message(STATUS "installed package OK")

@@ -1,0 +1,149 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+#include "test_main_helpers.hpp"
+
+using namespace whitted;
+
+namespace {
+template <class T>
+using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
+template <class T>
+using Ground = Object<Plane<T>, SimpleMaterial<T>>;
+
+template <class T>
+LightingProperties<T> matte(Rgb<T> colour, T reflectivity = 0) {
+    LightingProperties<T> p;
+    p.ambient = colour * T(0.1);
+    p.diffuse = colour;
+    p.specular = Rgb<T>(T(0.2));
+    p.shininess = T(20);
+    p.reflectivity = reflectivity;
+    return p;
+}
+
+template <class T>
+T luminance(const Rgb<T>& c) { return (c.r + c.g + c.b) / T(3); }
+}  // namespace
+
+TEMPLATE_TEST_CASE("a floor point behind a sphere as seen from the light is in shadow", "[integrator]", float, double) {
+    using T = TestType;
+    Scene<T, Ball<T>, Ground<T>> scene;
+    scene.add(Ball<T>{Sphere<T>({0, 0, 2}, 1), SimpleMaterial<T>(matte(Rgb<T>(1))), "ball"});
+    scene.add(Ground<T>{Plane<T>({0, 0, 1}, {0, 0, 0}), SimpleMaterial<T>(matte(Rgb<T>(1))), "floor"});
+    scene.add(PointLight<T>{{0, 0, 10}});
+
+    // Looking down at (0, 0.3, 0), straight below the sphere, from the side.
+    const Ray<T> to_shadowed{{5, 0.3, 0.5}, normalize(Vec3<T>{-5, 0, -0.5})};
+    Settings with, without;
+    without.shadows = false;
+    const T lit = luminance(trace(scene, to_shadowed, without));
+    const T shadowed = luminance(trace(scene, to_shadowed, with));
+    CHECK(shadowed < T(0.5) * lit);
+    // What remains in the shadow is exactly the ambient term.
+    CHECK(shadowed == Approx(0.1).epsilon(1e-4));
+    // A floor point far from the sphere is lit the same either way.
+    const Ray<T> to_lit{{5, 6, 0.5}, normalize(Vec3<T>{-5, 0, -0.5})};
+    CHECK(luminance(trace(scene, to_lit, with)) == Approx(luminance(trace(scene, to_lit, without))));
+}
+
+TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its reflectivity", "[integrator]", float, double) {
+    using T = TestType;
+    Scene<T, Ball<T>> scene;
+    const T kr = T(0.5);
+    scene.add(Ball<T>{Sphere<T>({0, 0, 0}, 1), SimpleMaterial<T>(matte(Rgb<T>(1, 0, 0))), "red"});
+    scene.add(Ball<T>{Sphere<T>({3, 0, 0}, 1), SimpleMaterial<T>(matte(Rgb<T>(0, 0, T(0.2)), kr)), "mirror"});
+    scene.add(PointLight<T>{{T(1.5), -4, 4}});
+
+    // From between the spheres towards the mirror: it reflects straight back onto the red one.
+    const Ray<T> ray{{T(1.5), 0, 0}, {1, 0, 0}};
+    Settings on, off;
+    off.reflections = false;
+    const Rgb<T> with = trace(scene, ray, on);
+    const Rgb<T> without = trace(scene, ray, off);
+    CHECK(with.r > without.r + T(0.01));
+    // The difference is exactly kr times what the reflected ray sees.
+    const Ray<T> reflected{{T(2) - T(1e-3), 0, 0}, {-1, 0, 0}};
+    Settings one_bounce = off;
+    const Rgb<T> seen = trace(scene, reflected, one_bounce);
+    CHECK((with.r - without.r) == Approx(kr * seen.r).epsilon(1e-3));
+}
+
+TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflections off", "[integrator]", float, double) {
+    using T = TestType;
+    const auto lab = scenes::make_lab_demo<T>(0.3);
+    const Camera<T> cam = lab.rig.camera(T(4) / T(3));
+    Settings none;
+    none.reflections = false;
+    Settings depth0;
+    depth0.max_depth = 0;
+    Settings cutoff;
+    cutoff.min_contribution = 0.99;  // above every reflectivity in the scene
+    Settings full;
+    Image a(40, 30), b(40, 30), c(40, 30), d(40, 30);
+    render(lab.scene, cam, none, a);
+    render(lab.scene, cam, depth0, b);
+    render(lab.scene, cam, cutoff, c);
+    render(lab.scene, cam, full, d);
+    CHECK(a.pixels() == b.pixels());
+    CHECK(a.pixels() == c.pixels());
+    CHECK(a.pixels() != d.pixels());
+}
+
+TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "[integrator]", float, double) {
+    using T = TestType;
+    test::Rng rng(6);
+    Image image(24, 18);
+    for (int i = 0; i < 40; ++i) {
+        const auto lab = scenes::make_lab_demo<T>(rng.uniform(0, 10));
+        OrbitRig<T> rig = lab.rig;
+        rig.yaw = T(rng.uniform(-4, 4));
+        rig.pitch = T(rng.uniform(-1.5, 1.5));
+        rig.distance = T(rng.uniform(0.5, 40));
+        rig.target = rng.in_box<T>(3);
+        render(lab.scene, rig.camera(T(24) / T(18)), Settings{}, image, {.threads = 1});
+        for (const Rgb<float>& p : image.pixels()) {
+            REQUIRE(is_finite(p));
+            REQUIRE(p.r >= 0.0f);
+            REQUIRE(p.g >= 0.0f);
+            REQUIRE(p.b >= 0.0f);
+        }
+    }
+}
+
+TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the tile size", "[render]", float, double) {
+    using T = TestType;
+    const auto lab = scenes::make_lab_demo<T>(0.7);
+    const Camera<T> cam = lab.rig.camera(T(4) / T(3));
+    Image one(64, 48), many(64, 48);
+    render(lab.scene, cam, Settings{}, one, {.threads = 1, .tile_size = 64});
+    render(lab.scene, cam, Settings{}, many, {.threads = 3, .tile_size = 7});
+    CHECK(one.pixels() == many.pixels());
+}
+
+TEST_CASE("ray counters see one primary ray per pixel and a shadow ray per lit light", "[render]") {
+    const auto lab = scenes::make_lab_demo<float>(0.0);
+    Image image(32, 24);
+    std::vector<RayCounter> counters;
+    Settings no_reflections;
+    no_reflections.reflections = false;
+    render(lab.scene, lab.rig.camera(4.0f / 3.0f), no_reflections, image, {.threads = 2}, &counters);
+    RayCounter total;
+    for (const auto& c : counters) total += c;
+    CHECK(total.primary == 32u * 24u);
+    CHECK(total.reflection == 0u);
+    CHECK(total.shadow > 0u);
+    CHECK(total.shadow <= total.primary * lab.scene.lights().size());
+}
+
+TEST_CASE("invalid settings are rejected before rendering", "[render]") {
+    const auto lab = scenes::make_lab_demo<float>(0.0);
+    Image image(4, 4);
+    Settings bad;
+    bad.max_depth = -1;
+    CHECK_THROWS_WITH(render(lab.scene, lab.rig.camera(1.0f), bad, image), Catch::Contains("max_depth"));
+}
