@@ -1,1 +1,7 @@
-
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+    message(STATUS "whitted: Google Benchmark not found; bench/ is not built (install libbenchmark-dev)")
+    return()
+endif()
+add_executable(whitted-bench bench_intersect.cpp bench_frame.cpp)
+target_link_libraries(whitted-bench PRIVATE whitted::whitted whitted_scenes benchmark::benchmark_main whitted_project_options)
