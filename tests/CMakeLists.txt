@@ -10,7 +10,9 @@ add_executable(whitted-tests
     test_plane.cpp
     test_camera.cpp
     test_scene.cpp
-    test_integrator.cpp)
+    test_integrator.cpp
+    test_noise.cpp
+    test_materials.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 

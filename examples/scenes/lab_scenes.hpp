@@ -29,7 +29,7 @@ struct SceneInfo {
 
 inline const std::vector<SceneInfo>& lab_scene_list() {
     static const std::vector<SceneInfo> list = {
-        {"lab-demo", "two reflective spheres bouncing on a glossy floor, one light"},
+        {"lab-demo", "two mirror balls bouncing on a glossy marble floor, a wood ball, one light"},
     };
     return list;
 }
@@ -44,9 +44,6 @@ T bounce_height(double time, double period, double peak, double phase) {
 }
 
 template <class T>
-using DemoScene = Scene<T, Object<Sphere<T>, SimpleMaterial<T>>, Object<Plane<T>, SimpleMaterial<T>>>;
-
-template <class T>
 LightingProperties<T> mirror_ball(Rgb<T> tint) {
     LightingProperties<T> p;
     p.ambient = tint * T(0.05);
@@ -57,35 +54,78 @@ LightingProperties<T> mirror_ball(Rgb<T> tint) {
     return p;
 }
 
+/// The glossy marble floor: white stone with grey-blue veins, lightly reflective.
+template <class T>
+Marble<T> lab_marble() {
+    LightingProperties<T> stone;
+    stone.ambient = Rgb<T>(T(0.09), T(0.09), T(0.085));
+    stone.diffuse = Rgb<T>(T(0.78), T(0.77), T(0.74));
+    stone.specular = Rgb<T>(T(0.6));
+    stone.shininess = T(90);
+    stone.reflectivity = T(0.2);
+    LightingProperties<T> grey = stone;
+    grey.ambient = Rgb<T>(T(0.05), T(0.055), T(0.06));
+    grey.diffuse = Rgb<T>(T(0.42), T(0.45), T(0.5));
+    LightingProperties<T> vein = stone;
+    vein.ambient = Rgb<T>(T(0.015), T(0.015), T(0.02));
+    vein.diffuse = Rgb<T>(T(0.1), T(0.11), T(0.14));
+    using Knot = typename PiecewiseLinearMap<T>::Knot;
+    MarbleField<T> field;
+    field.direction = normalize(Vec3<T>{T(1), T(0.35), T(0)});
+    return Marble<T>(field, PiecewiseLinearMap<T>({Knot{T(0), stone}, Knot{T(0.6), stone}, Knot{T(0.85), grey},
+                                                    Knot{T(1), vein}}));
+}
+
+/// Dark early wood and light late wood. Both are mostly diffuse, as unvarnished wood is; the
+/// light wood is a little glossier (denser, smoother cell walls), the dark wood nearly matte.
+template <class T>
+Wood<T> lab_wood(const WoodParameters<T>& params = {}) {
+    LightingProperties<T> dark;
+    dark.ambient = Rgb<T>(T(0.035), T(0.018), T(0.008));
+    dark.diffuse = Rgb<T>(T(0.33), T(0.16), T(0.06));
+    dark.specular = Rgb<T>(T(0.08));
+    dark.shininess = T(10);
+    LightingProperties<T> light;
+    light.ambient = Rgb<T>(T(0.08), T(0.055), T(0.03));
+    light.diffuse = Rgb<T>(T(0.82), T(0.58), T(0.33));
+    light.specular = Rgb<T>(T(0.22));
+    light.shininess = T(30);
+    return Wood<T>(dark, light, params);
+}
+
+template <class T>
+using DemoScene = Scene<T, Object<Sphere<T>, SimpleMaterial<T>>, Object<Plane<T>, Marble<T>>,
+                        Object<Transformed<Sphere<T>>, Wood<T>>>;
+
 template <class T>
 LabScene<DemoScene<T>> make_lab_demo(double time) {
     using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
-    using Floor = Object<Plane<T>, SimpleMaterial<T>>;
+    using Floor = Object<Plane<T>, Marble<T>>;
+    using WoodBall = Object<Transformed<Sphere<T>>, Wood<T>>;
     LabScene<DemoScene<T>> lab;
     DemoScene<T>& s = lab.scene;
     s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
     s.ambient_light = Rgb<T>(T(1));
 
+    // Two mirror balls bouncing out of phase.
     const T radius = T(1);
-    s.add(Ball{Sphere<T>({T(-1.3), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
+    s.add(Ball{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
                SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
-    s.add(Ball{Sphere<T>({T(1.3), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
+    s.add(Ball{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
                SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
+    s.add(Floor{Plane<T>({T(0), T(0), T(1)}, {T(0), T(0), T(0)}), lab_marble<T>(), "marble floor"});
 
-    LightingProperties<T> floor;
-    floor.ambient = Rgb<T>(T(0.08));
-    floor.diffuse = Rgb<T>(T(0.6));
-    floor.specular = Rgb<T>(T(0.5));
-    floor.shininess = T(60);
-    floor.reflectivity = T(0.25);
-    s.add(Floor{Plane<T>({T(0), T(0), T(1)}, {T(0), T(0), T(0)}), SimpleMaterial<T>(floor), "floor"});
+    // The wood ball rests behind them, its growth axis tilted so the rings show.
+    const Transform<T> wood_place = Transform<T>::translation({T(3.4), T(2.4), T(0.9)}) *
+                                    Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
+    s.add(WoodBall{Transformed<Sphere<T>>(Sphere<T>({}, T(0.9)), wood_place), lab_wood<T>(), "wood ball"});
 
     s.add(PointLight<T>{{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
 
-    lab.rig.target = {T(0), T(0), T(1)};
+    lab.rig.target = {T(0), T(0.6), T(1)};
     lab.rig.yaw = T(-1.2);
-    lab.rig.pitch = T(0.28);
-    lab.rig.distance = T(8);
+    lab.rig.pitch = T(0.3);
+    lab.rig.distance = T(9);
     lab.rig.vertical_fov = T(0.75);
     return lab;
 }

@@ -18,9 +18,12 @@
 #include "shape/transformed.hpp"
 
 #include "material/lighting_properties.hpp"
+#include "material/material_map.hpp"
 #include "material/material.hpp"
 #include "material/rgb.hpp"
+#include "material/noise.hpp"
 #include "material/simple_material.hpp"
+#include "material/wood.hpp"
 
 #include "scene/light.hpp"
 #include "scene/object.hpp"

@@ -1,0 +1,102 @@
+#pragma once
+// A scalar field over the object's frame mapped through a piecewise-linear map onto lighting
+// properties. The marble floor is one instance: a sine of one coordinate, perturbed by
+// turbulence, mapped onto white stone and dark veins.
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "material.hpp"
+#include "noise.hpp"
+
+namespace whitted {
+
+/// Knots (value, properties) with increasing values; between two knots the properties blend
+/// linearly, outside the first and last knot they are held constant.
+template <class T>
+class PiecewiseLinearMap {
+public:
+    struct Knot {
+        T value;
+        LightingProperties<T> properties;
+    };
+
+    explicit PiecewiseLinearMap(std::vector<Knot> knots) : knots_(std::move(knots)) {
+        if (knots_.empty()) throw std::invalid_argument("whitted::PiecewiseLinearMap: needs at least one knot");
+        for (std::size_t i = 0; i < knots_.size(); ++i) {
+            using std::isfinite;
+            if (!isfinite(knots_[i].value))
+                throw std::invalid_argument("whitted::PiecewiseLinearMap: knot value is not finite");
+            if (i > 0 && !(knots_[i].value > knots_[i - 1].value))
+                throw std::invalid_argument("whitted::PiecewiseLinearMap: knot values must increase strictly");
+            validate(knots_[i].properties, "whitted::PiecewiseLinearMap knot");
+        }
+    }
+
+    LightingProperties<T> operator()(T v) const {
+        if (!(v > knots_.front().value)) return knots_.front().properties;  // NaN lands here too
+        if (!(v < knots_.back().value)) return knots_.back().properties;
+        std::size_t i = 1;
+        while (knots_[i].value < v) ++i;  // few knots: a linear scan beats a binary search
+        const Knot& lo = knots_[i - 1];
+        const Knot& hi = knots_[i];
+        return blend(lo.properties, hi.properties, (v - lo.value) / (hi.value - lo.value));
+    }
+
+    const std::vector<Knot>& knots() const { return knots_; }
+
+private:
+    std::vector<Knot> knots_;
+};
+
+template <class F, class T>
+concept ScalarField = requires(const F& f, const SurfacePoint<T>& p, const MaterialOptions& o) {
+    { f(p, o) } -> std::convertible_to<T>;
+};
+
+template <class T, ScalarField<T> Field>
+class MaterialMap {
+public:
+    using Scalar = T;
+
+    MaterialMap(Field field, PiecewiseLinearMap<T> map) : field_(std::move(field)), map_(std::move(map)) {}
+
+    LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const {
+        return map_(T(field_(p, o)));
+    }
+
+    const Field& field() const { return field_; }
+    const PiecewiseLinearMap<T>& map() const { return map_; }
+
+private:
+    Field field_;
+    PiecewiseLinearMap<T> map_;
+};
+
+/// Marble veins: 0.5 + 0.5·sin(frequency·(p·direction) + distortion·turbulence(p·scale)),
+/// a value in [0, 1] whose level lines are bands along `direction` bent by turbulence.
+template <class T>
+struct MarbleField {
+    Vec3<T> direction{1, 0, 0};
+    T frequency = T(1.6);      ///< radians per unit along `direction`: band spacing 2π/frequency
+    T distortion = T(3);       ///< how far turbulence bends the bands
+    T noise_scale = T(0.45);   ///< noise frequency in the object's frame
+    T gain = T(0.5);
+    PerlinNoise<T> noise{1};
+
+    T operator()(const SurfacePoint<T>& p, const MaterialOptions& o) const {
+        using std::sin;
+        const Fractal<T> fractal{o.noise_octaves, T(2), gain};
+        const T turb = turbulence(noise, p.local * noise_scale, fractal);
+        return T(0.5) + T(0.5) * sin(frequency * dot(p.local, direction) + distortion * turb);
+    }
+};
+
+template <class T>
+using Marble = MaterialMap<T, MarbleField<T>>;
+
+}  // namespace whitted

@@ -1,0 +1,151 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include <whitted/material/noise.hpp>
+
+#include "test_main_helpers.hpp"
+
+using namespace whitted;
+
+TEMPLATE_TEST_CASE("noise is zero at every lattice point", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(42);
+    for (int x = -300; x <= 300; x += 7)
+        for (int y = -20; y <= 20; y += 3) {
+            CHECK(noise(T(x)) == T(0));
+            CHECK(noise(T(x), T(y)) == T(0));
+            CHECK(noise(T(x), T(y), T(x + y)) == T(0));
+        }
+}
+
+TEMPLATE_TEST_CASE("noise stays within its stated range and uses most of it", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(3);
+    test::Rng rng(7);
+    T lo1 = 0, hi1 = 0, lo3 = 0, hi3 = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const Vec3<T> p = rng.in_box<T>(50);
+        const T n1 = noise(p.x), n3 = noise(p);
+        lo1 = std::min(lo1, n1); hi1 = std::max(hi1, n1);
+        lo3 = std::min(lo3, n3); hi3 = std::max(hi3, n3);
+    }
+    // 1-D: |g| <= 1, so |n| <= max over t of the fade-blend of g0·t and g1·(t−1) <= 0.5.
+    CHECK(lo1 >= T(-0.5));
+    CHECK(hi1 <= T(0.5));
+    // 3-D: the eight corner terms |g·d| <= 2 are blended with weights summing to 1; in practice
+    // improved noise stays within about ±1.04.
+    CHECK(lo3 >= T(-1.1));
+    CHECK(hi3 <= T(1.1));
+    CHECK(hi3 > T(0.7));
+    CHECK(lo3 < T(-0.7));
+}
+
+TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the period", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(5);
+    test::Rng rng(8);
+    // Each corner term is bounded by 2 and has gradient norm <= 2·sqrt(2); the fade weights
+    // have slope <= 15/8 in each axis. 12 is a safe bound for the 3-D gradient norm.
+    const T lipschitz = T(12);
+    const T h = std::is_same_v<T, float> ? T(1e-2) : T(1e-4);
+    for (int i = 0; i < 20000; ++i) {
+        // Include points straddling lattice planes, negative coordinates and the wrap at 256.
+        Vec3<T> p = rng.in_box<T>(300);
+        if (i % 3 == 0) p.x = T(std::round(p.x)) - h / T(2);
+        if (i % 5 == 0) p.y = T(256) - h / T(2);
+        const Vec3<T> step = rng.unit_vector<T>() * h;
+        CHECK(std::fabs(noise(p + step) - noise(p)) <= lipschitz * h * T(1.01) + T(1e-5));
+    }
+}
+
+TEMPLATE_TEST_CASE("the 1-D noise slope is at most 1.35, which bounds the wood jitter", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(7);  // the wood's default seed
+    double max_slope = 0;
+    const double h = 1e-3;
+    for (int i = 0; i < 256 * 200; ++i) {
+        const double x = i / 200.0;
+        max_slope = std::max(max_slope, std::fabs(double(noise(T(x + h))) - double(noise(T(x)))) / h);
+    }
+    // max over t of |1 − u − u′t| + |u + u′(t − 1)| for the quintic fade u is 1.3473; float
+    // differences add rounding noise of order eps/h.
+    CHECK(max_slope <= (std::is_same_v<T, float> ? 1.37 : 1.3474));
+    CHECK(max_slope > 0.5);
+}
+
+TEMPLATE_TEST_CASE("noise is deterministic for a seed and differs between seeds", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> a(11), b(11), c(12);
+    int differ = 0;
+    test::Rng rng(9);
+    for (int i = 0; i < 1000; ++i) {
+        const Vec3<T> p = rng.in_box<T>(20);
+        CHECK(a(p) == b(p));
+        differ += a(p) != c(p);
+    }
+    CHECK(differ > 900);
+}
+
+TEMPLATE_TEST_CASE("noise has mean near zero", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(13);
+    test::Rng rng(10);
+    double sum = 0, sum_sq = 0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) {
+        const double v = double(noise(rng.in_box<T>(100)));
+        sum += v;
+        sum_sq += v * v;
+    }
+    const double mean = sum / n, sd = std::sqrt(sum_sq / n - mean * mean);
+    // Samples over 200³ cells are close to independent: the mean is within a few standard errors.
+    CHECK(std::fabs(mean) < 5 * sd / std::sqrt(double(n)));
+    CHECK(sd > 0.1);
+}
+
+TEMPLATE_TEST_CASE("noise is finite everywhere, with no overflow far from the origin", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(17);
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    for (T x : {T(1e9), T(-1e9), T(3e9 + 0.5), T(1e18), T(-1e30), std::numeric_limits<T>::max(),
+                std::numeric_limits<T>::lowest(), std::numeric_limits<T>::denorm_min()}) {
+        CHECK(std::isfinite(noise(x, x * T(0.5), -x)));
+        CHECK(std::isfinite(noise(x)));
+    }
+    CHECK(noise(inf, 0, 0) == T(0));
+    CHECK(noise(nan, 1, 2) == T(0));
+    CHECK(noise(T(0.5), nan) == T(0));
+}
+
+TEST_CASE("far from the origin double keeps the pattern that float loses", "[noise]") {
+    // Noise is periodic with period 256: at 1e9 + f the value equals the value at (1e9 mod 256) + f.
+    const PerlinNoise<double> nd(19);
+    const PerlinNoise<float> nf(19);
+    const double base = 1e9, reduced = std::fmod(base, 256.0);
+    for (double f : {0.125, 0.3, 0.77}) {
+        CHECK(nd(base + f, 0.4, 0.6) == Approx(nd(reduced + f, 0.4, 0.6)).margin(1e-6));
+    }
+    // In float, 1e9 + f rounds to a multiple of 64: every sample is a lattice point, noise 0.
+    for (float f : {0.125f, 0.3f, 0.77f}) CHECK(nf(1e9f + f, 0.0f, 0.0f) == 0.0f);
+}
+
+TEMPLATE_TEST_CASE("fractal sums are bounded by the sum of their amplitudes", "[noise]", float, double) {
+    using T = TestType;
+    const PerlinNoise<T> noise(23);
+    test::Rng rng(11);
+    for (int octaves : {1, 2, 4, 8}) {
+        const Fractal<T> f{octaves, T(2), T(0.5)};
+        for (int i = 0; i < 2000; ++i) {
+            const Vec3<T> p = rng.in_box<T>(10);
+            CHECK(std::fabs(fractal_sum(noise, p, f)) <= T(1.1) * f.amplitude_bound());
+            const T t = turbulence(noise, p, f);
+            CHECK(t >= T(0));
+            CHECK(t <= T(1.1) * f.amplitude_bound());
+        }
+    }
+    // One octave of turbulence is |noise|.
+    const Vec3<T> p{T(0.3), T(1.7), T(-2.2)};
+    CHECK(turbulence(noise, p, Fractal<T>{1}) == std::fabs(noise(p)));
+}
