@@ -30,6 +30,9 @@ struct SceneInfo {
 inline const std::vector<SceneInfo>& lab_scene_list() {
     static const std::vector<SceneInfo> list = {
         {"lab-demo", "two mirror balls bouncing on a glossy marble floor, a wood ball, one light"},
+        {"lab-cone", "the finite cone (an infinite cone cut by a half-space) on the marble floor"},
+        {"lab-full", "lab-demo with the finite cone"},
+        {"csg", "CSG solids: the finite cone, a lens, a sphere with a bite taken out"},
     };
     return list;
 }
@@ -94,39 +97,135 @@ Wood<T> lab_wood(const WoodParameters<T>& params = {}) {
 }
 
 template <class T>
-using DemoScene = Scene<T, Object<Sphere<T>, SimpleMaterial<T>>, Object<Plane<T>, Marble<T>>,
-                        Object<Transformed<Sphere<T>>, Wood<T>>>;
+using MirrorBall = Object<Sphere<T>, SimpleMaterial<T>>;
+template <class T>
+using MarbleFloor = Object<Plane<T>, Marble<T>>;
+template <class T>
+using WoodBall = Object<Transformed<Sphere<T>>, Wood<T>>;
+template <class T>
+using ConeObject = Object<Transformed<FiniteCone<T>>, SimpleMaterial<T>>;
+template <class T>
+using LensObject = Object<Intersection<Sphere<T>, Sphere<T>>, SimpleMaterial<T>>;
+template <class T>
+using BittenObject = Object<Difference<Sphere<T>, Sphere<T>>, SimpleMaterial<T>>;
+
+template <class T>
+using DemoScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>>;
+template <class T>
+using ConeScene = Scene<T, MarbleFloor<T>, ConeObject<T>>;
+template <class T>
+using FullScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>, ConeObject<T>>;
+template <class T>
+using CsgScene = Scene<T, MarbleFloor<T>, ConeObject<T>, LensObject<T>, BittenObject<T>>;
+
+/// Floor, light and background common to every lab scene.
+template <class SceneT>
+void add_lab_room(SceneT& s) {
+    using T = typename SceneT::Scalar;
+    s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
+    s.ambient_light = Rgb<T>(T(1));
+    s.add(MarbleFloor<T>{Plane<T>({T(0), T(0), T(1)}, {T(0), T(0), T(0)}), lab_marble<T>(), "marble floor"});
+    s.add(PointLight<T>{{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
+}
+
+/// The two mirror balls bouncing out of phase, and the wood ball resting behind them.
+template <class SceneT>
+void add_demo_objects(SceneT& s, double time) {
+    using T = typename SceneT::Scalar;
+    const T radius = T(1);
+    s.add(MirrorBall<T>{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
+                        SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
+    s.add(MirrorBall<T>{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
+                        SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
+    // The growth axis is tilted so that the rings show.
+    const Transform<T> wood_place = Transform<T>::translation({T(3.4), T(2.4), T(0.9)}) *
+                                    Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
+    s.add(WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(0.9)), wood_place), lab_wood<T>(), "wood ball"});
+}
+
+/// The lab's finite cone of height 1, scaled by `size`, standing on its base with the apex up.
+template <class T>
+Transformed<FiniteCone<T>> standing_cone(const Vec3<T>& base_centre, T size) {
+    const Transform<T> place = Transform<T>::translation(base_centre + Vec3<T>{T(0), T(0), size}) *
+                               Transform<T>::rotation({T(1), T(0), T(0)}, std::numbers::pi_v<T>) *
+                               Transform<T>::scale(size);
+    return Transformed<FiniteCone<T>>(finite_cone<T>(T(1)), place);
+}
+
+template <class T>
+LightingProperties<T> glazed(Rgb<T> colour, T reflectivity) {
+    LightingProperties<T> p;
+    p.ambient = colour * T(0.08);
+    p.diffuse = colour * T(0.8);
+    p.specular = Rgb<T>(T(0.5));
+    p.shininess = T(60);
+    p.reflectivity = reflectivity;
+    return p;
+}
+
+template <class T>
+void default_rig(OrbitRig<T>& rig) {
+    rig.target = {T(0), T(0.6), T(1)};
+    rig.yaw = T(-1.2);
+    rig.pitch = T(0.3);
+    rig.distance = T(9);
+    rig.vertical_fov = T(0.75);
+}
 
 template <class T>
 LabScene<DemoScene<T>> make_lab_demo(double time) {
-    using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
-    using Floor = Object<Plane<T>, Marble<T>>;
-    using WoodBall = Object<Transformed<Sphere<T>>, Wood<T>>;
     LabScene<DemoScene<T>> lab;
-    DemoScene<T>& s = lab.scene;
-    s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
-    s.ambient_light = Rgb<T>(T(1));
+    add_lab_room(lab.scene);
+    add_demo_objects(lab.scene, time);
+    default_rig(lab.rig);
+    return lab;
+}
 
-    // Two mirror balls bouncing out of phase.
-    const T radius = T(1);
-    s.add(Ball{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
-               SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
-    s.add(Ball{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
-               SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
-    s.add(Floor{Plane<T>({T(0), T(0), T(1)}, {T(0), T(0), T(0)}), lab_marble<T>(), "marble floor"});
-
-    // The wood ball rests behind them, its growth axis tilted so the rings show.
-    const Transform<T> wood_place = Transform<T>::translation({T(3.4), T(2.4), T(0.9)}) *
-                                    Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
-    s.add(WoodBall{Transformed<Sphere<T>>(Sphere<T>({}, T(0.9)), wood_place), lab_wood<T>(), "wood ball"});
-
-    s.add(PointLight<T>{{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
-
-    lab.rig.target = {T(0), T(0.6), T(1)};
+template <class T>
+LabScene<ConeScene<T>> make_lab_cone(double) {
+    LabScene<ConeScene<T>> lab;
+    add_lab_room(lab.scene);
+    lab.scene.add(ConeObject<T>{standing_cone<T>({T(0), T(0), T(0)}, T(1.6)),
+                                SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
+    lab.rig.target = {T(0), T(0), T(0.8)};
     lab.rig.yaw = T(-1.2);
-    lab.rig.pitch = T(0.3);
-    lab.rig.distance = T(9);
+    lab.rig.pitch = T(0.35);
+    lab.rig.distance = T(6);
     lab.rig.vertical_fov = T(0.75);
+    return lab;
+}
+
+template <class T>
+LabScene<FullScene<T>> make_lab_full(double time) {
+    LabScene<FullScene<T>> lab;
+    add_lab_room(lab.scene);
+    add_demo_objects(lab.scene, time);
+    lab.scene.add(ConeObject<T>{standing_cone<T>({T(-4.4), T(3.2), T(0)}, T(1.4)),
+                                SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
+    default_rig(lab.rig);
+    return lab;
+}
+
+/// CSG solids side by side: the finite cone, a lens (two spheres intersected) and a sphere with
+/// a bite taken out of it.
+template <class T>
+LabScene<CsgScene<T>> make_csg_gallery(double) {
+    LabScene<CsgScene<T>> lab;
+    add_lab_room(lab.scene);
+    CsgScene<T>& s = lab.scene;
+    s.add(ConeObject<T>{standing_cone<T>({T(-2.4), T(0), T(0)}, T(1.4)),
+                        SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.1))), "finite cone"});
+    s.add(LensObject<T>{Intersection<Sphere<T>, Sphere<T>>(Sphere<T>({T(-0.7), T(0), T(1.1)}, T(1.2)),
+                                                           Sphere<T>({T(0.7), T(0), T(1.1)}, T(1.2))),
+                        SimpleMaterial<T>(glazed(Rgb<T>(T(0.3), T(0.8), T(0.5)), T(0.1))), "lens"});
+    s.add(BittenObject<T>{Difference<Sphere<T>, Sphere<T>>(Sphere<T>({T(2.4), T(0), T(1)}, T(1)),
+                                                           Sphere<T>({T(1.9), T(-0.7), T(1.5)}, T(0.75))),
+                          SimpleMaterial<T>(glazed(Rgb<T>(T(0.4), T(0.5), T(0.95)), T(0.1))), "bitten sphere"});
+    lab.rig.target = {T(0), T(0), T(0.9)};
+    lab.rig.yaw = T(-1.45);
+    lab.rig.pitch = T(0.3);
+    lab.rig.distance = T(8);
+    lab.rig.vertical_fov = T(0.7);
     return lab;
 }
 
@@ -145,6 +244,9 @@ inline std::string lab_scene_names() {
 template <class T, class F>
 decltype(auto) with_lab_scene(std::string_view name, double time, F&& f) {
     if (name == "lab-demo") return f(make_lab_demo<T>(time));
+    if (name == "lab-cone") return f(make_lab_cone<T>(time));
+    if (name == "lab-full") return f(make_lab_full<T>(time));
+    if (name == "csg") return f(make_csg_gallery<T>(time));
     throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");
 }
 

@@ -19,6 +19,7 @@
 
 #include "../math/quadratic.hpp"
 #include "../math/transform.hpp"
+#include "csg.hpp"
 #include "plane.hpp"
 #include "span.hpp"
 #include "transformed.hpp"
@@ -122,6 +123,20 @@ std::optional<Bounds3<T>> clipped_bounds(const Transformed<Cone<T>>& cone, const
 template <class T>
 std::optional<Bounds3<T>> clipped_bounds(const Cone<T>&, const Plane<T>& cap) {
     return Cone<T>::bounds_below(cap.unit_normal(), cap.offset());
+}
+
+}  // namespace whitted
+
+namespace whitted {
+
+/// The lab's finite cone: the solid cone of height `height` (apex at the origin, base disc of
+/// radius `height` at z = height) as the intersection of the infinite cone with a half-space.
+template <class T>
+using FiniteCone = Intersection<Cone<T>, HalfSpace<T>>;
+
+template <class T>
+FiniteCone<T> finite_cone(T height = T(1)) {
+    return FiniteCone<T>(Cone<T>{}, HalfSpace<T>({T(0), T(0), T(1)}, {T(0), T(0), height}));
 }
 
 }  // namespace whitted
