@@ -1,3 +1,4 @@
 if(TARGET whitted::image_io)
     add_subdirectory(render)
+    add_subdirectory(gallery)
 endif()

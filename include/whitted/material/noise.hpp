@@ -84,12 +84,17 @@ private:
     };
 
     static Cell cell(T x) {
+        using std::fabs;
         using std::floor;
         using std::fmod;
-        T reduced = fmod(x, T(256));  // exact; in (−256, 256)
-        if (reduced < T(0)) reduced += T(256);
-        const T base = floor(reduced);
-        return {int(base) & 255, reduced - base};
+        // Near the origin floor() fits an int and the fractional part x − ⌊x⌋ is exact. Beyond
+        // 2^30 the coordinate is first reduced modulo the period (exact, but slow).
+        if (!(fabs(x) < T(1 << 30))) {
+            x = fmod(x, T(256));  // in (−256, 256)
+            if (x < T(0)) x += T(256);
+        }
+        const T base = floor(x);
+        return {int(base) & 255, x - base};
     }
 
     static constexpr T fade(T t) { return t * t * t * (t * (t * T(6) - T(15)) + T(10)); }
@@ -98,26 +103,24 @@ private:
         // Sixteen gradients evenly spread over [−1, 1], none zero.
         return (T(hash & 15) - T(7.5)) / T(7.5) * x;
     }
+    // Gradients are looked up in small tables rather than chosen by branches: the corner hashes
+    // of random sample points are unpredictable, and a mispredicted branch per corner costs
+    // several times the arithmetic (measured: 208 ns per 3-D sample with branches, see
+    // docs/materials.md for the table version).
     static constexpr T grad2(int hash, T x, T y) {
-        // Eight directions: the axes and the diagonals, scaled to unit length.
+        // Eight directions: the axes and the diagonals, all of unit length.
         constexpr T d = T(0.70710678118654752);
-        switch (hash & 7) {
-            case 0: return x;
-            case 1: return -x;
-            case 2: return y;
-            case 3: return -y;
-            case 4: return d * (x + y);
-            case 5: return d * (x - y);
-            case 6: return d * (-x + y);
-            default: return d * (-x - y);
-        }
+        constexpr T gx[8] = {1, -1, 0, 0, d, d, -d, -d};
+        constexpr T gy[8] = {0, 0, 1, -1, d, -d, d, -d};
+        return gx[hash & 7] * x + gy[hash & 7] * y;
     }
     static constexpr T grad3(int hash, T x, T y, T z) {
-        // Perlin's twelve cube-edge directions (four repeated to fill sixteen).
+        // Perlin's twelve cube-edge directions, four of them repeated to fill sixteen.
+        constexpr T gx[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
+        constexpr T gy[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
+        constexpr T gz[16] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
         const int h = hash & 15;
-        const T u = h < 8 ? x : y;
-        const T v = h < 4 ? y : (h == 12 || h == 14 ? x : z);
-        return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
+        return gx[h] * x + gy[h] * y + gz[h] * z;
     }
 
     static std::uint64_t splitmix64(std::uint64_t& state) {

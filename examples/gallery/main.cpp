@@ -1,0 +1,128 @@
+// whitted-gallery: renders the pictures in docs/ (run: whitted-gallery docs/images).
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include <whitted/io/image_io.hpp>
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+
+namespace {
+using namespace whitted;
+namespace fs = std::filesystem;
+using T = double;
+
+constexpr int width = 320, height = 240;
+
+template <class SceneT>
+void shoot(const SceneT& scene, const OrbitRig<T>& rig, const fs::path& path, Settings settings = {}) {
+    Image image(width, height);
+    render(scene, rig.camera(T(width) / T(height)), settings, image);
+    write_image(image, path);
+    std::printf("wrote %s\n", path.string().c_str());
+}
+
+/// A lone wood ball on the marble floor, with the given ring parameters and orientation.
+void wood_pictures(const fs::path& dir) {
+    using WoodScene = Scene<T, scenes::MarbleFloor<T>, scenes::WoodBall<T>>;
+    auto make = [](const WoodParameters<T>& params, const Transform<T>& orientation) {
+        WoodScene s;
+        scenes::add_lab_room(s);
+        s.add(scenes::WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(1)), Transform<T>::translation({0, 0, 1}) * orientation),
+                                  scenes::lab_wood<T>(params), "wood ball"});
+        return s;
+    };
+    OrbitRig<T> rig;
+    rig.target = {0, 0, 1};
+    rig.distance = 4.2;
+    rig.pitch = 0.35;
+    rig.yaw = -1.2;
+    rig.vertical_fov = 0.75;
+    const Transform<T> tilted = Transform<T>::rotation({1, 0.3, 0}, 1.1);
+    int view = 0;
+    for (double yaw : {-1.2, 0.4, 2.0}) {
+        rig.yaw = yaw;
+        shoot(make(WoodParameters<T>{}, tilted), rig, dir / ("wood-view-" + std::to_string(view++) + ".png"));
+    }
+    rig.yaw = -1.2;
+    for (auto [name, c] : {std::pair{"small", 3.0}, {"default", 10.0}, {"large", 30.0}}) {
+        WoodParameters<T> params;
+        params.ring_constant = c;
+        shoot(make(params, tilted), rig, dir / (std::string("wood-c-") + name + ".png"));
+    }
+    // Looking down the growth axis: the rings are circles, narrower towards the pith.
+    WoodParameters<T> clean;
+    clean.grain_amplitude = 0;
+    rig.pitch = 1.45;
+    shoot(make(clean, Transform<T>{}), rig, dir / "wood-top-no-grain.png");
+    shoot(make(WoodParameters<T>{}, Transform<T>{}), rig, dir / "wood-top.png");
+}
+
+void marble_picture(const fs::path& dir) {
+    using FloorScene = Scene<T, scenes::MarbleFloor<T>>;
+    FloorScene s;
+    scenes::add_lab_room(s);
+    OrbitRig<T> rig;
+    rig.target = {0, 0, 0};
+    rig.distance = 9;
+    rig.pitch = 1.2;
+    rig.yaw = -1.2;
+    shoot(s, rig, dir / "marble-floor.png");
+    for (int octaves : {1, 8}) {
+        Settings settings;
+        settings.material.noise_octaves = octaves;
+        shoot(s, rig, dir / ("marble-octaves-" + std::to_string(octaves) + ".png"), settings);
+    }
+}
+
+/// Raw 3-D noise on a 16 × 12 window at distance `offset` from the origin, in scalar type U.
+template <class U>
+void noise_picture(double offset, const fs::path& path) {
+    const PerlinNoise<U> noise(1);
+    Image image(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const U px = U(offset) + U(x) * U(16.0 / width);
+            const U py = U(y) * U(12.0 / height);
+            const float v = float(0.5 + 0.5 * double(noise(px, py, U(0.5))));
+            image.at(x, y) = Rgb<float>(v * v * v);  // roughly perceptual grey after sRGB
+        }
+    write_image(image, path);
+    std::printf("wrote %s\n", path.string().c_str());
+}
+
+template <class SceneT>
+void scene_picture(const scenes::LabScene<SceneT>& lab, const fs::path& path) {
+    shoot(lab.scene, lab.rig, path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        if (argc != 2) {
+            std::fprintf(stderr, "usage: whitted-gallery OUT_DIR\n");
+            return 2;
+        }
+        const fs::path dir = argv[1];
+        fs::create_directories(dir);
+        wood_pictures(dir);
+        marble_picture(dir);
+        for (double offset : {0.0, 1e4, 1e6, 1e7}) {
+            const std::string tag = offset == 0 ? "0" : std::to_string(int(std::log10(offset)));
+            noise_picture<float>(offset, dir / ("noise-float-1e" + tag + ".png"));
+            noise_picture<double>(offset, dir / ("noise-double-1e" + tag + ".png"));
+        }
+        scene_picture(scenes::make_lab_demo<T>(0.2), dir / "lab-demo.png");
+        scene_picture(scenes::make_lab_cone<T>(0.0), dir / "lab-cone.png");
+        scene_picture(scenes::make_lab_full<T>(0.2), dir / "lab-full.png");
+        scene_picture(scenes::make_csg_gallery<T>(0.0), dir / "csg.png");
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "whitted-gallery: %s\n", e.what());
+        return 1;
+    }
+}
