@@ -31,7 +31,8 @@ inline const std::vector<SceneInfo>& lab_scene_list() {
     static const std::vector<SceneInfo> list = {
         {"lab-demo", "two mirror balls bouncing on a glossy marble floor, a wood ball, one light"},
         {"lab-cone", "the finite cone (an infinite cone cut by a half-space) on the marble floor"},
-        {"lab-full", "lab-demo with the finite cone"},
+        {"lab-glass", "lab-demo with a glass ball in front (the lab's Figure 4)"},
+        {"lab-full", "lab-demo with the finite cone and the glass ball"},
         {"csg", "CSG solids: the finite cone, a lens, a sphere with a bite taken out"},
     };
     return list;
@@ -110,11 +111,18 @@ template <class T>
 using BittenObject = Object<Difference<Sphere<T>, Sphere<T>>, SimpleMaterial<T>>;
 
 template <class T>
-using DemoScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>>;
+using GlassBall = Object<Sphere<T>, GlassMaterial<T>>;
+
+/// Mirror balls take their material type as a parameter, so that a benchmark can build the same
+/// opaque scene with a transmissive material type and measure the cost of the refraction path.
+template <class T, class BallMaterial = SimpleMaterial<T>>
+using DemoScene = Scene<T, Object<Sphere<T>, BallMaterial>, MarbleFloor<T>, WoodBall<T>>;
+template <class T>
+using GlassScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>, GlassBall<T>>;
 template <class T>
 using ConeScene = Scene<T, MarbleFloor<T>, ConeObject<T>>;
 template <class T>
-using FullScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>, ConeObject<T>>;
+using FullScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>, ConeObject<T>, GlassBall<T>>;
 template <class T>
 using CsgScene = Scene<T, MarbleFloor<T>, ConeObject<T>, LensObject<T>, BittenObject<T>>;
 
@@ -129,14 +137,15 @@ void add_lab_room(SceneT& s) {
 }
 
 /// The two mirror balls bouncing out of phase, and the wood ball resting behind them.
-template <class SceneT>
+template <class SceneT, class BallMaterial = SimpleMaterial<typename SceneT::Scalar>>
 void add_demo_objects(SceneT& s, double time) {
     using T = typename SceneT::Scalar;
+    using Ball = Object<Sphere<T>, BallMaterial>;
     const T radius = T(1);
-    s.add(MirrorBall<T>{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
-                        SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
-    s.add(MirrorBall<T>{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
-                        SimpleMaterial<T>(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
+    s.add(Ball{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
+               BallMaterial(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
+    s.add(Ball{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
+               BallMaterial(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
     // The growth axis is tilted so that the rings show.
     const Transform<T> wood_place = Transform<T>::translation({T(3.4), T(2.4), T(0.9)}) *
                                     Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
@@ -172,11 +181,43 @@ void default_rig(OrbitRig<T>& rig) {
     rig.vertical_fov = T(0.75);
 }
 
+template <class T, class BallMaterial = SimpleMaterial<T>>
+LabScene<DemoScene<T, BallMaterial>> make_lab_demo(double time) {
+    LabScene<DemoScene<T, BallMaterial>> lab;
+    add_lab_room(lab.scene);
+    add_demo_objects<DemoScene<T, BallMaterial>, BallMaterial>(lab.scene, time);
+    default_rig(lab.rig);
+    return lab;
+}
+
+/// Clear glass with a faint green tint (as soda-lime glass is), index 1.5; a small mirror
+/// term and a sharp highlight, almost no diffuse.
 template <class T>
-LabScene<DemoScene<T>> make_lab_demo(double time) {
-    LabScene<DemoScene<T>> lab;
+LightingProperties<T> clear_glass(T ior = T(1.5)) {
+    LightingProperties<T> p;
+    p.ambient = Rgb<T>(T(0));
+    p.diffuse = Rgb<T>(T(0.02));
+    p.specular = Rgb<T>(T(0.9));
+    p.shininess = T(300);
+    p.reflectivity = T(0.08);
+    p.transparency = Rgb<T>(T(0.88), T(0.94), T(0.9));
+    p.index_of_refraction = ior;
+    return p;
+}
+
+template <class SceneT>
+void add_glass_ball(SceneT& s) {
+    using T = typename SceneT::Scalar;
+    s.add(GlassBall<T>{Sphere<T>({T(0.6), T(-2.2), T(0.8)}, T(0.8)), GlassMaterial<T>(clear_glass<T>()), "glass ball"});
+}
+
+/// The lab's Figure 4: lab-demo with a transparent, refractive ball in front of the others.
+template <class T>
+LabScene<GlassScene<T>> make_lab_glass(double time) {
+    LabScene<GlassScene<T>> lab;
     add_lab_room(lab.scene);
     add_demo_objects(lab.scene, time);
+    add_glass_ball(lab.scene);
     default_rig(lab.rig);
     return lab;
 }
@@ -200,8 +241,9 @@ LabScene<FullScene<T>> make_lab_full(double time) {
     LabScene<FullScene<T>> lab;
     add_lab_room(lab.scene);
     add_demo_objects(lab.scene, time);
-    lab.scene.add(ConeObject<T>{standing_cone<T>({T(-4.4), T(3.2), T(0)}, T(1.4)),
+    lab.scene.add(ConeObject<T>{standing_cone<T>({T(-2.2), T(-2.0), T(0)}, T(1.0)),
                                 SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
+    add_glass_ball(lab.scene);
     default_rig(lab.rig);
     return lab;
 }
@@ -245,6 +287,7 @@ template <class T, class F>
 decltype(auto) with_lab_scene(std::string_view name, double time, F&& f) {
     if (name == "lab-demo") return f(make_lab_demo<T>(time));
     if (name == "lab-cone") return f(make_lab_cone<T>(time));
+    if (name == "lab-glass") return f(make_lab_glass<T>(time));
     if (name == "lab-full") return f(make_lab_full<T>(time));
     if (name == "csg") return f(make_csg_gallery<T>(time));
     throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");

@@ -16,6 +16,8 @@ struct LightingProperties {
     Rgb<T> specular{T(0.3)};
     T shininess = T(32);     ///< Phong exponent
     T reflectivity = T(0);   ///< weight of the mirror-reflected ray
+    Rgb<T> transparency{T(0)};  ///< per-channel weight of the transmitted ray (tinted glass)
+    T index_of_refraction = T(1);
 
     friend constexpr bool operator==(const LightingProperties&, const LightingProperties&) = default;
 };
@@ -27,12 +29,15 @@ template <class T>
 constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const LightingProperties<T>& b, T weight) {
     return {lerp(a.ambient, b.ambient, weight), lerp(a.diffuse, b.diffuse, weight),
             lerp(a.specular, b.specular, weight), lerp(a.shininess, b.shininess, weight),
-            lerp(a.reflectivity, b.reflectivity, weight)};
+            lerp(a.reflectivity, b.reflectivity, weight), lerp(a.transparency, b.transparency, weight),
+            lerp(a.index_of_refraction, b.index_of_refraction, weight)};
 }
 
 /// Throws std::invalid_argument naming the first bad coefficient; `who` names the material.
+/// A material type that cannot transmit light must not be given a non-zero transparency: the
+/// integrator compiles its transmission path out for such types.
 template <class T>
-void validate(const LightingProperties<T>& p, const char* who) {
+void validate(const LightingProperties<T>& p, const char* who, bool may_transmit = false) {
     auto fail = [&](const char* what) {
         throw std::invalid_argument(std::string(who) + ": " + what);
     };
@@ -43,6 +48,13 @@ void validate(const LightingProperties<T>& p, const char* who) {
     if (!colour_ok(p.specular)) fail("specular colour must be finite and non-negative");
     if (!(p.shininess >= T(0)) || !isfinite(p.shininess)) fail("shininess must be finite and non-negative");
     if (!(p.reflectivity >= T(0) && p.reflectivity <= T(1))) fail("reflectivity must lie in [0, 1]");
+    auto unit = [](T x) { return x >= T(0) && x <= T(1); };
+    if (!(unit(p.transparency.r) && unit(p.transparency.g) && unit(p.transparency.b)))
+        fail("transparency must lie in [0, 1] per channel");
+    if (!may_transmit && max_channel(p.transparency) > T(0))
+        fail("transparency is non-zero but this material type is opaque (use a transmissive type, e.g. GlassMaterial)");
+    if (!(p.index_of_refraction >= T(1e-3)) || !isfinite(p.index_of_refraction))
+        fail("index_of_refraction must be positive and finite");
 }
 
 }  // namespace whitted

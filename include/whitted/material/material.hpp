@@ -21,6 +21,13 @@ struct MaterialOptions {
     int noise_octaves = 4;  ///< fractal noise octaves (fewer is faster and smoother)
 };
 
+/// Whether a material type can ever return a non-zero transparency (false unless it says so).
+template <class M>
+constexpr bool material_may_transmit() {
+    if constexpr (requires { M::may_transmit; }) return M::may_transmit;
+    else return false;
+}
+
 template <class M>
 concept Material = requires(const M& m, const SurfacePoint<typename M::Scalar>& p, const MaterialOptions& o) {
     typename M::Scalar;

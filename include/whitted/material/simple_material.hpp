@@ -1,17 +1,20 @@
 #pragma once
-// Uniform Phong material: the same properties everywhere.
+// Uniform Phong material: the same properties everywhere. `Transmissive` says at compile time
+// whether the material may let light through; only scenes containing a transmissive material
+// type compile the refraction path and tinted shadows.
 
 #include "material.hpp"
 
 namespace whitted {
 
-template <class T>
+template <class T, bool Transmissive = false>
 class SimpleMaterial {
 public:
     using Scalar = T;
+    static constexpr bool may_transmit = Transmissive;
 
     explicit SimpleMaterial(const LightingProperties<T>& properties) : properties_(properties) {
-        validate(properties_, "whitted::SimpleMaterial");
+        validate(properties_, Transmissive ? "whitted::GlassMaterial" : "whitted::SimpleMaterial", Transmissive);
     }
 
     LightingProperties<T> properties(const SurfacePoint<T>&, const MaterialOptions&) const { return properties_; }
@@ -19,5 +22,9 @@ public:
 private:
     LightingProperties<T> properties_;
 };
+
+/// Uniform Phong material that may be transparent and refractive.
+template <class T>
+using GlassMaterial = SimpleMaterial<T, true>;
 
 }  // namespace whitted

@@ -7,16 +7,18 @@
 #include <string_view>
 
 #include "../material/lighting_properties.hpp"
+#include "../material/rgb.hpp"
 #include "../math/ray.hpp"
 
 namespace whitted {
 
-enum class RayKind : std::uint8_t { primary, reflection, shadow };
+enum class RayKind : std::uint8_t { primary, reflection, transmission, shadow };
 
 constexpr std::string_view to_string(RayKind kind) {
     switch (kind) {
         case RayKind::primary: return "primary";
         case RayKind::reflection: return "reflection";
+        case RayKind::transmission: return "transmission";
         case RayKind::shadow: return "shadow";
     }
     return "?";
@@ -33,27 +35,33 @@ struct SurfaceRecord {
 };
 
 struct NoRecorder {
-    template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, T /*weight*/) {}
+    template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, const Rgb<T>& /*weight*/) {}
     template <class T> void surface(const SurfaceRecord<T>&) {}
-    template <class T> void light(int /*index*/, bool /*blocked*/, std::string_view /*blocker*/, const Rgb<T>&) {}
+    template <class T> void shadow_ray(const Ray<T>&) {}
+    /// `through` is the light's colour let through to the point (0 if blocked).
+    template <class T> void light(int /*index*/, const Rgb<T>& /*through*/, const Rgb<T>& /*contribution*/) {}
+    template <class T> void refraction(T /*eta_from*/, T /*eta_to*/, bool /*total_internal*/) {}
     template <class T> void end_ray(const Rgb<T>&) {}
 };
 
 /// Counts rays by kind; cheap enough to leave on in benchmarks.
-struct RayCounter {
-    std::uint64_t primary = 0, reflection = 0, shadow = 0;
+struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
+    std::uint64_t primary = 0, reflection = 0, transmission = 0, shadow = 0;
 
-    template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, T) {
+    template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, const Rgb<T>&) {
         if (kind == RayKind::primary) ++primary;
-        else ++reflection;
+        else if (kind == RayKind::reflection) ++reflection;
+        else ++transmission;
     }
     template <class T> void surface(const SurfaceRecord<T>&) {}
-    template <class T> void light(int, bool, std::string_view, const Rgb<T>&) { ++shadow; }
+    template <class T> void shadow_ray(const Ray<T>&) { ++shadow; }
+    template <class T> void light(int, const Rgb<T>&, const Rgb<T>&) {}
+    template <class T> void refraction(T, T, bool) {}
     template <class T> void end_ray(const Rgb<T>&) {}
 
-    std::uint64_t total() const { return primary + reflection + shadow; }
+    std::uint64_t total() const { return primary + reflection + transmission + shadow; }
     RayCounter& operator+=(const RayCounter& o) {
-        primary += o.primary; reflection += o.reflection; shadow += o.shadow;
+        primary += o.primary; reflection += o.reflection; transmission += o.transmission; shadow += o.shadow;
         return *this;
     }
 };

@@ -49,7 +49,7 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
 }
 
 /// Renders one sample through each pixel centre. `recorders[i]` (if given) observes thread i.
-template <class SceneT, class Recorder = NoRecorder>
+template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
 void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
             Image& image, const RenderOptions& options = {}, std::vector<Recorder>* recorders = nullptr) {
     using T = typename SceneT::Scalar;
@@ -65,7 +65,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
                                    const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);
-                                   const Rgb<T> c = trace(scene, ray, settings, recorder);
+                                   const Rgb<T> c = trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
                                    image.at(x, y) = Rgb<float>(c);
                                }
                        });

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "../material/material.hpp"
+#include "refraction.hpp"
 
 namespace whitted {
 
@@ -12,6 +13,9 @@ struct Settings {
     double min_contribution = 0.01; ///< a secondary ray is cast only if its weight is at least this
     bool shadows = true;
     bool reflections = true;
+    bool refraction = true;         ///< cast transmitted rays through transparent objects
+    bool tinted_shadows = true;     ///< shadows of transparent objects let their colour through
+    FresnelModel fresnel = FresnelModel::none;  ///< the lab's model by default
     MaterialOptions material{};
 
     void validate() const {

@@ -40,6 +40,9 @@ class Scene {
 public:
     using Scalar = T;
     static constexpr std::size_t type_count = sizeof...(Objects);
+    /// Whether any object type's material can let light through: only then does the integrator
+    /// compile the refraction path and tinted shadows for this scene.
+    static constexpr bool may_transmit = (material_may_transmit<typename Objects::MaterialType>() || ...);
     template <std::size_t I>
     using ObjectType = std::tuple_element_t<I, std::tuple<Objects...>>;
 
@@ -94,6 +97,38 @@ public:
             }
         });
         return blocked;
+    }
+
+    /// Light let through along the ray for 0 < t <= tmax: the product of the transparencies of
+    /// the objects on it, each counted once however often the line crosses it, evaluated where
+    /// the ray first meets it (shadows are not refracted). Zero as soon as an opaque object is on
+    /// the way.
+    Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
+        Rgb<T> through{T(1)};
+        bool opaque = false;
+        for_each_type([&]<std::size_t I>() {
+            using O = ObjectType<I>;
+            if (opaque) return;
+            for (const O& object : std::get<I>(objects_)) {
+                const ShapeHit<T> h = object.shape.intersect(ray, tmax);
+                if (!h.hit()) continue;
+                if constexpr (material_may_transmit<typename O::MaterialType>()) {
+                    const Vec3<T> p = ray.at(h.t);
+                    const SurfacePoint<T> sp{p, object.shape.local_point(p), object.shape.normal(p, h.surface)};
+                    through *= object.material.properties(sp, options).transparency;
+                    if (max_channel(through) > T(0)) continue;
+                }
+                opaque = true;
+                through = Rgb<T>{T(0)};
+                return;
+            }
+        });
+        return through;
+    }
+
+    /// A number that names one object of the scene (its type and its index).
+    static constexpr std::uint64_t object_id(const SceneHit<T>& hit) {
+        return (std::uint64_t(hit.type_index) << 32) | hit.object_index;
     }
 
     /// Calls f(object) with the typed object a hit refers to, and returns what f returns.

@@ -1,0 +1,52 @@
+#pragma once
+// The media a ray travels in. Each transmitted ray carries the stack of transparent objects it
+// is inside, innermost last, so nested media (a glass ball in water, an air bubble in glass)
+// give the right pair of indices at every boundary: entering pushes the object, leaving removes
+// it (wherever it is in the stack, so overlapping solids work too). Outside everything the index
+// is 1.
+
+#include <array>
+#include <cstdint>
+
+namespace whitted {
+
+template <class T, int Capacity = 8>
+class MediumStack {
+public:
+    /// Index of refraction the ray is travelling in.
+    T current() const { return size_ > 0 ? entries_[size_ - 1].ior : T(1); }
+
+    bool contains(std::uint64_t object) const { return find(object) >= 0; }
+
+    /// Entering `object`; beyond the capacity the innermost media are not remembered (the ray
+    /// then takes the index it was last given), which only deep nesting can reach.
+    void enter(std::uint64_t object, T ior) {
+        if (size_ < Capacity) entries_[size_++] = {object, ior};
+    }
+
+    /// Leaving `object`; a ray that started inside it (it was never entered) changes nothing.
+    void leave(std::uint64_t object) {
+        const int i = find(object);
+        if (i < 0) return;
+        for (int k = i; k + 1 < size_; ++k) entries_[k] = entries_[k + 1];
+        --size_;
+    }
+
+    int depth() const { return size_; }
+
+private:
+    struct Entry {
+        std::uint64_t object;
+        T ior;
+    };
+    int find(std::uint64_t object) const {
+        for (int i = size_ - 1; i >= 0; --i)
+            if (entries_[i].object == object) return i;
+        return -1;
+    }
+
+    std::array<Entry, Capacity> entries_{};
+    int size_ = 0;
+};
+
+}  // namespace whitted
