@@ -1,6 +1,7 @@
 // One frame of the lab demo on all cores: ms per frame and rays per second, by kind.
 #include <benchmark/benchmark.h>
 
+#include <type_traits>
 #include <vector>
 
 #include <whitted/whitted.hpp>
@@ -27,9 +28,49 @@ void BM_LabDemoFrame(benchmark::State& state) {
     state.counters["rays/s"] = benchmark::Counter(double(total.total()), benchmark::Counter::kIsRate);
     state.counters["primary/frame"] = double(total.primary) / n;
     state.counters["reflection/frame"] = double(total.reflection) / n;
+    state.counters["transmission/frame"] = double(total.transmission) / n;
     state.counters["shadow/frame"] = double(total.shadow) / n;
     state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
+
+/// The opaque lab-demo with the transmission path compiled out (its own scene type) and
+/// compiled in (the same scene built with a transmissive material type, all transparencies 0):
+/// the same image, so the ratio is the cost of carrying a path the scene does not need.
+template <bool CompiledIn>
+void BM_LabDemoTransmissionPath(benchmark::State& state) {
+    using T = float;
+    using BallMaterial = std::conditional_t<CompiledIn, GlassMaterial<T>, SimpleMaterial<T>>;
+    const auto lab = scenes::make_lab_demo<T, BallMaterial>(0.35);
+    static_assert(decltype(lab.scene)::may_transmit == CompiledIn);
+    const Camera<T> camera = lab.rig.camera(T(640) / T(480));
+    Image image(640, 480);
+    for (auto _ : state) {
+        render(lab.scene, camera, Settings{}, image);
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK_TEMPLATE(BM_LabDemoTransmissionPath, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_LabDemoTransmissionPath, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+template <class T>
+void BM_LabGlassFrame(benchmark::State& state) {
+    const auto lab = scenes::make_lab_glass<T>(0.35);
+    const Camera<T> camera = lab.rig.camera(T(640) / T(480));
+    Image image(640, 480);
+    std::vector<RayCounter> counters;
+    RayCounter total;
+    Settings settings;
+    settings.fresnel = FresnelModel(state.range(0));
+    for (auto _ : state) {
+        render(lab.scene, camera, settings, image, {}, &counters);
+        for (const auto& c : counters) total += c;
+        benchmark::ClobberMemory();
+    }
+    const double n = double(state.iterations());
+    state.counters["transmission/frame"] = double(total.transmission) / n;
+    state.counters["reflection/frame"] = double(total.reflection) / n;
+}
+BENCHMARK_TEMPLATE(BM_LabGlassFrame, float)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, double)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();

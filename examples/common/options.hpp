@@ -48,6 +48,9 @@ inline constexpr std::string_view common_flags_help =
     "  --octaves N             noise octaves of procedural materials (default 4)\n"
     "  --no-shadows            light every point as if unblocked\n"
     "  --no-reflections        cast no reflected rays\n"
+    "  --no-refraction         cast no transmitted rays through glass\n"
+    "  --opaque-shadows        transparent objects cast black shadows (default: tinted)\n"
+    "  --fresnel none|schlick|exact  split of reflected and transmitted light (default none)\n"
     "  --precision float|double  scalar type of the tracer (default float)\n"
     "  --threads N             worker threads (default: all cores)\n"
     "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n";
@@ -69,6 +72,15 @@ inline bool parse_common_flag(std::span<const std::string_view> args, std::size_
     else if (flag == "--octaves") o.settings.material.noise_octaves = parse_number<int>(flag, value());
     else if (flag == "--no-shadows") o.settings.shadows = false;
     else if (flag == "--no-reflections") o.settings.reflections = false;
+    else if (flag == "--no-refraction") o.settings.refraction = false;
+    else if (flag == "--opaque-shadows") o.settings.tinted_shadows = false;
+    else if (flag == "--fresnel") {
+        const std::string_view m = value();
+        if (m == "none") o.settings.fresnel = FresnelModel::none;
+        else if (m == "schlick") o.settings.fresnel = FresnelModel::schlick;
+        else if (m == "exact") o.settings.fresnel = FresnelModel::exact;
+        else throw UsageError("--fresnel: '" + std::string(m) + "' is not one of none, schlick, exact");
+    }
     else if (flag == "--yaw") o.yaw = parse_number<double>(flag, value());
     else if (flag == "--pitch") o.pitch = parse_number<double>(flag, value());
     else if (flag == "--distance") o.distance = parse_number<double>(flag, value());

@@ -94,6 +94,51 @@ void noise_picture(double offset, const fs::path& path) {
     std::printf("wrote %s\n", path.string().c_str());
 }
 
+/// Nested media, a glass cone, and the Fresnel models side by side.
+void refraction_pictures(const fs::path& dir) {
+    using GlassBall = Object<Sphere<T>, GlassMaterial<T>>;
+    using GlassCone = Object<Transformed<FiniteCone<T>>, GlassMaterial<T>>;
+    using RefractionScene = Scene<T, scenes::MarbleFloor<T>, scenes::WoodBall<T>, GlassBall, GlassCone>;
+    OrbitRig<T> rig;
+    rig.target = {0, 0, 1};
+    rig.distance = 5.5;
+    rig.pitch = 0.3;
+    rig.yaw = -1.4;
+    rig.vertical_fov = 0.75;
+    auto room = [] {
+        RefractionScene s;
+        scenes::add_lab_room(s);
+        // A wood ball behind the glass, so the bending shows.
+        s.add(scenes::WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(0.8)), Transform<T>::translation({-0.3, 2.2, 0.8})),
+                                  scenes::lab_wood<T>(), "wood ball"});
+        return s;
+    };
+    {
+        RefractionScene s = room();
+        LightingProperties<T> water = scenes::clear_glass<T>(T(1.33));
+        water.transparency = Rgb<T>(T(0.85), T(0.92), T(0.97));
+        s.add(GlassBall{Sphere<T>({0, 0, 1}, 1), GlassMaterial<T>(water), "water ball"});
+        s.add(GlassBall{Sphere<T>({0, 0, 1}, T(0.45)), GlassMaterial<T>(scenes::clear_glass<T>(T(1.5))), "glass core"});
+        shoot(s, rig, dir / "refraction-nested.png");
+    }
+    {
+        RefractionScene s = room();
+        // Lifted a little: a base coplanar with the floor makes the two surfaces fight.
+        s.add(GlassCone{scenes::standing_cone<T>({0, 0, T(0.03)}, T(1.6)), GlassMaterial<T>(scenes::clear_glass<T>()), "glass cone"});
+        shoot(s, rig, dir / "refraction-cone.png");
+    }
+    {
+        RefractionScene s = room();
+        s.add(GlassBall{Sphere<T>({0, 0, 1}, 1), GlassMaterial<T>(scenes::clear_glass<T>()), "glass ball"});
+        for (FresnelModel model : {FresnelModel::none, FresnelModel::schlick, FresnelModel::exact}) {
+            Settings settings;
+            settings.fresnel = model;
+            settings.max_depth = 8;
+            shoot(s, rig, dir / ("refraction-fresnel-" + std::string(to_string(model)) + ".png"), settings);
+        }
+    }
+}
+
 template <class SceneT>
 void scene_picture(const scenes::LabScene<SceneT>& lab, const fs::path& path) {
     shoot(lab.scene, lab.rig, path);
@@ -116,7 +161,9 @@ int main(int argc, char** argv) {
             noise_picture<float>(offset, dir / ("noise-float-1e" + tag + ".png"));
             noise_picture<double>(offset, dir / ("noise-double-1e" + tag + ".png"));
         }
+        refraction_pictures(dir);
         scene_picture(scenes::make_lab_demo<T>(0.2), dir / "lab-demo.png");
+        scene_picture(scenes::make_lab_glass<T>(0.2), dir / "lab-glass.png");
         scene_picture(scenes::make_lab_cone<T>(0.0), dir / "lab-cone.png");
         scene_picture(scenes::make_lab_full<T>(0.2), dir / "lab-full.png");
         scene_picture(scenes::make_csg_gallery<T>(0.0), dir / "csg.png");
