@@ -1,4 +1,5 @@
 if(TARGET whitted::image_io)
     add_subdirectory(render)
     add_subdirectory(gallery)
+    add_subdirectory(viewer)
 endif()

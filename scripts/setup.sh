@@ -11,7 +11,7 @@ packages=(
   libembree-dev              # whitted::embree
   libsdl2-dev                # the viewer
   libbenchmark-dev           # bench/
-  xvfb x11-apps imagemagick  # headless window tests
+  xvfb x11-apps imagemagick xdotool  # headless window tests
 )
 
 missing=()

@@ -28,6 +28,9 @@ endif()
 if(TARGET whitted-render)
     add_subdirectory(cli)
 endif()
+if(TARGET whitted-viewer AND TARGET whitted-render)
+    add_subdirectory(viewer)
+endif()
 
 # The installed package: install this build into a scratch prefix, then configure and build a
 # separate project against it with find_package(whitted CONFIG REQUIRED).

@@ -147,3 +147,37 @@ TEST_CASE("invalid settings are rejected before rendering", "[render]") {
     bad.max_depth = -1;
     CHECK_THROWS_WITH(render(lab.scene, lab.rig.camera(1.0f), bad, image), Catch::Contains("max_depth"));
 }
+
+TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes", "[render][ray_tree]", float, double) {
+    using T = TestType;
+    const auto lab = scenes::make_lab_glass<T>(0.3);
+    const Camera<T> cam = lab.rig.camera(T(4) / T(3));
+    test::Rng rng(40);
+    int with_children = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Ray<T> ray = cam.ray(T(rng.uniform()), T(rng.uniform()));
+        RayTree<T> tree;
+        const Rgb<T> traced = trace(lab.scene, ray, Settings{}, tree);
+        RayCounter counter;
+        trace(lab.scene, ray, Settings{}, counter);
+        REQUIRE(tree.root() != nullptr);
+        CHECK(tree.root()->color == traced);
+        CHECK(tree.root()->kind == RayKind::primary);
+        // One node per ray the counter counts, children one level deeper than their parent.
+        std::size_t nodes = 0;
+        auto walk = [&](auto&& self, const typename RayTree<T>::Node& n) -> void {
+            ++nodes;
+            for (const auto& c : n.children) {
+                CHECK(c->depth == n.depth + 1);
+                self(self, *c);
+            }
+        };
+        walk(walk, *tree.root());
+        CHECK(nodes == counter.primary + counter.reflection + counter.transmission);
+        with_children += !tree.root()->children.empty();
+        const std::string text = tree.format();
+        CHECK(text.rfind("primary ray", 0) == 0);
+        if (tree.root()->hit) CHECK(text.find("-> hit \"" + tree.root()->object + "\"") != std::string::npos);
+    }
+    CHECK(with_children > 50);
+}

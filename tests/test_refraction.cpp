@@ -28,7 +28,7 @@ struct RayLog {
     std::vector<Boundary> boundaries;
 
     void begin_ray(RayKind kind, const Ray<T>& ray, int depth, const Rgb<T>&) { rays.push_back({kind, ray, depth}); }
-    void surface(const SurfaceRecord<T>&) {}
+    template <class O> void surface(const SurfaceRecord<T>&, const O&) {}
     void shadow_ray(const Ray<T>&) {}
     void light(int, const Rgb<T>&, const Rgb<T>&) {}
     void refraction(T from, T to, bool tir) { boundaries.push_back({from, to, tir}); }

@@ -281,16 +281,23 @@ inline std::string lab_scene_names() {
     return names;
 }
 
-/// Builds the named scene at `time` and calls f(lab) with it. Throws std::invalid_argument for
+/// Calls f(build) with a callable `build(time) -> LabScene<...>` for the named scene, so that an
+/// animation can rebuild the same scene type at every frame. Throws std::invalid_argument for
 /// an unknown name.
 template <class T, class F>
-decltype(auto) with_lab_scene(std::string_view name, double time, F&& f) {
-    if (name == "lab-demo") return f(make_lab_demo<T>(time));
-    if (name == "lab-cone") return f(make_lab_cone<T>(time));
-    if (name == "lab-glass") return f(make_lab_glass<T>(time));
-    if (name == "lab-full") return f(make_lab_full<T>(time));
-    if (name == "csg") return f(make_csg_gallery<T>(time));
+decltype(auto) with_lab_scene_builder(std::string_view name, F&& f) {
+    if (name == "lab-demo") return f([](double time) { return make_lab_demo<T>(time); });
+    if (name == "lab-cone") return f([](double time) { return make_lab_cone<T>(time); });
+    if (name == "lab-glass") return f([](double time) { return make_lab_glass<T>(time); });
+    if (name == "lab-full") return f([](double time) { return make_lab_full<T>(time); });
+    if (name == "csg") return f([](double time) { return make_csg_gallery<T>(time); });
     throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");
+}
+
+/// Builds the named scene at `time` and calls f(lab) with it.
+template <class T, class F>
+decltype(auto) with_lab_scene(std::string_view name, double time, F&& f) {
+    return with_lab_scene_builder<T>(name, [&](auto build) { return f(build(time)); });
 }
 
 }  // namespace whitted::scenes

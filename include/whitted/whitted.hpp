@@ -33,6 +33,7 @@
 #include "render/image.hpp"
 #include "render/integrator.hpp"
 #include "render/ray_offset.hpp"
+#include "render/ray_tree.hpp"
 #include "render/recorder.hpp"
 #include "render/render.hpp"
 #include "render/settings.hpp"

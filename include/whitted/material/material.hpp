@@ -2,6 +2,7 @@
 // The Material concept and what a material is asked about.
 
 #include <concepts>
+#include <string>
 
 #include "../math/vec3.hpp"
 #include "lighting_properties.hpp"
@@ -31,6 +32,7 @@ constexpr bool material_may_transmit() {
 template <class M>
 concept Material = requires(const M& m, const SurfacePoint<typename M::Scalar>& p, const MaterialOptions& o) {
     typename M::Scalar;
+    { M::type_name() } -> std::convertible_to<std::string>;
     { m.properties(p, o) } -> std::same_as<LightingProperties<typename M::Scalar>>;
 };
 

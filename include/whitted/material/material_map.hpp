@@ -53,6 +53,9 @@ private:
     std::vector<Knot> knots_;
 };
 
+template <class T>
+struct MarbleField;
+
 template <class F, class T>
 concept ScalarField = requires(const F& f, const SurfacePoint<T>& p, const MaterialOptions& o) {
     { f(p, o) } -> std::convertible_to<T>;
@@ -62,6 +65,10 @@ template <class T, ScalarField<T> Field>
 class MaterialMap {
 public:
     using Scalar = T;
+    static std::string type_name() {
+        if constexpr (std::is_same_v<Field, MarbleField<T>>) return "Marble";
+        else return "MaterialMap";
+    }
 
     MaterialMap(Field field, PiecewiseLinearMap<T> map) : field_(std::move(field)), map_(std::move(map)) {}
 

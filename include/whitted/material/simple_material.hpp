@@ -3,6 +3,8 @@
 // whether the material may let light through; only scenes containing a transmissive material
 // type compile the refraction path and tinted shadows.
 
+#include <string>
+
 #include "material.hpp"
 
 namespace whitted {
@@ -12,6 +14,7 @@ class SimpleMaterial {
 public:
     using Scalar = T;
     static constexpr bool may_transmit = Transmissive;
+    static std::string type_name() { return Transmissive ? "GlassMaterial" : "SimpleMaterial"; }
 
     explicit SimpleMaterial(const LightingProperties<T>& properties) : properties_(properties) {
         validate(properties_, Transmissive ? "whitted::GlassMaterial" : "whitted::SimpleMaterial", Transmissive);

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "material.hpp"
 #include "noise.hpp"
@@ -36,6 +37,7 @@ template <class T>
 class Wood {
 public:
     using Scalar = T;
+    static std::string type_name() { return "Wood"; }
 
     Wood(const LightingProperties<T>& dark, const LightingProperties<T>& light, const WoodParameters<T>& params = {})
         : dark_(dark), light_(light), params_(params), noise_(params.seed) {

@@ -47,10 +47,20 @@ struct Tracer {
         // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
         const Ray<T> shadow{origin, light_position - origin};
         recorder.shadow_ray(shadow);
+        Rgb<T> through{T(1)};
         if constexpr (Transmission) {
-            if (settings.tinted_shadows) return scene.transmittance(shadow, T(1), settings.material);
+            if (settings.tinted_shadows) through = scene.transmittance(shadow, T(1), settings.material);
+            else through = scene.occluded(shadow, T(1)) ? Rgb<T>{T(0)} : Rgb<T>{T(1)};
+        } else {
+            through = scene.occluded(shadow, T(1)) ? Rgb<T>{T(0)} : Rgb<T>{T(1)};
         }
-        return scene.occluded(shadow, T(1)) ? Rgb<T>{T(0)} : Rgb<T>{T(1)};
+        // Only a recorder that explains pixels asks what is in the way; others pay nothing.
+        if constexpr (requires { recorder.shadow_blocker(std::string_view{}); }) {
+            const SceneHit<T> blocker = scene.intersect(shadow, T(1));
+            if (blocker.hit())
+                recorder.shadow_blocker(scene.visit(blocker, [](const auto& o) { return std::string_view(o.name); }));
+        }
+        return through;
     }
 
     Rgb<T> trace(const Ray<T>& ray, RayKind kind, int depth, const Rgb<T>& weight, const Media& media) {
@@ -78,7 +88,7 @@ struct Tracer {
 
         const LightingProperties<T> props =
             object.material.properties(SurfacePoint<T>{point, object.shape.local_point(point), outward}, settings.material);
-        recorder.surface(SurfaceRecord<T>{object.name, hit.t, point, normal, props});
+        recorder.surface(SurfaceRecord<T>{object.name, hit.t, point, normal, props}, object);
 
         // Local illumination: ambient, then diffuse and specular per light that gets through.
         Rgb<T> result = props.ambient * scene.ambient_light;

@@ -36,7 +36,7 @@ struct SurfaceRecord {
 
 struct NoRecorder {
     template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, const Rgb<T>& /*weight*/) {}
-    template <class T> void surface(const SurfaceRecord<T>&) {}
+    template <class T, class O> void surface(const SurfaceRecord<T>&, const O& /*object*/) {}
     template <class T> void shadow_ray(const Ray<T>&) {}
     /// `through` is the light's colour let through to the point (0 if blocked).
     template <class T> void light(int /*index*/, const Rgb<T>& /*through*/, const Rgb<T>& /*contribution*/) {}
@@ -53,7 +53,7 @@ struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
         else if (kind == RayKind::reflection) ++reflection;
         else ++transmission;
     }
-    template <class T> void surface(const SurfaceRecord<T>&) {}
+    template <class T, class O> void surface(const SurfaceRecord<T>&, const O&) {}
     template <class T> void shadow_ray(const Ray<T>&) { ++shadow; }
     template <class T> void light(int, const Rgb<T>&, const Rgb<T>&) {}
     template <class T> void refraction(T, T, bool) {}

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -18,6 +19,9 @@ namespace whitted {
 struct RenderOptions {
     int threads = 0;     ///< 0: one per hardware thread
     int tile_size = 16;  ///< pixels per tile side
+    /// Called by the worker that finished the tile [x0, x1) × [y0, y1), while its pixels are
+    /// still in that core's cache: the viewer converts them for display there.
+    std::function<void(int x0, int y0, int x1, int y1)> on_tile_done{};
 };
 
 inline int resolve_thread_count(int requested) {
@@ -68,6 +72,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    const Rgb<T> c = trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
                                    image.at(x, y) = Rgb<float>(c);
                                }
+                           if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                        });
 }
 

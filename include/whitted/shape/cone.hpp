@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "../math/quadratic.hpp"
 #include "../math/transform.hpp"
@@ -32,6 +33,7 @@ public:
     using Scalar = T;
     static constexpr std::size_t max_spans = 1;
     static constexpr std::size_t surface_count = 1;
+    static std::string type_name() { return "cone"; }
 
     SpanList<T, 1> spans(const Ray<T>& ray) const {
         const Vec3<T>& o = ray.origin;

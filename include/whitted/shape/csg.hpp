@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 
 #include "shape.hpp"
 
@@ -138,6 +139,7 @@ public:
     // Each overlap ends where a span of A or of B ends, so at most |A| + |B| − 1 overlaps.
     static constexpr std::size_t max_spans = A::max_spans + B::max_spans - 1;
     using Base::Base;
+    static std::string type_name() { return "intersection(" + A::type_name() + ", " + B::type_name() + ")"; }
 
     SpanList<T, max_spans> spans(const Ray<T>& ray) const {
         const auto a = this->a_.spans(ray);
@@ -158,6 +160,7 @@ public:
     using T = Scalar;
     static constexpr std::size_t max_spans = A::max_spans + B::max_spans;
     using Base::Base;
+    static std::string type_name() { return "union(" + A::type_name() + ", " + B::type_name() + ")"; }
 
     SpanList<T, max_spans> spans(const Ray<T>& ray) const {
         return csg_detail::unite_spans<max_spans>(this->a_.spans(ray), this->right_spans(ray));
@@ -183,6 +186,7 @@ public:
     // The complement of B has |B| + 1 spans; intersecting with A gives |A| + |B| at most.
     static constexpr std::size_t max_spans = A::max_spans + B::max_spans;
     using Base::Base;
+    static std::string type_name() { return "difference(" + A::type_name() + ", " + B::type_name() + ")"; }
 
     SpanList<T, max_spans> spans(const Ray<T>& ray) const {
         const auto a = this->a_.spans(ray);

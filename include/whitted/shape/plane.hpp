@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "../math/bounds.hpp"
 #include "../math/ray.hpp"
@@ -19,6 +20,7 @@ public:
     using Scalar = T;
     static constexpr std::size_t max_spans = 1;
     static constexpr std::size_t surface_count = 1;
+    static std::string type_name() { return "plane"; }
 
     /// The plane through `point` with outward normal `normal` (any length but zero).
     Plane(const Vec3<T>& normal, const Vec3<T>& point) {

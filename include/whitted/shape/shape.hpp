@@ -14,6 +14,7 @@
 #include <concepts>
 #include <cstddef>
 #include <optional>
+#include <string>
 
 #include "../math/bounds.hpp"
 #include "../math/ray.hpp"
@@ -26,6 +27,7 @@ concept Shape = requires(const S& shape, const Ray<typename S::Scalar>& ray,
                          typename S::Scalar tmax, const Vec3<typename S::Scalar>& p,
                          SurfaceId surface) {
     typename S::Scalar;
+    { S::type_name() } -> std::convertible_to<std::string>;
     { S::max_spans } -> std::convertible_to<std::size_t>;
     { S::surface_count } -> std::convertible_to<std::size_t>;
     { shape.spans(ray) };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "../math/bounds.hpp"
 #include "../math/quadratic.hpp"
@@ -18,6 +19,7 @@ public:
     using Scalar = T;
     static constexpr std::size_t max_spans = 1;
     static constexpr std::size_t surface_count = 1;
+    static std::string type_name() { return "sphere"; }
 
     Sphere(const Vec3<T>& center, T radius) : center_(center), radius_(radius) {
         using std::isfinite;

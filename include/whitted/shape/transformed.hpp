@@ -4,6 +4,7 @@
 // spans of the local shape are the spans of the placed one.
 
 #include <optional>
+#include <string>
 
 #include "../math/transform.hpp"
 #include "shape.hpp"
@@ -17,6 +18,7 @@ public:
     using T = Scalar;
     static constexpr std::size_t max_spans = S::max_spans;
     static constexpr std::size_t surface_count = S::surface_count;
+    static std::string type_name() { return "transformed " + S::type_name(); }
 
     Transformed(S shape, const Transform<T>& to_world) : shape_(std::move(shape)), to_world_(to_world) {}
 

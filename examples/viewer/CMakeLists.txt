@@ -1,0 +1,7 @@
+find_package(SDL2 QUIET)
+if(NOT SDL2_FOUND)
+    message(STATUS "whitted: SDL2 not found; whitted-viewer is not built (install libsdl2-dev)")
+    return()
+endif()
+add_executable(whitted-viewer main.cpp)
+target_link_libraries(whitted-viewer PRIVATE SDL2::SDL2 whitted::image_io whitted_scenes whitted_project_options)

@@ -1,0 +1,35 @@
+# The viewer: headless frames equal the renderer's, a real window under Xvfb, bad input.
+set(viewer $<TARGET_FILE:whitted-viewer>)
+set(render $<TARGET_FILE:whitted-render>)
+find_program(IDIFF idiff REQUIRED)
+
+foreach(scene lab-demo lab-glass)
+    add_test(NAME "viewer: headless ${scene} frames equal whitted-render"
+        COMMAND ${CMAKE_COMMAND} -DVIEWER=${viewer} -DRENDER=${render} -DIDIFF=${IDIFF} -DSCENE=${scene}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/headless-${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/headless_equals_render.cmake)
+endforeach()
+
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(IMPORT import)
+if(XVFB_RUN AND XDOTOOL AND IMPORT)
+    add_test(NAME "viewer: window under Xvfb shows the frame, explains clicks, orbits, survives resizing"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_session.sh ${viewer} ${render} ${CMAKE_CURRENT_BINARY_DIR}/xvfb)
+    set_tests_properties("viewer: window under Xvfb shows the frame, explains clicks, orbits, survives resizing"
+        PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+else()
+    message(STATUS "whitted: xvfb-run, xdotool or import missing; the windowed viewer test is skipped")
+endif()
+
+set(cli_dir ${PROJECT_SOURCE_DIR}/tests/cli)
+function(expect_viewer_failure name pattern)
+    add_test(NAME "viewer: ${name}"
+        COMMAND ${CMAKE_COMMAND} -DPATTERN=${pattern} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never.png
+            -P ${cli_dir}/expect_failure.cmake -- ${ARGN})
+endfunction()
+expect_viewer_failure("unknown scene is rejected" "unknown scene 'nope'" ${viewer} --scene nope)
+expect_viewer_failure("unknown flag is rejected" "unknown flag '--bogus'" ${viewer} --bogus)
+expect_viewer_failure("no display without the dummy driver is a clear error" "no display found"
+    ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${viewer} --frames 1)
+expect_viewer_failure("a failed screenshot is reported" "screenshot failed"
+    ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${viewer} --width 16 --height 16 --frames 2 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png)

@@ -1,0 +1,22 @@
+# 30 headless frames of the viewer (SDL_VIDEODRIVER=dummy) at a fixed time and camera must end
+# on exactly the image whitted-render writes for the same scene, time, camera and settings.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(args --scene ${SCENE} --width 160 --height 120 --time 0.3 --yaw -0.9 --pitch 0.25 --max-depth 4 --octaves 3)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${VIEWER} ${args} --paused --frames 30 --screenshot ${WORK}/viewer.exr
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "viewer failed (${rc}): ${out}${err}")
+endif()
+if(NOT out MATCHES "30 frames of ${SCENE}.*render median [0-9.]+ ms.*present median")
+    message(FATAL_ERROR "no frame statistics: ${out}")
+endif()
+execute_process(COMMAND ${RENDER} ${args} --out ${WORK}/render.exr RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "render failed: ${err}")
+endif()
+execute_process(COMMAND ${IDIFF} -fail 0 -warn 0 ${WORK}/viewer.exr ${WORK}/render.exr RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "viewer and renderer images differ:\n${out}")
+endif()
+message(STATUS "identical: ${out}")
