@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the release preset if needed, and renders the
-# lab demo. Extra arguments go to whitted-render (for example --time 0.4 --width 1280 --height 720).
+# The main job: installs what is missing, builds the release preset if needed, then shows the lab
+# demo in the real-time viewer when a display is present, or renders it to out/lab-demo.{exr,png}
+# when there is none. Extra arguments go to the viewer or the renderer (the flags they share:
+# --scene, --time, --width, --height, --max-depth, ...).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 [ -f build/release/CMakeCache.txt ] || cmake --preset release >/dev/null
 cmake --build --preset release
+bin=build/release/examples
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  exec "$bin/viewer/whitted-viewer" --scene lab-demo "$@"
+fi
 mkdir -p out
-render=build/release/examples/render/whitted-render
-"$render" --scene lab-demo --out out/lab-demo.exr "$@"
-"$render" --scene lab-demo --out out/lab-demo.png "$@"
-echo "demo: wrote out/lab-demo.exr and out/lab-demo.png"
+"$bin/render/whitted-render" --scene lab-demo --out out/lab-demo.exr "$@"
+"$bin/render/whitted-render" --scene lab-demo --out out/lab-demo.png "$@"
+echo "demo: no display, so wrote out/lab-demo.exr and out/lab-demo.png (the viewer runs when DISPLAY is set)"
