@@ -30,9 +30,27 @@ if(TARGET OpenImageIO::OpenImageIO)
     set_target_properties(whitted_image_io PROPERTIES EXPORT_NAME image_io)
     target_link_libraries(whitted_image_io INTERFACE whitted OpenImageIO::OpenImageIO)
     list(APPEND whitted_export_targets whitted_image_io)
+    set(WHITTED_HAVE_IMAGE_IO TRUE)
 else()
+    set(WHITTED_HAVE_IMAGE_IO FALSE)
     message(STATUS "whitted: OpenImageIO not found; whitted::image_io and whitted-render are not built "
                    "(install libopenimageio-dev, or run scripts/setup.sh)")
+endif()
+
+# --- whitted::embree: scenes traversed by Embree 3 ----------------------------------------------
+find_package(embree 3 QUIET)
+if(TARGET embree)
+    add_library(whitted_embree INTERFACE)
+    add_library(whitted::embree ALIAS whitted_embree)
+    set_target_properties(whitted_embree PROPERTIES EXPORT_NAME embree)
+    target_link_libraries(whitted_embree INTERFACE whitted embree)
+    list(APPEND whitted_export_targets whitted_embree)
+    set(WHITTED_HAVE_EMBREE TRUE)
+    message(STATUS "whitted: Embree ${embree_VERSION} found; building whitted::embree")
+else()
+    set(WHITTED_HAVE_EMBREE FALSE)
+    message(STATUS "whitted: Embree 3 not found; whitted::embree and the Embree scenes are not built "
+                   "(install libembree-dev, or run scripts/setup.sh)")
 endif()
 
 # --- Warnings as errors on the project's own targets ---------------------------------------

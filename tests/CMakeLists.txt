@@ -25,6 +25,12 @@ if(TARGET whitted::image_io)
     catch_discover_tests(whitted-io-tests TEST_PREFIX "io: ")
 endif()
 
+if(TARGET whitted::embree)
+    add_executable(whitted-embree-tests test_embree.cpp)
+    target_link_libraries(whitted-embree-tests PRIVATE whitted::embree whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+    catch_discover_tests(whitted-embree-tests TEST_PREFIX "embree: ")
+endif()
+
 if(TARGET whitted-render)
     add_subdirectory(cli)
 endif()

@@ -5,8 +5,11 @@
 // rig it is best seen from. `with_lab_scene` looks a scene up by name and hands it, with its
 // own static type, to a generic callback.
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -20,6 +23,7 @@ template <class SceneT>
 struct LabScene {
     SceneT scene;
     OrbitRig<typename SceneT::Scalar> rig;
+    bool animated = true;  ///< whether the scene changes with time (the viewer rebuilds it per frame)
 };
 
 struct SceneInfo {
@@ -34,6 +38,7 @@ inline const std::vector<SceneInfo>& lab_scene_list() {
         {"lab-glass", "lab-demo with a glass ball in front (the lab's Figure 4)"},
         {"lab-full", "lab-demo with the finite cone and the glass ball"},
         {"csg", "CSG solids: the finite cone, a lens, a sphere with a bite taken out"},
+        {"spheres:N", "N random reflective spheres over a floor, one light (e.g. spheres:100000)"},
     };
     return list;
 }
@@ -225,6 +230,7 @@ LabScene<GlassScene<T>> make_lab_glass(double time) {
 template <class T>
 LabScene<ConeScene<T>> make_lab_cone(double) {
     LabScene<ConeScene<T>> lab;
+    lab.animated = false;
     add_lab_room(lab.scene);
     lab.scene.add(ConeObject<T>{standing_cone<T>({T(0), T(0), T(0)}, T(1.6)),
                                 SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
@@ -253,6 +259,7 @@ LabScene<FullScene<T>> make_lab_full(double time) {
 template <class T>
 LabScene<CsgScene<T>> make_csg_gallery(double) {
     LabScene<CsgScene<T>> lab;
+    lab.animated = false;
     add_lab_room(lab.scene);
     CsgScene<T>& s = lab.scene;
     s.add(ConeObject<T>{standing_cone<T>({T(-2.4), T(0), T(0)}, T(1.4)),
@@ -269,6 +276,67 @@ LabScene<CsgScene<T>> make_csg_gallery(double) {
     lab.rig.distance = T(8);
     lab.rig.vertical_fov = T(0.7);
     return lab;
+}
+
+template <class T>
+using SpheresScene = Scene<T, MirrorBall<T>, Object<Plane<T>, SimpleMaterial<T>>>;
+
+/// `spheres:N`: N random reflective spheres over a plain floor, one light. Their density is the
+/// same for every N (a square of side 2·sqrt(N)), so N measures scene size, not clutter.
+template <class T>
+LabScene<SpheresScene<T>> make_spheres(std::size_t count, std::uint64_t seed = 1) {
+    LabScene<SpheresScene<T>> lab;
+    lab.animated = false;
+    SpheresScene<T>& s = lab.scene;
+    s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
+    const double side = 2.0 * std::sqrt(double(std::max<std::size_t>(count, 1)));
+    // A fixed integer hash keeps the layout identical on every platform.
+    std::uint64_t state = seed;
+    auto uniform = [&state](double lo, double hi) {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        z ^= z >> 31;
+        return lo + (hi - lo) * double(z >> 11) * 0x1p-53;
+    };
+    s.template reserve<MirrorBall<T>>(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const double r = uniform(0.15, 0.6);
+        const Vec3<T> centre{T(uniform(-side / 2, side / 2)), T(uniform(-side / 2, side / 2)), T(r + uniform(0, 1.5))};
+        LightingProperties<T> p;
+        const Rgb<T> colour{T(uniform(0.2, 1)), T(uniform(0.2, 1)), T(uniform(0.2, 1))};
+        p.ambient = colour * T(0.08);
+        p.diffuse = colour * T(0.7);
+        p.specular = Rgb<T>(T(0.5));
+        p.shininess = T(60);
+        p.reflectivity = T(0.3);
+        s.add(MirrorBall<T>{Sphere<T>(centre, T(r)), SimpleMaterial<T>(p), "sphere"});
+    }
+    LightingProperties<T> floor;
+    floor.ambient = Rgb<T>(T(0.06));
+    floor.diffuse = Rgb<T>(T(0.55));
+    floor.specular = Rgb<T>(T(0.1));
+    floor.reflectivity = T(0.1);
+    s.add(Object<Plane<T>, SimpleMaterial<T>>{Plane<T>({0, 0, 1}, {0, 0, 0}), SimpleMaterial<T>(floor), "floor"});
+    s.add(PointLight<T>{{T(side * 0.2), T(-side * 0.3), T(side * 0.5 + 10)}, Rgb<T>(T(0.9))});
+    lab.rig.target = {T(0), T(0), T(0)};
+    lab.rig.yaw = T(-1.2);
+    lab.rig.pitch = T(0.5);
+    lab.rig.distance = T(side * 0.35 + 6);
+    lab.rig.vertical_fov = T(0.8);
+    return lab;
+}
+
+/// The N of "spheres:N", or nothing if `name` is not of that form.
+inline std::optional<std::size_t> spheres_count(std::string_view name) {
+    constexpr std::string_view prefix = "spheres:";
+    if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
+    const std::string_view digits = name.substr(prefix.size());
+    std::size_t n = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+    if (ec != std::errc{} || end != digits.data() + digits.size() || n < 1 || n > 50'000'000)
+        throw std::invalid_argument("scene '" + std::string(name) + "': N must be a whole number in [1, 50000000]");
+    return n;
 }
 
 /// Names of all scenes, for --help and error messages.
@@ -291,6 +359,7 @@ decltype(auto) with_lab_scene_builder(std::string_view name, F&& f) {
     if (name == "lab-glass") return f([](double time) { return make_lab_glass<T>(time); });
     if (name == "lab-full") return f([](double time) { return make_lab_full<T>(time); });
     if (name == "csg") return f([](double time) { return make_csg_gallery<T>(time); });
+    if (const auto n = spheres_count(name)) return f([n = *n](double) { return make_spheres<T>(n); });
     throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");
 }
 

@@ -347,7 +347,7 @@ Next run_scene(Window& window, Session& session, Build build) {
         last_tick = now;
         if (!session.paused) {
             session.animation_time += dt;
-            lab.scene = build(session.animation_time).scene;
+            if (lab.animated) lab.scene = build(session.animation_time).scene;
         }
 
         // Render and present.

@@ -52,6 +52,14 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
     work(0);
 }
 
+struct NoThreadGuard {};
+
+template <class SceneT>
+auto thread_guard(const SceneT& scene) {
+    if constexpr (requires { scene.render_thread_guard(); }) return scene.render_thread_guard();
+    else return NoThreadGuard{};
+}
+
 /// Renders one sample through each pixel centre. `recorders[i]` (if given) observes thread i.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
 void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
@@ -66,6 +74,9 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                        [&](int x0, int y0, int x1, int y1, int thread_index) {
                            Recorder local;
                            Recorder& recorder = recorders ? (*recorders)[std::size_t(thread_index)] : local;
+                           // A scene may ask for a floating-point mode while it is traced
+                           // (Embree: flush-to-zero); the guard restores the thread's mode.
+                           [[maybe_unused]] const auto mode = thread_guard(scene);
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
                                    const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);

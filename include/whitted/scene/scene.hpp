@@ -53,6 +53,10 @@ public:
     void add(O object) {
         std::get<std::vector<O>>(objects_).push_back(std::move(object));
     }
+    template <class O>
+    void reserve(std::size_t count) {
+        std::get<std::vector<O>>(objects_).reserve(count);
+    }
     void add(const PointLight<T>& light) {
         if (!is_finite(light.position) || !is_finite(light.color))
             throw std::invalid_argument("whitted::Scene: light with non-finite position or colour");

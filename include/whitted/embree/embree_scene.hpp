@@ -1,0 +1,339 @@
+#pragma once
+// A scene traversed by Embree (target whitted::embree): the same objects and the same queries
+// as Scene, so the integrator, the renderer and the viewer work unchanged with either.
+//
+// Each object type whose objects report bounds becomes one Embree user geometry holding all of
+// them (primitive i = the i-th bounded object of that type), with bounds, intersect and occluded
+// callbacks that call the very same analytic shape code as Scene. Unbounded objects (planes,
+// infinite cones, CSG trees without bounds) are tested directly, next to Embree's traversal, and
+// the nearest of both wins.
+//
+// Precision. Embree traverses in float. The callbacks intersect the query's own Ray<T>, kept in
+// the query context, so with T = double the hit is computed in double from the double ray; only
+// the culling of boxes uses the float copy. To keep that culling conservative, bounds are rounded
+// outward to float and, for T = double, padded by 2⁻²⁰ of their magnitude (the float rounding of
+// the ray moves its box entry by about 2⁻²⁴ relative), and the float tfar Embree prunes with is
+// rounded up from the double distance.
+//
+// Threads that trace should run with flush-to-zero and denormals-are-zero set, as Embree asks;
+// `render` calls `render_thread_guard()` on each worker, which sets both and restores the
+// previous mode afterwards.
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "../scene/scene.hpp"
+#include "device.hpp"
+
+namespace whitted {
+
+/// Sets FTZ and DAZ for the current thread and restores the previous modes when destroyed.
+class FlushDenormalsGuard {
+public:
+    FlushDenormalsGuard() : ftz_(_MM_GET_FLUSH_ZERO_MODE()), daz_(_MM_GET_DENORMALS_ZERO_MODE()) {
+        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    }
+    ~FlushDenormalsGuard() {
+        _MM_SET_FLUSH_ZERO_MODE(ftz_);
+        _MM_SET_DENORMALS_ZERO_MODE(daz_);
+    }
+    FlushDenormalsGuard(const FlushDenormalsGuard&) = delete;
+    FlushDenormalsGuard& operator=(const FlushDenormalsGuard&) = delete;
+
+private:
+    unsigned ftz_, daz_;
+};
+
+template <class T, class... Objects>
+class EmbreeScene {
+public:
+    using Scalar = T;
+    using Objects_ = Scene<T, Objects...>;
+    static constexpr std::size_t type_count = sizeof...(Objects);
+    static constexpr bool may_transmit = Objects_::may_transmit;
+    template <std::size_t I>
+    using ObjectType = typename Objects_::template ObjectType<I>;
+
+    Rgb<T> background;
+    Rgb<T> ambient_light;
+
+    /// Takes the objects and lights of `scene` and builds Embree's BVH over the bounded ones.
+    explicit EmbreeScene(Objects_ scene, std::shared_ptr<EmbreeDevice> device = std::make_shared<EmbreeDevice>())
+        : background(scene.background), ambient_light(scene.ambient_light), objects_(std::move(scene)),
+          device_(std::move(device)) {
+        rtc_scene_ = rtcNewScene(device_->get());
+        device_->check("rtcNewScene");
+        rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
+        [&]<std::size_t... I>(std::index_sequence<I...>) { (add_type<I>(), ...); }(std::index_sequence_for<Objects...>{});
+        rtcCommitScene(rtc_scene_);
+        device_->check("rtcCommitScene");
+    }
+    ~EmbreeScene() {
+        if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+    }
+    // The callbacks hold pointers into this object: it stays where it was built.
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    const std::vector<PointLight<T>>& lights() const { return objects_.lights(); }
+    const Objects_& objects() const { return objects_; }
+    std::size_t object_count() const { return objects_.object_count(); }
+    std::size_t unbounded_count() const { return unbounded_.size(); }
+    const EmbreeDevice& device() const { return *device_; }
+
+    /// Memory of the objects, the index tables and Embree's BVH, in bytes.
+    std::size_t memory_bytes() const {
+        std::size_t bytes = std::size_t(std::max<std::int64_t>(0, device_->bytes_in_use()));
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((bytes += objects_.template objects<I>().capacity() * sizeof(ObjectType<I>) +
+                       std::get<I>(types_).primitive_to_object.capacity() * sizeof(std::uint32_t)),
+             ...);
+        }(std::index_sequence_for<Objects...>{});
+        return bytes + unbounded_.capacity() * sizeof(Unbounded);
+    }
+
+    static constexpr std::uint64_t object_id(const SceneHit<T>& hit) { return Objects_::object_id(hit); }
+
+    template <class F>
+    decltype(auto) visit(const SceneHit<T>& hit, F&& f) const {
+        return objects_.visit(hit, std::forward<F>(f));
+    }
+
+    FlushDenormalsGuard render_thread_guard() const { return {}; }
+
+    /// Nearest hit with 0 < t <= tmax.
+    SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
+        Query query(ray, Mode::nearest, tmax);
+        for (const Unbounded& u : unbounded_) test_unbounded(u, query);
+        trace(query, tmax);
+        return query.found ? query.best : SceneHit<T>{};
+    }
+
+    /// Whether anything lies on the ray with 0 < t <= tmax.
+    bool occluded(const Ray<T>& ray, T tmax) const {
+        Query query(ray, Mode::any, tmax);
+        for (const Unbounded& u : unbounded_) {
+            test_unbounded(u, query);
+            if (query.stop) return true;
+        }
+        trace(query, tmax);
+        return query.stop;
+    }
+
+    /// Light let through along the ray for 0 < t <= tmax: as Scene::transmittance, each object
+    /// counted once (a user primitive sits in exactly one BVH leaf, so its callback runs at most
+    /// once per query).
+    Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
+        Query query(ray, Mode::transmit, tmax);
+        query.options = &options;
+        for (const Unbounded& u : unbounded_) {
+            test_unbounded(u, query);
+            if (query.stop) return Rgb<T>{T(0)};
+        }
+        trace(query, tmax);
+        return query.stop ? Rgb<T>{T(0)} : query.through;
+    }
+
+private:
+    enum class Mode { nearest, any, transmit };
+
+    /// Embree's context first, so the callbacks can cast back to the whole query.
+    struct Query {
+#if defined(WHITTED_EMBREE4)
+        RTCRayQueryContext context;
+#else
+        RTCIntersectContext context;
+#endif
+        const Ray<T>* ray;
+        Mode mode;
+        T tmax;
+        SceneHit<T> best{};
+        bool found = false;
+        bool stop = false;  ///< any: something blocks; transmit: something opaque blocks
+        Rgb<T> through{T(1)};
+        const MaterialOptions* options = nullptr;
+
+        Query(const Ray<T>& r, Mode m, T t) : ray(&r), mode(m), tmax(t) {
+#if defined(WHITTED_EMBREE4)
+            rtcInitRayQueryContext(&context);
+#else
+            rtcInitIntersectContext(&context);
+#endif
+            best.t = t;
+        }
+        T limit() const { return mode == Mode::nearest ? best.t : tmax; }
+    };
+
+    struct TypeData {
+        const EmbreeScene* self = nullptr;
+        std::vector<std::uint32_t> primitive_to_object;
+    };
+    struct Unbounded {
+        std::uint32_t type_index, object_index;
+    };
+
+    /// A float no smaller (larger) than x.
+    static float round_down(T x) {
+        float f = float(x);
+        if (T(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+        return f;
+    }
+    static float round_up(T x) {
+        float f = float(x);
+        if (T(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+        return f;
+    }
+    /// The distance Embree may prune beyond: never less than the T distance.
+    static float prune_distance(T t) {
+        if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
+        const float f = round_up(t);
+        return std::is_same_v<T, float> ? f : f + std::fabs(f) * 0x1p-20f;
+    }
+
+    template <std::size_t I>
+    void add_type() {
+        TypeData& data = std::get<I>(types_);
+        data.self = this;
+        const auto& list = objects_.template objects<I>();
+        for (std::uint32_t k = 0; k < list.size(); ++k) {
+            const auto b = list[k].shape.bounds();
+            if (b && is_finite(b->lower) && is_finite(b->upper)) data.primitive_to_object.push_back(k);
+            else unbounded_.push_back({std::uint32_t(I), k});
+        }
+        if (data.primitive_to_object.empty()) return;
+        RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geometry, unsigned(data.primitive_to_object.size()));
+        rtcSetGeometryUserData(geometry, &data);
+        rtcSetGeometryBoundsFunction(geometry, &bounds_callback<I>, &data);
+        rtcSetGeometryIntersectFunction(geometry, &intersect_callback<I>);
+        rtcSetGeometryOccludedFunction(geometry, &occluded_callback<I>);
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(rtc_scene_, geometry);
+        rtcReleaseGeometry(geometry);
+        device_->check("building a user geometry");
+    }
+
+    template <std::size_t I>
+    static void bounds_callback(const RTCBoundsFunctionArguments* args) {
+        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        const auto& object = data.self->objects_.template objects<I>()[data.primitive_to_object[args->primID]];
+        const Bounds3<T> b = *object.shape.bounds();
+        RTCBounds* out = args->bounds_o;
+        const T pad = std::is_same_v<T, float> ? T(0) : std::fmax(max_component(abs(b.lower)), max_component(abs(b.upper))) * T(0x1p-20);
+        out->lower_x = round_down(b.lower.x - pad);
+        out->lower_y = round_down(b.lower.y - pad);
+        out->lower_z = round_down(b.lower.z - pad);
+        out->upper_x = round_up(b.upper.x + pad);
+        out->upper_y = round_up(b.upper.y + pad);
+        out->upper_z = round_up(b.upper.z + pad);
+    }
+
+    /// The analytic test of one object against the query, shared by callbacks and the direct
+    /// tests of unbounded objects. Returns true if Embree should stop (or shorten) the ray.
+    template <std::size_t I>
+    bool test_object(std::uint32_t object_index, Query& q) const {
+        const auto& object = objects_.template objects<I>()[object_index];
+        const ShapeHit<T> h = object.shape.intersect(*q.ray, q.limit());
+        if (!h.hit()) return false;
+        switch (q.mode) {
+            case Mode::nearest:
+                if (h.t > q.best.t) return false;
+                q.best = {h.t, std::uint32_t(I), object_index, h.surface};
+                q.found = true;
+                return true;
+            case Mode::any: q.stop = true; return true;
+            case Mode::transmit:
+                if constexpr (material_may_transmit<typename ObjectType<I>::MaterialType>()) {
+                    const Vec3<T> p = q.ray->at(h.t);
+                    const SurfacePoint<T> sp{p, object.shape.local_point(p), object.shape.normal(p, h.surface)};
+                    q.through *= object.material.properties(sp, *q.options).transparency;
+                    if (max_channel(q.through) > T(0)) return false;
+                }
+                q.stop = true;
+                return true;
+        }
+        return false;
+    }
+
+    void test_unbounded(const Unbounded& u, Query& q) const {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((u.type_index == I ? (void)test_object<I>(u.object_index, q) : (void)0), ...);
+        }(std::index_sequence_for<Objects...>{});
+    }
+
+    template <std::size_t I>
+    static void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+        if (!args->valid[0]) return;
+        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        Query& q = *reinterpret_cast<Query*>(args->context);
+        if (data.self->template test_object<I>(data.primitive_to_object[args->primID], q)) {
+            RTCRayHit* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N = 1: rtcIntersect1 only
+            rayhit->ray.tfar = prune_distance(q.best.t);
+            rayhit->hit.geomID = args->geomID;
+            rayhit->hit.primID = args->primID;
+        }
+    }
+
+    template <std::size_t I>
+    static void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+        if (!args->valid[0]) return;
+        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        Query& q = *reinterpret_cast<Query*>(args->context);
+        if (data.self->template test_object<I>(data.primitive_to_object[args->primID], q) && q.stop)
+            reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+    }
+
+    /// Runs Embree's traversal for the query (nearest: rtcIntersect1; any, transmit: rtcOccluded1).
+    void trace(Query& q, T tmax) const {
+        if (!is_valid(*q.ray) || q.stop) return;
+        const Ray<T>& r = *q.ray;
+        RTCRayHit rayhit{};
+        RTCRay& ray = rayhit.ray;
+        ray.org_x = float(r.origin.x);
+        ray.org_y = float(r.origin.y);
+        ray.org_z = float(r.origin.z);
+        ray.dir_x = float(r.direction.x);
+        ray.dir_y = float(r.direction.y);
+        ray.dir_z = float(r.direction.z);
+        ray.tnear = 0.0f;
+        ray.tfar = prune_distance(q.mode == Mode::nearest ? q.best.t : tmax);
+        ray.mask = 0xffffffffu;
+        rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+#if defined(WHITTED_EMBREE4)
+        if (q.mode == Mode::nearest) {
+            RTCIntersectArguments args;
+            rtcInitIntersectArguments(&args);
+            args.context = &q.context;
+            rtcIntersect1(rtc_scene_, &rayhit, &args);
+        } else {
+            RTCOccludedArguments args;
+            rtcInitOccludedArguments(&args);
+            args.context = &q.context;
+            rtcOccluded1(rtc_scene_, &ray, &args);
+        }
+#else
+        if (q.mode == Mode::nearest) rtcIntersect1(rtc_scene_, &q.context, &rayhit);
+        else rtcOccluded1(rtc_scene_, &q.context, &ray);
+#endif
+    }
+
+    Objects_ objects_;
+    std::shared_ptr<EmbreeDevice> device_;
+    RTCScene rtc_scene_ = nullptr;
+    std::tuple<std::conditional_t<true, TypeData, Objects>...> types_;
+    std::vector<Unbounded> unbounded_;
+};
+
+template <class T, class... Objects>
+EmbreeScene(Scene<T, Objects...>) -> EmbreeScene<T, Objects...>;
+
+}  // namespace whitted

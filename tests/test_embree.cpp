@@ -1,0 +1,124 @@
+#include <catch2/catch.hpp>
+
+#include <whitted/embree/embree_scene.hpp>
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+#include "test_main_helpers.hpp"
+
+using namespace whitted;
+
+namespace {
+
+/// Renders `lab` with Scene and with EmbreeScene and returns how many pixels differ at all.
+template <class Lab>
+int differing_pixels(Lab lab, int width = 64, int height = 48) {
+    using T = typename decltype(lab.scene)::Scalar;
+    const Camera<T> cam = lab.rig.camera(T(width) / T(height));
+    Image brute(width, height), embree(width, height);
+    render(lab.scene, cam, Settings{}, brute);
+    const EmbreeScene accelerated(std::move(lab.scene));
+    render(accelerated, cam, Settings{}, embree);
+    int differing = 0;
+    for (std::size_t i = 0; i < brute.pixels().size(); ++i) differing += !(brute.pixels()[i] == embree.pixels()[i]);
+    return differing;
+}
+
+template <class SceneT, class EmbreeT>
+void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typename SceneT::Scalar>& centre, double spread,
+                      unsigned seed) {
+    using T = typename SceneT::Scalar;
+    test::Rng rng(seed);
+    for (int i = 0; i < 3000; ++i) {
+        const Ray<T> ray{centre + rng.in_box<T>(spread), rng.unit_vector<T>()};
+        const SceneHit<T> a = scene.intersect(ray), b = embree.intersect(ray);
+        REQUIRE(a.hit() == b.hit());
+        if (a.hit()) {
+            CHECK(a.t == b.t);
+            CHECK(a.type_index == b.type_index);
+            CHECK(a.object_index == b.object_index);
+            CHECK(a.surface == b.surface);
+            // A shadow ray from the hit towards a random point.
+            const Vec3<T> p = ray.at(a.t) + rng.unit_vector<T>() * T(1e-3);
+            const Ray<T> shadow{p, rng.in_box<T>(spread) + centre - p};
+            CHECK(scene.occluded(shadow, T(1)) == embree.occluded(shadow, T(1)));
+            const Rgb<T> ta = scene.transmittance(shadow, T(1), MaterialOptions{});
+            const Rgb<T> tb = embree.transmittance(shadow, T(1), MaterialOptions{});
+            CHECK(ta == tb);
+        }
+    }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", float, double) {
+    using T = TestType;
+    CHECK(differing_pixels(scenes::make_lab_demo<T>(0.3)) == 0);
+    CHECK(differing_pixels(scenes::make_lab_cone<T>(0)) == 0);
+    CHECK(differing_pixels(scenes::make_lab_glass<T>(0.3)) == 0);
+    CHECK(differing_pixels(scenes::make_lab_full<T>(0.3)) == 0);
+    CHECK(differing_pixels(scenes::make_csg_gallery<T>(0)) == 0);
+}
+
+TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embree]", float, double) {
+    using T = TestType;
+    for (std::size_t n : {1u, 10u, 300u, 3000u}) {
+        INFO("spheres:" << n);
+        CHECK(differing_pixels(scenes::make_spheres<T>(n)) == 0);
+    }
+}
+
+TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[embree]", float, double) {
+    using T = TestType;
+    {
+        auto lab = scenes::make_lab_full<T>(0.3);
+        const auto copy = lab.scene;
+        const EmbreeScene embree(std::move(lab.scene));
+        CHECK(embree.unbounded_count() == 1);  // the floor
+        // Origins from inside the balls and the cone to far outside.
+        check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 4.0, 51);
+    }
+    {
+        auto lab = scenes::make_spheres<T>(2000);
+        const auto copy = lab.scene;
+        const EmbreeScene embree(std::move(lab.scene));
+        check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 40.0, 52);
+    }
+}
+
+TEMPLATE_TEST_CASE("tinted shadows through Embree count each transparent object once", "[embree]", float, double) {
+    using T = TestType;
+    using Glass = Object<Sphere<T>, GlassMaterial<T>>;
+    Scene<T, Glass> scene;
+    LightingProperties<T> p;
+    p.ambient = p.diffuse = p.specular = Rgb<T>(T(0));
+    p.transparency = Rgb<T>(T(0.5), T(0.8), T(0.9));
+    p.index_of_refraction = T(1.5);
+    scene.add(Glass{Sphere<T>({0, 0, 2}, 1), GlassMaterial<T>(p), "a"});
+    scene.add(Glass{Sphere<T>({0, 0, 5}, 1), GlassMaterial<T>(p), "b"});
+    const EmbreeScene embree(std::move(scene));
+    const Rgb<T> through = embree.transmittance(Ray<T>{{0, 0, -1}, {0, 0, 10}}, T(1), MaterialOptions{});
+    CHECK(through.r == Approx(0.25));
+    CHECK(through.g == Approx(0.64));
+    CHECK(through.b == Approx(0.81));
+    // From inside the first ball: it is still on the segment, once.
+    const Rgb<T> inside = embree.transmittance(Ray<T>{{0, 0, 2}, {0, 0, 7}}, T(1), MaterialOptions{});
+    CHECK(inside.r == Approx(0.25));
+}
+
+TEST_CASE("an Embree error becomes an exception carrying Embree's message", "[embree]") {
+    EmbreeDevice device;
+    RTCGeometry triangles = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryUserPrimitiveCount(triangles, 3);  // only user geometries have a primitive count
+    CHECK_THROWS_WITH(device.check("setting a primitive count"),
+                      Catch::Contains("invalid operation") && Catch::Contains("user geometries"));
+    rtcReleaseGeometry(triangles);
+    CHECK_NOTHROW(device.check("nothing"));  // the error was consumed
+}
+
+TEST_CASE("Embree's memory is counted", "[embree]") {
+    auto lab = scenes::make_spheres<float>(20000);
+    const EmbreeScene embree(std::move(lab.scene));
+    CHECK(embree.device().bytes_in_use() > 0);
+    CHECK(embree.memory_bytes() > 20000 * sizeof(scenes::MirrorBall<float>));
+}
