@@ -27,6 +27,13 @@ Number parse_number(std::string_view flag, std::string_view text) {
     return value;
 }
 
+/// How a program traverses its scene: Scene's loops, Embree's BVH, or chosen by object count.
+enum class Accel { automatic, brute, embree };
+
+/// From this many objects on, `--accel auto` picks Embree: the crossover measured on the
+/// project's machine (docs/embree.md).
+inline constexpr std::size_t embree_crossover_objects = 12;
+
 /// The flags both programs accept.
 struct CommonOptions {
     std::string scene = "lab-demo";
@@ -37,7 +44,22 @@ struct CommonOptions {
     bool double_precision = false;
     Settings settings{};
     std::optional<double> yaw, pitch, distance;  // override the scene's camera rig
+    Accel accel = Accel::automatic;
 };
+
+#if defined(WHITTED_HAVE_EMBREE)
+inline constexpr bool embree_available = true;
+#else
+inline constexpr bool embree_available = false;
+#endif
+
+/// Whether to trace a scene of `object_count` objects with Embree.
+inline bool use_embree(const CommonOptions& o, std::size_t object_count) {
+    if (o.accel == Accel::embree && !embree_available)
+        throw UsageError("--accel embree: this program was built without Embree (install libembree-dev)");
+    if (o.accel == Accel::automatic) return embree_available && object_count >= embree_crossover_objects;
+    return o.accel == Accel::embree;
+}
 
 inline constexpr std::string_view common_flags_help =
     "  --scene NAME            scene to render (default lab-demo)\n"
@@ -53,6 +75,8 @@ inline constexpr std::string_view common_flags_help =
     "  --fresnel none|schlick|exact  split of reflected and transmitted light (default none)\n"
     "  --precision float|double  scalar type of the tracer (default float)\n"
     "  --threads N             worker threads (default: all cores)\n"
+    "  --accel auto|brute|embree  traversal: Embree's BVH or a loop over objects (auto: Embree from\n"
+    "                          12 objects on)\n"
     "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n";
 
 /// Consumes a common flag at args[i] (and its value), advancing i; false if it is not one.
@@ -84,7 +108,13 @@ inline bool parse_common_flag(std::span<const std::string_view> args, std::size_
     else if (flag == "--yaw") o.yaw = parse_number<double>(flag, value());
     else if (flag == "--pitch") o.pitch = parse_number<double>(flag, value());
     else if (flag == "--distance") o.distance = parse_number<double>(flag, value());
-    else if (flag == "--precision") {
+    else if (flag == "--accel") {
+        const std::string_view a = value();
+        if (a == "auto") o.accel = Accel::automatic;
+        else if (a == "brute") o.accel = Accel::brute;
+        else if (a == "embree") o.accel = Accel::embree;
+        else throw UsageError("--accel: '" + std::string(a) + "' is not one of auto, brute, embree");
+    } else if (flag == "--precision") {
         const std::string_view p = value();
         if (p == "float") o.double_precision = false;
         else if (p == "double") o.double_precision = true;

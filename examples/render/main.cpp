@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#if defined(WHITTED_HAVE_EMBREE)
+#include <whitted/embree/embree_scene.hpp>
+#endif
 #include <whitted/io/image_io.hpp>
 #include <whitted/whitted.hpp>
 
@@ -56,16 +59,28 @@ Options parse(int argc, char** argv) {
 template <class T>
 void render_to_file(const Options& o) {
     using Clock = std::chrono::steady_clock;
-    whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](const auto& lab) {
+    whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](auto lab) {
         const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
         whitted::Image image(o.common.width, o.common.height);
-        const auto start = Clock::now();
-        whitted::render(lab.scene, camera, o.common.settings, image, {.threads = o.common.threads});
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        whitted::write_image(image, o.out);
-        std::printf("%s: %s %dx%d (%s) in %.1f ms -> %s\n", program, o.common.scene.c_str(), o.common.width,
-                    o.common.height, sizeof(T) == 4 ? "float" : "double", ms, o.out.string().c_str());
+        auto render_and_write = [&](const auto& scene, const char* accel, double build_ms) {
+            const auto start = Clock::now();
+            whitted::render(scene, camera, o.common.settings, image, {.threads = o.common.threads});
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            whitted::write_image(image, o.out);
+            std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s\n", program, o.common.scene.c_str(),
+                        o.common.width, o.common.height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
+                        o.out.string().c_str());
+        };
+        if (whitted::cli::use_embree(o.common, lab.scene.object_count())) {
+#if defined(WHITTED_HAVE_EMBREE)
+            const auto start = Clock::now();
+            const typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type embree(std::move(lab.scene));
+            render_and_write(embree, "embree", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+#endif
+        } else {
+            render_and_write(lab.scene, "brute force", 0.0);
+        }
     });
 }
 

@@ -18,6 +18,9 @@
 #include <string>
 #include <vector>
 
+#if defined(WHITTED_HAVE_EMBREE)
+#include <whitted/embree/embree_scene.hpp>
+#endif
 #include <whitted/io/image_io.hpp>
 #include <whitted/whitted.hpp>
 
@@ -250,6 +253,27 @@ template <class T, class Build>
 Next run_scene(Window& window, Session& session, Build build) {
     auto lab = build(session.animation_time);
     OrbitRig<T> rig = cli::apply_camera_overrides(lab.rig, session.options.common);
+
+    // The scene as traced: the objects themselves, or Embree's BVH over them (which then owns them).
+    const std::size_t object_count = lab.scene.object_count();
+    const bool embree = cli::use_embree(session.options.common, object_count);
+#if defined(WHITTED_HAVE_EMBREE)
+    using Accelerated = typename EmbreeSceneFor<decltype(lab.scene)>::type;
+    std::unique_ptr<Accelerated> accelerated;
+    auto commit = [&] {
+        if (embree) accelerated = std::make_unique<Accelerated>(std::move(lab.scene));
+    };
+    auto with_traced = [&](auto&& f) {
+        if (accelerated) f(*accelerated);
+        else f(lab.scene);
+    };
+#else
+    auto commit = [] {};
+    auto with_traced = [&](auto&& f) { f(lab.scene); };
+#endif
+    commit();
+    std::printf("%s: scene %s, %zu objects, %s\n", program, session.options.common.scene.c_str(),
+                object_count, embree ? "Embree" : "brute force");
     const RenderOptions render_options{.threads = session.options.common.threads,
                                        .on_tile_done = [&window](int x0, int y0, int x1, int y1) { window.convert_tile(x0, y0, x1, y1); }};
 
@@ -294,8 +318,10 @@ Next run_scene(Window& window, Session& session, Build build) {
                             const Image& image = window.image();
                             const Camera<T> camera = rig.camera(T(image.width()) / T(image.height()));
                             RayTree<T> tree;
-                            trace(lab.scene, camera.ray((T(px) + T(0.5)) / T(image.width()), (T(py) + T(0.5)) / T(image.height())),
-                                  session.settings, tree);
+                            with_traced([&](const auto& scene) {
+                                trace(scene, camera.ray((T(px) + T(0.5)) / T(image.width()), (T(py) + T(0.5)) / T(image.height())),
+                                      session.settings, tree);
+                            });
                             std::printf("pixel (%d, %d) of %dx%d, scene %s, time %.3f:\n%s", px, py, image.width(), image.height(),
                                         session.options.common.scene.c_str(), session.animation_time, tree.format().c_str());
                             std::fflush(stdout);
@@ -347,13 +373,18 @@ Next run_scene(Window& window, Session& session, Build build) {
         last_tick = now;
         if (!session.paused) {
             session.animation_time += dt;
-            if (lab.animated) lab.scene = build(session.animation_time).scene;
+            if (lab.animated) {
+                lab.scene = build(session.animation_time).scene;
+                commit();
+            }
         }
 
         // Render and present.
         Image& image = window.image();
         const auto start = Clock::now();
-        render(lab.scene, rig.camera(T(image.width()) / T(image.height())), session.settings, image, render_options);
+        with_traced([&](const auto& scene) {
+            render(scene, rig.camera(T(image.width()) / T(image.height())), session.settings, image, render_options);
+        });
         const double frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double present_ms = window.present();
         ++session.frames_rendered;

@@ -336,4 +336,12 @@ private:
 template <class T, class... Objects>
 EmbreeScene(Scene<T, Objects...>) -> EmbreeScene<T, Objects...>;
 
+/// The EmbreeScene type for a Scene type.
+template <class SceneT>
+struct EmbreeSceneFor;
+template <class T, class... Objects>
+struct EmbreeSceneFor<Scene<T, Objects...>> {
+    using type = EmbreeScene<T, Objects...>;
+};
+
 }  // namespace whitted
