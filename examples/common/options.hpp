@@ -32,7 +32,7 @@ enum class Accel { automatic, brute, embree };
 
 /// From this many objects on, `--accel auto` picks Embree: the crossover measured on the
 /// project's machine (docs/embree.md).
-inline constexpr std::size_t embree_crossover_objects = 12;
+inline constexpr std::size_t embree_crossover_objects = 10;
 
 /// The flags both programs accept.
 struct CommonOptions {
@@ -76,7 +76,7 @@ inline constexpr std::string_view common_flags_help =
     "  --precision float|double  scalar type of the tracer (default float)\n"
     "  --threads N             worker threads (default: all cores)\n"
     "  --accel auto|brute|embree  traversal: Embree's BVH or a loop over objects (auto: Embree from\n"
-    "                          12 objects on)\n"
+    "                          10 objects on)\n"
     "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n";
 
 /// Consumes a common flag at args[i] (and its value), advancing i; false if it is not one.

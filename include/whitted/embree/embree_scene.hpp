@@ -72,7 +72,8 @@ public:
           device_(std::move(device)) {
         rtc_scene_ = rtcNewScene(device_->get());
         device_->check("rtcNewScene");
-        rtcSetSceneFlags(rtc_scene_, RTC_SCENE_FLAG_ROBUST);
+        // Robust: watertight box tests. Compact: a smaller BVH (measured: docs/embree.md).
+        rtcSetSceneFlags(rtc_scene_, RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT));
         [&]<std::size_t... I>(std::index_sequence<I...>) { (add_type<I>(), ...); }(std::index_sequence_for<Objects...>{});
         rtcCommitScene(rtc_scene_);
         device_->check("rtcCommitScene");
@@ -173,9 +174,15 @@ private:
         T limit() const { return mode == Mode::nearest ? best.t : tmax; }
     };
 
+    /// Primitive i of a type's geometry is its i-th bounded object; when every object of the
+    /// type is bounded (the usual case) that is object i and no table is kept.
     struct TypeData {
         const EmbreeScene* self = nullptr;
-        std::vector<std::uint32_t> primitive_to_object;
+        std::uint32_t primitive_count = 0;
+        std::vector<std::uint32_t> primitive_to_object;  ///< empty: identity
+        std::uint32_t object(unsigned primitive) const {
+            return primitive_to_object.empty() ? primitive : primitive_to_object[primitive];
+        }
     };
     struct Unbounded {
         std::uint32_t type_index, object_index;
@@ -204,14 +211,17 @@ private:
         TypeData& data = std::get<I>(types_);
         data.self = this;
         const auto& list = objects_.template objects<I>();
+        std::vector<std::uint32_t> bounded;
         for (std::uint32_t k = 0; k < list.size(); ++k) {
             const auto b = list[k].shape.bounds();
-            if (b && is_finite(b->lower) && is_finite(b->upper)) data.primitive_to_object.push_back(k);
+            if (b && is_finite(b->lower) && is_finite(b->upper)) bounded.push_back(k);
             else unbounded_.push_back({std::uint32_t(I), k});
         }
-        if (data.primitive_to_object.empty()) return;
+        data.primitive_count = std::uint32_t(bounded.size());
+        if (bounded.empty()) return;
+        if (bounded.size() < list.size()) data.primitive_to_object = std::move(bounded);
         RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(geometry, unsigned(data.primitive_to_object.size()));
+        rtcSetGeometryUserPrimitiveCount(geometry, data.primitive_count);
         rtcSetGeometryUserData(geometry, &data);
         rtcSetGeometryBoundsFunction(geometry, &bounds_callback<I>, &data);
         rtcSetGeometryIntersectFunction(geometry, &intersect_callback<I>);
@@ -225,7 +235,7 @@ private:
     template <std::size_t I>
     static void bounds_callback(const RTCBoundsFunctionArguments* args) {
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
-        const auto& object = data.self->objects_.template objects<I>()[data.primitive_to_object[args->primID]];
+        const auto& object = data.self->objects_.template objects<I>()[data.object(args->primID)];
         const Bounds3<T> b = *object.shape.bounds();
         RTCBounds* out = args->bounds_o;
         const T pad = std::is_same_v<T, float> ? T(0) : std::fmax(max_component(abs(b.lower)), max_component(abs(b.upper))) * T(0x1p-20);
@@ -275,7 +285,7 @@ private:
         if (!args->valid[0]) return;
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
         Query& q = *reinterpret_cast<Query*>(args->context);
-        if (data.self->template test_object<I>(data.primitive_to_object[args->primID], q)) {
+        if (data.self->template test_object<I>(data.object(args->primID), q)) {
             RTCRayHit* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N = 1: rtcIntersect1 only
             rayhit->ray.tfar = prune_distance(q.best.t);
             rayhit->hit.geomID = args->geomID;
@@ -288,7 +298,7 @@ private:
         if (!args->valid[0]) return;
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
         Query& q = *reinterpret_cast<Query*>(args->context);
-        if (data.self->template test_object<I>(data.primitive_to_object[args->primID], q) && q.stop)
+        if (data.self->template test_object<I>(data.object(args->primID), q) && q.stop)
             reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
     }
 

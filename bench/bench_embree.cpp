@@ -1,0 +1,95 @@
+// Scene vs EmbreeScene on spheres:N: build time, frame time (primary and shadow rays, 640x480,
+// all cores), rays per second, and memory per sphere (objects + index tables + Embree's BVH).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <whitted/embree/embree_scene.hpp>
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+
+namespace {
+using namespace whitted;
+using T = float;
+using Spheres = scenes::LabScene<scenes::SpheresScene<T>>;
+using Accelerated = EmbreeSceneFor<scenes::SpheresScene<T>>::type;
+
+/// One scene per N, built once for all benchmarks.
+const Spheres& spheres(std::size_t n) {
+    static std::map<std::size_t, std::unique_ptr<Spheres>> cache;
+    auto& slot = cache[n];
+    if (!slot) slot = std::make_unique<Spheres>(scenes::make_spheres<T>(n));
+    return *slot;
+}
+
+Settings primary_and_shadow() {
+    Settings s;
+    s.reflections = false;
+    return s;
+}
+
+template <class SceneT>
+void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig) {
+    Image image(640, 480);
+    const Camera<T> camera = rig.camera(T(640) / T(480));
+    std::vector<RayCounter> counters;
+    RayCounter total;
+    for (auto _ : state) {
+        render(scene, camera, primary_and_shadow(), image, {}, &counters);
+        for (const auto& c : counters) total += c;
+        benchmark::ClobberMemory();
+    }
+    state.counters["rays/s"] = benchmark::Counter(double(total.total()), benchmark::Counter::kIsRate);
+}
+
+void BM_SpheresBruteFrame(benchmark::State& state) {
+    const Spheres& lab = spheres(std::size_t(state.range(0)));
+    frame(state, lab.scene, lab.rig);
+}
+
+void BM_SpheresEmbreeFrame(benchmark::State& state) {
+    const std::size_t n = std::size_t(state.range(0));
+    const Spheres& lab = spheres(n);
+    const Accelerated embree(lab.scene);
+    frame(state, embree, lab.rig);
+    state.counters["bytes/sphere"] = double(embree.memory_bytes()) / double(n);
+}
+
+void BM_SpheresEmbreeBuild(benchmark::State& state) {
+    const std::size_t n = std::size_t(state.range(0));
+    const Spheres& lab = spheres(n);
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto copy = lab.scene;
+        state.ResumeTiming();
+        const Accelerated embree(std::move(copy));
+        bytes = embree.memory_bytes();
+        benchmark::DoNotOptimize(&embree);
+    }
+    state.counters["bytes/sphere"] = double(bytes) / double(n);
+}
+
+/// What EmbreeScene<double> costs: float traversal, hits recomputed in double.
+template <class U>
+void BM_SpheresEmbreePrecision(benchmark::State& state) {
+    auto lab = scenes::make_spheres<U>(std::size_t(state.range(0)));
+    const typename EmbreeSceneFor<scenes::SpheresScene<U>>::type embree(std::move(lab.scene));
+    Image image(640, 480);
+    const Camera<U> camera = lab.rig.camera(U(640) / U(480));
+    for (auto _ : state) {
+        render(embree, camera, primary_and_shadow(), image);
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, float)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, double)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK(BM_SpheresBruteFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpheresEmbreeFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpheresEmbreeBuild)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+}  // namespace
