@@ -15,7 +15,8 @@ add_executable(whitted-tests
     test_materials.cpp
     test_cone.cpp
     test_csg.cpp
-    test_refraction.cpp)
+    test_refraction.cpp
+    test_accuracy.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 

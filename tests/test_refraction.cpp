@@ -171,9 +171,9 @@ TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount
         const Vec3<double> dd{std::sin(th), 0, -std::cos(th)};
         const Vec3<double> from_line = o - Vec3<double>{0, 0, 2};
         const double shift = length(cross(from_line, dd));
-        // Each of the two crossing rays starts offset from the surface along the normal (the
-        // fixed-offset strategy); each offset moves the outgoing line sideways by less than
-        // 1.5 offsets at these angles.
+        // Each of the two crossing rays starts offset from the surface along the normal; each
+        // offset moves the outgoing line sideways by less than 1.5 offsets at these angles.
+        // The fixed strategy's offsets are the larger of the two, so they bound both.
         using Traits = ScalarTraits<T>;
         const double offset = double(Traits::absolute_ray_offset + Traits::relative_ray_offset * T(2.5));
         CHECK(std::fabs(shift - expected) <= 3 * offset + 1e-9);

@@ -73,6 +73,7 @@ inline constexpr std::string_view common_flags_help =
     "  --no-refraction         cast no transmitted rays through glass\n"
     "  --opaque-shadows        transparent objects cast black shadows (default: tinted)\n"
     "  --fresnel none|schlick|exact  split of reflected and transmitted light (default none)\n"
+    "  --offset error-bound|fixed  where secondary rays start (default error-bound)\n"
     "  --precision float|double  scalar type of the tracer (default float)\n"
     "  --threads N             worker threads (default: all cores)\n"
     "  --accel auto|brute|embree  traversal: Embree's BVH or a loop over objects (auto: Embree from\n"
@@ -108,7 +109,12 @@ inline bool parse_common_flag(std::span<const std::string_view> args, std::size_
     else if (flag == "--yaw") o.yaw = parse_number<double>(flag, value());
     else if (flag == "--pitch") o.pitch = parse_number<double>(flag, value());
     else if (flag == "--distance") o.distance = parse_number<double>(flag, value());
-    else if (flag == "--accel") {
+    else if (flag == "--offset") {
+        const std::string_view m = value();
+        if (m == "error-bound") o.settings.ray_offset = RayOffset::error_bound;
+        else if (m == "fixed") o.settings.ray_offset = RayOffset::fixed_epsilon;
+        else throw UsageError("--offset: '" + std::string(m) + "' is neither error-bound nor fixed");
+    } else if (flag == "--accel") {
         const std::string_view a = value();
         if (a == "auto") o.accel = Accel::automatic;
         else if (a == "brute") o.accel = Accel::brute;

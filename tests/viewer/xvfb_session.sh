@@ -12,7 +12,15 @@ common=(--scene lab-demo --width 320 --height 240 --time 0.3)
 
 xvfb-run -a -s "-screen 0 320x240x24" bash -c '
   set -u
-  "$0" "${@}" --paused > viewer.log 2>&1 &
+  # Waits (up to 30 s, the machine may be busy) until viewer.log has at least $2 lines matching $1.
+  wait_for() {
+    for _ in $(seq 300); do
+      [ "$(grep -c "$1" viewer.log 2>/dev/null || true)" -ge "$2" ] && return 0
+      sleep 0.1
+    done
+    echo "timed out waiting for \"$1\""; cat viewer.log; return 1
+  }
+  "$0" "${@}" --paused --stats > viewer.log 2>&1 &
   pid=$!
   wid=""
   for _ in $(seq 100); do
@@ -21,11 +29,15 @@ xvfb-run -a -s "-screen 0 320x240x24" bash -c '
     sleep 0.1
   done
   [ -n "$wid" ] || { echo "no viewer window appeared"; kill $pid; exit 1; }
-  sleep 2
+  # A statistics line means a second of frames has been presented.
+  wait_for "frames in" 1 || { kill $pid; exit 1; }
   import -window root shot.png
-  xdotool mousemove 160 120 click 1; sleep 0.5
-  xdotool mousemove 100 120 mousedown 1 mousemove 120 120 mousemove 160 125 mousemove 220 130 mouseup 1; sleep 0.5
-  xdotool mousemove 160 120 click 1; sleep 0.5
+  xdotool mousemove 160 120 click 1
+  wait_for "^pixel (160, 120)" 1 || { kill $pid; exit 1; }
+  xdotool mousemove 100 120 mousedown 1 mousemove 120 120 mousemove 160 125 mousemove 220 130 mouseup 1
+  sleep 0.3
+  xdotool mousemove 160 120 click 1
+  wait_for "^pixel (160, 120)" 2 || { kill $pid; exit 1; }
   xdotool windowsize "$wid" 1 1; sleep 0.5
   xdotool windowsize "$wid" 200 100; sleep 0.5
   kill -TERM $pid

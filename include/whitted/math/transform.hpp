@@ -110,6 +110,13 @@ public:
     }
 
     const Mat3<T>& linear() const { return linear_; }
+    /// Maximum absolute row sum of the linear part: |M v|∞ <= norm · |v|∞.
+    T linear_norm() const {
+        using std::fabs;
+        T norm = 0;
+        for (const Vec3<T>& r : linear_.row) norm = std::fmax(norm, fabs(r.x) + fabs(r.y) + fabs(r.z));
+        return norm;
+    }
     const Vec3<T>& translation_part() const { return translation_; }
 
 private:

@@ -41,9 +41,15 @@ struct Tracer {
 
     /// Light reaching `point` from a light at `light_position`: white if unblocked, black if an
     /// opaque object is in the way, tinted by transparent ones.
-    Rgb<T> light_through(const Vec3<T>& point, const Vec3<T>& normal, const Vec3<T>& light_position) {
+    /// Origin of a secondary ray leaving the hit `at` in `direction`, by the chosen strategy.
+    Vec3<T> spawn(const SurfacePosition<T>& at, const Vec3<T>& normal, const Vec3<T>& direction) const {
+        if (settings.ray_offset == RayOffset::error_bound) return offset_ray_origin(at, normal, direction);
+        return offset_ray_origin(at.point, normal, direction);
+    }
+
+    Rgb<T> light_through(const SurfacePosition<T>& at, const Vec3<T>& normal, const Vec3<T>& light_position) {
         if (!settings.shadows) return Rgb<T>{T(1)};
-        const Vec3<T> origin = offset_ray_origin(point, normal, light_position - point);
+        const Vec3<T> origin = spawn(at, normal, light_position - at.point);
         // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
         const Ray<T> shadow{origin, light_position - origin};
         recorder.shadow_ray(shadow);
@@ -80,7 +86,10 @@ struct Tracer {
                  const Media& media) {
         // Geometry at the hit: the shading normal faces the incoming ray, so a surface seen
         // from inside (or a plane seen from below) is lit on the side the ray arrives from.
-        const Vec3<T> point = ray.at(hit.t);
+        const SurfacePosition<T> at = settings.ray_offset == RayOffset::error_bound
+                                          ? object.shape.refine(ray.at(hit.t), hit.surface)
+                                          : SurfacePosition<T>{ray.at(hit.t), T(0)};
+        const Vec3<T>& point = at.point;
         const Vec3<T> outward = object.shape.normal(point, hit.surface);
         const Vec3<T> view = normalize(ray.direction);
         const bool entering = dot(outward, view) < T(0);
@@ -97,7 +106,7 @@ struct Tracer {
             const Vec3<T> light_dir = normalize(lights[i].position - point);
             const T n_dot_l = dot(normal, light_dir);
             if (!(n_dot_l > T(0))) continue;  // the light is behind the surface
-            const Rgb<T> through = light_through(point, normal, lights[i].position);
+            const Rgb<T> through = light_through(at, normal, lights[i].position);
             Rgb<T> contribution{T(0)};
             if (max_channel(through) > T(0)) {
                 using std::pow;
@@ -138,7 +147,7 @@ struct Tracer {
                 const Rgb<T> transmitted_weight = props.transparency * (T(1) - reflectance);
                 const Rgb<T> path_weight = weight * transmitted_weight;
                 if (!refracted.total_internal && can_recurse && any_weight_at_least(path_weight, settings.min_contribution)) {
-                    const Ray<T> transmitted{offset_ray_origin(point, normal, refracted.direction), refracted.direction};
+                    const Ray<T> transmitted{spawn(at, normal, refracted.direction), refracted.direction};
                     result += transmitted_weight * trace(transmitted, RayKind::transmission, depth + 1, path_weight, after);
                 }
             }
@@ -149,7 +158,7 @@ struct Tracer {
         if (settings.reflections && can_recurse && max_channel(reflected_weight) > T(0) &&
             any_weight_at_least(path_weight, settings.min_contribution)) {
             const Vec3<T> direction = reflect(view, normal);
-            const Ray<T> reflected{offset_ray_origin(point, normal, direction), direction};
+            const Ray<T> reflected{spawn(at, normal, direction), direction};
             result += reflected_weight * trace(reflected, RayKind::reflection, depth + 1, path_weight, media);
         }
         return result;

@@ -49,8 +49,9 @@ Refracted<T> refract(const Vec3<T>& incident, const Vec3<T>& facing_normal, T et
     const T eta = eta_from / eta_to;
     const T cos_i = std::fmin(T(1), -dot(facing_normal, incident));
     r.cos_incident = cos_i;
-    // 1 − cos² θ1 as (1 − cos)(1 + cos): accurate near normal incidence.
-    const T sin2_i = (T(1) - cos_i) * (T(1) + cos_i);
+    // sin² θ1 from the cross product rather than 1 − cos²: near normal incidence 1 − cos θ1
+    // cancels, and that is where the critical angle of a dense medium lies (0.057° for η = 1000).
+    const T sin2_i = std::fmin(T(1), length_squared(cross(facing_normal, incident)));
     const T k = fma(-eta * eta, sin2_i, T(1));
     if (!(k >= T(0))) {
         r.total_internal = true;

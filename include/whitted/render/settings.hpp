@@ -1,12 +1,22 @@
 #pragma once
 // The integrator's knobs. Each trades speed for accuracy and is measured in bench/.
 
+#include <cstdint>
 #include <stdexcept>
+#include <string_view>
 
 #include "../material/material.hpp"
 #include "refraction.hpp"
 
 namespace whitted {
+
+/// Where secondary rays start (see ray_offset.hpp).
+enum class RayOffset : std::uint8_t {
+    error_bound,    ///< the hit is reprojected onto its surface and pushed out by its error bound
+    fixed_epsilon,  ///< the raw hit pushed out by fixed relative and absolute epsilons
+};
+
+constexpr std::string_view to_string(RayOffset r) { return r == RayOffset::error_bound ? "error-bound" : "fixed"; }
 
 struct Settings {
     int max_depth = 5;              ///< reflection bounces after the primary ray
@@ -16,6 +26,7 @@ struct Settings {
     bool refraction = true;         ///< cast transmitted rays through transparent objects
     bool tinted_shadows = true;     ///< shadows of transparent objects let their colour through
     FresnelModel fresnel = FresnelModel::none;  ///< the lab's model by default
+    RayOffset ray_offset = RayOffset::error_bound;
     MaterialOptions material{};
 
     void validate() const {

@@ -23,6 +23,7 @@
 #include "csg.hpp"
 #include "plane.hpp"
 #include "span.hpp"
+#include "surface_position.hpp"
 #include "transformed.hpp"
 
 namespace whitted {
@@ -92,6 +93,17 @@ public:
         return len > T(0) ? g / len : Vec3<T>{0, 0, -1};
     }
     bool contains(const Vec3<T>& p) const { return p.x * p.x + p.y * p.y - p.z * p.z <= T(0) && p.z >= T(0); }
+
+    /// One Newton step p − f(p)·∇f/|∇f|² towards f = 0. The computed point's distance to the
+    /// surface is of the order of its own error, so one step leaves only rounding, of the order
+    /// of u·|p| (the gradient's magnitude is 2|p|, which cancels).
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
+        const T f = p.x * p.x + p.y * p.y - p.z * p.z;
+        const Vec3<T> g{T(2) * p.x, T(2) * p.y, T(-2) * p.z};
+        const T g2 = dot(g, g);
+        const Vec3<T> q = g2 > T(0) ? p - g * (f / g2) : p;
+        return {q, gamma<T>(16) * max_abs(p)};
+    }
     Vec3<T> local_point(const Vec3<T>& p) const { return p; }
     std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
 

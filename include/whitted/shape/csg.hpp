@@ -13,6 +13,7 @@
 #include <string>
 
 #include "shape.hpp"
+#include "surface_position.hpp"
 
 namespace whitted {
 
@@ -116,6 +117,10 @@ public:
         if (surface < A::surface_count) return a_.normal(p, surface);
         const Vec3<T> n = b_.normal(p, SurfaceId(surface - A::surface_count));
         return NegateB ? -n : n;
+    }
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
+        if (surface < A::surface_count) return a_.refine(p, surface);
+        return b_.refine(p, SurfaceId(surface - A::surface_count));
     }
     /// Materials follow the first operand's frame.
     Vec3<T> local_point(const Vec3<T>& p) const { return a_.local_point(p); }

@@ -11,6 +11,7 @@
 #include "../math/bounds.hpp"
 #include "../math/ray.hpp"
 #include "span.hpp"
+#include "surface_position.hpp"
 
 namespace whitted {
 
@@ -60,6 +61,12 @@ public:
     }
 
     Vec3<T> normal(const Vec3<T>&, SurfaceId = 0) const { return normal_; }
+
+    /// p − n·(n·p − d): the foot of p on the plane, within a few roundings of |p| + |d|.
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
+        const Vec3<T> q = p - normal_ * signed_distance(p);
+        return {q, gamma<T>(8) * (max_abs(p) + std::fabs(offset_))};
+    }
     bool contains(const Vec3<T>& p) const { return dot(normal_, p) <= offset_; }
     Vec3<T> local_point(const Vec3<T>& p) const {
         const Vec3<T> rel = p - normal_ * offset_;

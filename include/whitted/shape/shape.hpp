@@ -5,6 +5,7 @@
 //   intersect(ray, tmax)  the nearest boundary with 0 < t <= tmax (lab: lineTest)
 //   normal(p, surface)    unit outward normal at a point of the given surface (lab: getNormal)
 //   contains(p)           the inside test (lab: isInside)
+//   refine(p, surface)    p reprojected onto the surface, with a bound on its error
 //   local_point(p)        p in the shape's own frame, where materials are evaluated
 //   bounds()              an axis-aligned box, or nullopt for unbounded solids
 //
@@ -19,6 +20,7 @@
 #include "../math/bounds.hpp"
 #include "../math/ray.hpp"
 #include "span.hpp"
+#include "surface_position.hpp"
 
 namespace whitted {
 
@@ -34,6 +36,7 @@ concept Shape = requires(const S& shape, const Ray<typename S::Scalar>& ray,
     { shape.intersect(ray, tmax) } -> std::same_as<ShapeHit<typename S::Scalar>>;
     { shape.normal(p, surface) } -> std::same_as<Vec3<typename S::Scalar>>;
     { shape.contains(p) } -> std::same_as<bool>;
+    { shape.refine(p, surface) } -> std::same_as<SurfacePosition<typename S::Scalar>>;
     { shape.local_point(p) } -> std::same_as<Vec3<typename S::Scalar>>;
     { shape.bounds() } -> std::same_as<std::optional<Bounds3<typename S::Scalar>>>;
 };

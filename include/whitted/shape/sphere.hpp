@@ -10,6 +10,7 @@
 #include "../math/quadratic.hpp"
 #include "../math/ray.hpp"
 #include "span.hpp"
+#include "surface_position.hpp"
 
 namespace whitted {
 
@@ -72,6 +73,14 @@ public:
     }
 
     Vec3<T> normal(const Vec3<T>& p, SurfaceId = 0) const { return normalize(p - center_); }
+
+    /// c + r·(p − c)/|p − c|: exact up to a few roundings of magnitude |c| + r.
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
+        const Vec3<T> v = p - center_;
+        const T len = length(v);
+        if (!(len > T(0))) return {p, gamma<T>(8) * (max_abs(center_) + radius_)};
+        return {center_ + v * (radius_ / len), gamma<T>(8) * (max_abs(center_) + radius_)};
+    }
     bool contains(const Vec3<T>& p) const { return length_squared(p - center_) <= radius_ * radius_; }
     Vec3<T> local_point(const Vec3<T>& p) const { return p - center_; }
     std::optional<Bounds3<T>> bounds() const {

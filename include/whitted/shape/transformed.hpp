@@ -34,6 +34,16 @@ public:
         return normalize(to_world_.normal_to_world(local_normal));
     }
     bool contains(const Vec3<T>& p) const { return shape_.contains(to_world_.point_to_local(p)); }
+
+    /// Refined in the local frame and carried back: the local error grows by the transform's
+    /// norm, and the transform itself adds a few roundings of |M|·|p_local| + |t|.
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
+        const SurfacePosition<T> local = shape_.refine(to_world_.point_to_local(p), surface);
+        const T norm = to_world_.linear_norm();
+        const T error = local.error * norm * (T(1) + gamma<T>(3)) +
+                        gamma<T>(4) * (norm * max_abs(local.point) + max_abs(to_world_.translation_part()));
+        return {to_world_.point_to_world(local.point), error};
+    }
     Vec3<T> local_point(const Vec3<T>& p) const { return shape_.local_point(to_world_.point_to_local(p)); }
     std::optional<Bounds3<T>> bounds() const {
         const auto local = shape_.bounds();
