@@ -139,6 +139,58 @@ void refraction_pictures(const fs::path& dir) {
     }
 }
 
+/// Two reflective balls on a reflective floor, moved `distance` away from the world origin (the
+/// camera with them), rendered in scalar type U: how far from the origin float keeps its shape.
+template <class U>
+Image far_from_origin(double distance, RayOffset offset, const fs::path& path) {
+    using Ball = Object<Sphere<U>, SimpleMaterial<U>>;
+    using Ground = Object<Plane<U>, SimpleMaterial<U>>;
+    const Vec3<U> shift{U(distance), U(distance * 0.5), U(0)};
+    Scene<U, Ball, Ground> s;
+    LightingProperties<U> shiny;
+    shiny.diffuse = Rgb<U>(U(0.6), U(0.3), U(0.2));
+    shiny.reflectivity = U(0.5);
+    LightingProperties<U> floor;
+    floor.reflectivity = U(0.3);
+    s.add(Ball{Sphere<U>(shift + Vec3<U>{0, 0, 1}, U(1)), SimpleMaterial<U>(shiny), "a"});
+    s.add(Ball{Sphere<U>(shift + Vec3<U>{U(2.2), U(0.5), U(0.8)}, U(0.8)), SimpleMaterial<U>(shiny), "b"});
+    s.add(Ground{Plane<U>({0, 0, 1}, shift), SimpleMaterial<U>(floor), "floor"});
+    s.add(PointLight<U>{shift + Vec3<U>{3, -4, 6}});
+    Settings settings;
+    settings.ray_offset = offset;
+    Image image(width, height);
+    render(s, Camera<U>(shift + Vec3<U>{4, -6, 3}, shift + Vec3<U>{1, 0, 1}, U(0.7), U(width) / U(height)), settings, image);
+    write_image(image, path);
+    std::printf("wrote %s\n", path.string().c_str());
+    return image;
+}
+
+void accuracy_pictures(const fs::path& dir) {
+    const Image reference = far_from_origin<double>(0, RayOffset::error_bound, dir / "far-double-0.png");
+    std::printf("distance, float error-bound max diff, float fixed max diff, double max diff (against double at the origin)\n");
+    for (double distance : {1e2, 1e3, 1e4, 1e5}) {
+        const std::string tag = std::to_string(int(std::lround(std::log10(distance))));
+        const Image fe = far_from_origin<float>(distance, RayOffset::error_bound, dir / ("far-float-1e" + tag + ".png"));
+        const Image ff = far_from_origin<float>(distance, RayOffset::fixed_epsilon, dir / ("far-float-fixed-1e" + tag + ".png"));
+        const Image de = far_from_origin<double>(distance, RayOffset::error_bound, dir / ("far-double-1e" + tag + ".png"));
+        auto diff = [&](const Image& a) {
+            double worst = 0, sum = 0;
+            for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+                const Rgb<float> x = a.pixels()[i], y = reference.pixels()[i];
+                const double d = std::max({std::fabs(double(x.r - y.r)), std::fabs(double(x.g - y.g)), std::fabs(double(x.b - y.b))});
+                worst = std::max(worst, d);
+                sum += d > 0.02 ? 1 : 0;
+            }
+            return std::pair{worst, sum / double(a.pixels().size())};
+        };
+        const auto [fe_max, fe_frac] = diff(fe);
+        const auto [ff_max, ff_frac] = diff(ff);
+        const auto [de_max, de_frac] = diff(de);
+        std::printf("1e%s: float error-bound %.4f (%.2f%% pixels off by > 0.02), float fixed %.4f (%.2f%%), double %.6f (%.2f%%)\n",
+                    tag.c_str(), fe_max, 100 * fe_frac, ff_max, 100 * ff_frac, de_max, 100 * de_frac);
+    }
+}
+
 template <class SceneT>
 void scene_picture(const scenes::LabScene<SceneT>& lab, const fs::path& path) {
     shoot(lab.scene, lab.rig, path);
@@ -162,6 +214,7 @@ int main(int argc, char** argv) {
             noise_picture<double>(offset, dir / ("noise-double-1e" + tag + ".png"));
         }
         refraction_pictures(dir);
+        accuracy_pictures(dir);
         scene_picture(scenes::make_lab_demo<T>(0.2), dir / "lab-demo.png");
         scene_picture(scenes::make_lab_glass<T>(0.2), dir / "lab-glass.png");
         scene_picture(scenes::make_lab_cone<T>(0.0), dir / "lab-cone.png");
