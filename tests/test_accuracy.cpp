@@ -328,3 +328,108 @@ TEMPLATE_TEST_CASE("bad values: rays with NaN or infinite parts answer no hit; c
     bad.shininess = nan;
     CHECK_THROWS_WITH(SimpleMaterial<T>(bad), Catch::Contains("shininess"));
 }
+
+namespace {
+
+/// The bound for a hit on a sphere operand `s` (world space).
+template <class T>
+Reference sphere_bound(const Sphere<Reference>& s, const Ray<Reference>& ray, Reference t) {
+    const Vec3<Reference> f = ray.origin - s.center();
+    const Vec3<Reference>& d = ray.direction;
+    const Reference A = dot(d, d);
+    const Reference H = std::fabs(f.x * d.x) + std::fabs(f.y * d.y) + std::fabs(f.z * d.z);
+    const Reference C = dot(f, f) + s.radius() * s.radius();
+    return root_error_bound(A, H, C, t, 2 * (A * t + dot(f, d)), Reference(unit_roundoff<T>()));
+}
+
+/// The bound for a hit on a placed cone: the quadric bound in the cone's frame, plus what
+/// carrying the ray into that frame in T perturbs: each local component of the origin and the
+/// direction is off by a few roundings of the transform's magnitudes, which moves f at the hit
+/// by at most |∇f|·(δo + |t|·δd).
+template <class T>
+Reference placed_cone_bound(const Transform<Reference>& xf, const Ray<Reference>& world, Reference t) {
+    const Reference u = unit_roundoff<T>();
+    const Ray<Reference> local = xf.ray_to_local(world);
+    const Vec3<Reference>& o = local.origin;
+    const Vec3<Reference>& d = local.direction;
+    const Reference a = d.x * d.x + d.y * d.y - d.z * d.z, h = o.x * d.x + o.y * d.y - o.z * d.z;
+    const Reference A = dot(d, d);
+    const Reference H = std::fabs(o.x * d.x) + std::fabs(o.y * d.y) + std::fabs(o.z * d.z);
+    const Reference C = dot(o, o);
+    // Inverse norm: how far local coordinates move per unit of world coordinates.
+    Reference inverse_norm = 0;
+    for (const Vec3<Reference>& axis : {Vec3<Reference>{1, 0, 0}, Vec3<Reference>{0, 1, 0}, Vec3<Reference>{0, 0, 1}})
+        inverse_norm += max_abs(xf.vector_to_local(axis));
+    const Reference delta_o = 8 * u * inverse_norm * (max_abs(world.origin) + max_abs(xf.translation_part()));
+    const Reference delta_d = 8 * u * inverse_norm * max_abs(world.direction);
+    const Vec3<Reference> p = local.at(t);
+    const Reference gradient = 2 * length(p);
+    const Reference slope = std::fabs(2 * (a * t + h));
+    return root_error_bound(A, H, C, t, slope, u) + gradient * std::sqrt(Reference(3)) * (delta_o + std::fabs(t) * delta_d) / slope;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("placed cones and CSG solids: hit distances within their claimed bounds", "[accuracy][csg]", float, double) {
+    using T = TestType;
+    test::Rng rng(81);
+    ErrorStats cone_stats, lens_stats, bite_stats;
+    for (double size : {1e-4, 1e-2, 1.0, 1e2, 1e4})
+        for (double distance : {1e-3, 1.0, 1e2, 1e4})
+            for (int i = 0; i < 150; ++i) {
+                const Vec3<double> centre = rng.in_box<double>(10 * size);
+                const Vec3<double> axis = rng.unit_vector<double>();
+                const double angle = rng.uniform(0, 6.283);
+                const Vec3<T> target = Vec3<T>(centre) + rng.in_box<T>(0.3 * size);
+                const Vec3<T> from = target + rng.unit_vector<T>() * T(size * (1 + distance));
+                const Ray<T> ray{from, normalize(target - from)};
+                const Ray<Reference> wide{test::widen(ray.origin), test::widen(ray.direction)};
+
+                // A cone placed by a random rotation, translation and non-uniform scale.
+                auto place = [&]<class U>() {
+                    return Transform<U>::translation(Vec3<U>(centre)) * Transform<U>::rotation(Vec3<U>(axis), U(angle)) *
+                           Transform<U>::scale(Vec3<U>{U(size * 0.7), U(size * 0.7), U(size)});
+                };
+                const Transformed<Cone<T>> cone(Cone<T>{}, place.template operator()<T>());
+                const Transform<Reference> xf_ref = place.template operator()<Reference>();
+                const Transformed<Cone<Reference>> cone_ref(Cone<Reference>{}, xf_ref);
+                const ShapeHit<T> hc = cone.intersect(ray, infinity<T>());
+                const ShapeHit<Reference> hcr = cone_ref.intersect(wide, infinity<Reference>());
+                if (hc.hit() && hcr.hit()) {
+                    const Reference bound = placed_cone_bound<T>(xf_ref, wide, hcr.t);
+                    const Reference error = std::fabs(Reference(hc.t) - hcr.t);
+                    if (bound < hcr.t) {  // decidable at this precision
+                        CHECK(error <= bound);
+                        cone_stats.add(error, bound);
+                    }
+                }
+
+                // A lens and a bitten sphere: the hit is a root of the operand it lies on.
+                const Sphere<T> s1(Vec3<T>(centre - axis * (0.5 * size)), T(size)), s2(Vec3<T>(centre + axis * (0.5 * size)), T(size));
+                const Sphere<Reference> r1(test::widen(s1.center()), Reference(s1.radius())), r2(test::widen(s2.center()), Reference(s2.radius()));
+                const Sphere<T> bite(Vec3<T>(centre + axis * size), T(0.6 * size));
+                const Sphere<Reference> bite_ref(test::widen(bite.center()), Reference(bite.radius()));
+                auto check_csg = [&](const auto& solid, const auto& solid_ref, const Sphere<Reference>& first,
+                                     const Sphere<Reference>& second, ErrorStats& stats) {
+                    const ShapeHit<T> h = solid.intersect(ray, infinity<T>());
+                    const ShapeHit<Reference> hr = solid_ref.intersect(wide, infinity<Reference>());
+                    if (!h.hit() || !hr.hit() || h.surface != hr.surface) return;  // a crease: either side is right
+                    const Reference bound = sphere_bound<T>(hr.surface == 0 ? first : second, wide, hr.t);
+                    if (!(bound < hr.t)) return;
+                    const Reference error = std::fabs(Reference(h.t) - hr.t);
+                    CHECK(error <= bound);
+                    stats.add(error, bound);
+                };
+                check_csg(Intersection<Sphere<T>, Sphere<T>>(s1, s2), Intersection<Sphere<Reference>, Sphere<Reference>>(r1, r2), r1,
+                          r2, lens_stats);
+                check_csg(Difference<Sphere<T>, Sphere<T>>(s1, bite), Difference<Sphere<Reference>, Sphere<Reference>>(r1, bite_ref),
+                          r1, bite_ref, bite_stats);
+            }
+    for (auto [name, stats] : {std::pair{"placed cone", &cone_stats}, {"lens", &lens_stats}, {"bitten sphere", &bite_stats}}) {
+        INFO(name << ": error / bound median " << stats->quantile(0.5) << ", 99th " << stats->quantile(0.99) << ", max "
+                  << stats->quantile(1.0) << " over " << stats->ratios.size() << " hits");
+        CHECK(stats->ratios.size() > 300u);
+        CHECK(stats->quantile(1.0) <= 1.0);
+        WARN(name);  // the distribution, for docs/accuracy.md (run with -s)
+    }
+}
