@@ -47,6 +47,8 @@ TEMPLATE_TEST_CASE("a plane's normal, inside test and local frame", "[plane]", f
     CHECK(n.x == Approx(std::sqrt(0.5)));
     CHECK(p.contains({0, 0, 0}));
     CHECK_FALSE(p.contains({2, 2, 0}));
+    // The material frame is anchored at the point the plane was given, so patterns move with it.
+    CHECK(length(p.local_point({1, 0, 0})) <= T(1e-6));
     // Local coordinates: the third is the signed height above the plane.
     CHECK(p.local_point({2, 2, 5}).z == Approx(p.signed_distance({2, 2, 5})));
     CHECK_FALSE(p.bounds().has_value());

@@ -131,28 +131,29 @@ using FullScene = Scene<T, MirrorBall<T>, MarbleFloor<T>, WoodBall<T>, ConeObjec
 template <class T>
 using CsgScene = Scene<T, MarbleFloor<T>, ConeObject<T>, LensObject<T>, BittenObject<T>>;
 
-/// Floor, light and background common to every lab scene.
+/// Floor, light and background common to every lab scene. Every lab scene takes an `origin`
+/// that moves all of it (to measure what distance from the world origin does to precision).
 template <class SceneT>
-void add_lab_room(SceneT& s) {
+void add_lab_room(SceneT& s, const Vec3<typename SceneT::Scalar>& origin = {}) {
     using T = typename SceneT::Scalar;
     s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
     s.ambient_light = Rgb<T>(T(1));
-    s.add(MarbleFloor<T>{Plane<T>({T(0), T(0), T(1)}, {T(0), T(0), T(0)}), lab_marble<T>(), "marble floor"});
-    s.add(PointLight<T>{{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
+    s.add(MarbleFloor<T>{Plane<T>({T(0), T(0), T(1)}, origin), lab_marble<T>(), "marble floor"});
+    s.add(PointLight<T>{origin + Vec3<T>{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
 }
 
 /// The two mirror balls bouncing out of phase, and the wood ball resting behind them.
 template <class SceneT, class BallMaterial = SimpleMaterial<typename SceneT::Scalar>>
-void add_demo_objects(SceneT& s, double time) {
+void add_demo_objects(SceneT& s, double time, const Vec3<typename SceneT::Scalar>& origin = {}) {
     using T = typename SceneT::Scalar;
     using Ball = Object<Sphere<T>, BallMaterial>;
     const T radius = T(1);
-    s.add(Ball{Sphere<T>({T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
+    s.add(Ball{Sphere<T>(origin + Vec3<T>{T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
                BallMaterial(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
-    s.add(Ball{Sphere<T>({T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
+    s.add(Ball{Sphere<T>(origin + Vec3<T>{T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
                BallMaterial(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
     // The growth axis is tilted so that the rings show.
-    const Transform<T> wood_place = Transform<T>::translation({T(3.4), T(2.4), T(0.9)}) *
+    const Transform<T> wood_place = Transform<T>::translation(origin + Vec3<T>{T(3.4), T(2.4), T(0.9)}) *
                                     Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
     s.add(WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(0.9)), wood_place), lab_wood<T>(), "wood ball"});
 }
@@ -178,8 +179,8 @@ LightingProperties<T> glazed(Rgb<T> colour, T reflectivity) {
 }
 
 template <class T>
-void default_rig(OrbitRig<T>& rig) {
-    rig.target = {T(0), T(0.6), T(1)};
+void default_rig(OrbitRig<T>& rig, const Vec3<T>& origin = {}) {
+    rig.target = origin + Vec3<T>{T(0), T(0.6), T(1)};
     rig.yaw = T(-1.2);
     rig.pitch = T(0.3);
     rig.distance = T(9);
@@ -187,11 +188,11 @@ void default_rig(OrbitRig<T>& rig) {
 }
 
 template <class T, class BallMaterial = SimpleMaterial<T>>
-LabScene<DemoScene<T, BallMaterial>> make_lab_demo(double time) {
+LabScene<DemoScene<T, BallMaterial>> make_lab_demo(double time, const Vec3<T>& origin = {}) {
     LabScene<DemoScene<T, BallMaterial>> lab;
-    add_lab_room(lab.scene);
-    add_demo_objects<DemoScene<T, BallMaterial>, BallMaterial>(lab.scene, time);
-    default_rig(lab.rig);
+    add_lab_room(lab.scene, origin);
+    add_demo_objects<DemoScene<T, BallMaterial>, BallMaterial>(lab.scene, time, origin);
+    default_rig(lab.rig, origin);
     return lab;
 }
 
@@ -211,30 +212,30 @@ LightingProperties<T> clear_glass(T ior = T(1.5)) {
 }
 
 template <class SceneT>
-void add_glass_ball(SceneT& s) {
+void add_glass_ball(SceneT& s, const Vec3<typename SceneT::Scalar>& origin = {}) {
     using T = typename SceneT::Scalar;
-    s.add(GlassBall<T>{Sphere<T>({T(0.6), T(-2.2), T(0.8)}, T(0.8)), GlassMaterial<T>(clear_glass<T>()), "glass ball"});
+    s.add(GlassBall<T>{Sphere<T>(origin + Vec3<T>{T(0.6), T(-2.2), T(0.8)}, T(0.8)), GlassMaterial<T>(clear_glass<T>()), "glass ball"});
 }
 
 /// The lab's Figure 4: lab-demo with a transparent, refractive ball in front of the others.
 template <class T>
-LabScene<GlassScene<T>> make_lab_glass(double time) {
+LabScene<GlassScene<T>> make_lab_glass(double time, const Vec3<T>& origin = {}) {
     LabScene<GlassScene<T>> lab;
-    add_lab_room(lab.scene);
-    add_demo_objects(lab.scene, time);
-    add_glass_ball(lab.scene);
-    default_rig(lab.rig);
+    add_lab_room(lab.scene, origin);
+    add_demo_objects(lab.scene, time, origin);
+    add_glass_ball(lab.scene, origin);
+    default_rig(lab.rig, origin);
     return lab;
 }
 
 template <class T>
-LabScene<ConeScene<T>> make_lab_cone(double) {
+LabScene<ConeScene<T>> make_lab_cone(double, const Vec3<T>& origin = {}) {
     LabScene<ConeScene<T>> lab;
     lab.animated = false;
-    add_lab_room(lab.scene);
-    lab.scene.add(ConeObject<T>{standing_cone<T>({T(0), T(0), T(0)}, T(1.6)),
+    add_lab_room(lab.scene, origin);
+    lab.scene.add(ConeObject<T>{standing_cone<T>(origin, T(1.6)),
                                 SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
-    lab.rig.target = {T(0), T(0), T(0.8)};
+    lab.rig.target = origin + Vec3<T>{T(0), T(0), T(0.8)};
     lab.rig.yaw = T(-1.2);
     lab.rig.pitch = T(0.35);
     lab.rig.distance = T(6);
@@ -243,34 +244,34 @@ LabScene<ConeScene<T>> make_lab_cone(double) {
 }
 
 template <class T>
-LabScene<FullScene<T>> make_lab_full(double time) {
+LabScene<FullScene<T>> make_lab_full(double time, const Vec3<T>& origin = {}) {
     LabScene<FullScene<T>> lab;
-    add_lab_room(lab.scene);
-    add_demo_objects(lab.scene, time);
-    lab.scene.add(ConeObject<T>{standing_cone<T>({T(-2.2), T(-2.0), T(0)}, T(1.0)),
+    add_lab_room(lab.scene, origin);
+    add_demo_objects(lab.scene, time, origin);
+    lab.scene.add(ConeObject<T>{standing_cone<T>(origin + Vec3<T>{T(-2.2), T(-2.0), T(0)}, T(1.0)),
                                 SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
-    add_glass_ball(lab.scene);
-    default_rig(lab.rig);
+    add_glass_ball(lab.scene, origin);
+    default_rig(lab.rig, origin);
     return lab;
 }
 
 /// CSG solids side by side: the finite cone, a lens (two spheres intersected) and a sphere with
 /// a bite taken out of it.
 template <class T>
-LabScene<CsgScene<T>> make_csg_gallery(double) {
+LabScene<CsgScene<T>> make_csg_gallery(double, const Vec3<T>& origin = {}) {
     LabScene<CsgScene<T>> lab;
     lab.animated = false;
-    add_lab_room(lab.scene);
+    add_lab_room(lab.scene, origin);
     CsgScene<T>& s = lab.scene;
-    s.add(ConeObject<T>{standing_cone<T>({T(-2.4), T(0), T(0)}, T(1.4)),
+    s.add(ConeObject<T>{standing_cone<T>(origin + Vec3<T>{T(-2.4), T(0), T(0)}, T(1.4)),
                         SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.1))), "finite cone"});
-    s.add(LensObject<T>{Intersection<Sphere<T>, Sphere<T>>(Sphere<T>({T(-0.7), T(0), T(1.1)}, T(1.2)),
-                                                           Sphere<T>({T(0.7), T(0), T(1.1)}, T(1.2))),
+    s.add(LensObject<T>{Intersection<Sphere<T>, Sphere<T>>(Sphere<T>(origin + Vec3<T>{T(-0.7), T(0), T(1.1)}, T(1.2)),
+                                                           Sphere<T>(origin + Vec3<T>{T(0.7), T(0), T(1.1)}, T(1.2))),
                         SimpleMaterial<T>(glazed(Rgb<T>(T(0.3), T(0.8), T(0.5)), T(0.1))), "lens"});
-    s.add(BittenObject<T>{Difference<Sphere<T>, Sphere<T>>(Sphere<T>({T(2.4), T(0), T(1)}, T(1)),
-                                                           Sphere<T>({T(1.9), T(-0.7), T(1.5)}, T(0.75))),
+    s.add(BittenObject<T>{Difference<Sphere<T>, Sphere<T>>(Sphere<T>(origin + Vec3<T>{T(2.4), T(0), T(1)}, T(1)),
+                                                           Sphere<T>(origin + Vec3<T>{T(1.9), T(-0.7), T(1.5)}, T(0.75))),
                           SimpleMaterial<T>(glazed(Rgb<T>(T(0.4), T(0.5), T(0.95)), T(0.1))), "bitten sphere"});
-    lab.rig.target = {T(0), T(0), T(0.9)};
+    lab.rig.target = origin + Vec3<T>{T(0), T(0), T(0.9)};
     lab.rig.yaw = T(-1.45);
     lab.rig.pitch = T(0.3);
     lab.rig.distance = T(8);

@@ -32,7 +32,9 @@ public:
         if (!is_finite(point)) throw std::invalid_argument("whitted::Plane: non-finite point");
         normal_ = normal / len;
         offset_ = dot(normal_, point);
-        // A frame in the plane for materials: u, v tangent, origin at the foot of the origin.
+        anchor_ = point;
+        // A frame in the plane for materials: u, v tangent, origin at the given point, so a
+        // pattern moves with the plane.
         const Vec3<T> helper = std::fabs(normal_.x) < T(0.9) ? Vec3<T>{1, 0, 0} : Vec3<T>{0, 1, 0};
         tangent_u_ = normalize(cross(helper, normal_));
         tangent_v_ = cross(normal_, tangent_u_);
@@ -69,7 +71,7 @@ public:
     }
     bool contains(const Vec3<T>& p) const { return dot(normal_, p) <= offset_; }
     Vec3<T> local_point(const Vec3<T>& p) const {
-        const Vec3<T> rel = p - normal_ * offset_;
+        const Vec3<T> rel = p - anchor_;
         return {dot(rel, tangent_u_), dot(rel, tangent_v_), dot(rel, normal_)};
     }
     std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
@@ -77,6 +79,7 @@ public:
 private:
     Vec3<T> normal_{0, 0, 1};
     T offset_ = 0;
+    Vec3<T> anchor_{0, 0, 0};
     Vec3<T> tangent_u_{1, 0, 0};
     Vec3<T> tangent_v_{0, 1, 0};
 };
