@@ -90,6 +90,7 @@ TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over
     using T = TestType;
     const Reference u = unit_roundoff<T>();
     test::Rng rng(62);
+    ErrorStats stats;
     for (double offset : {1e-4, 1.0, 1e4})
         for (double distance : {1e-6, 1e-3, 1.0, 1e3, 1e7})
             for (int i = 0; i < 300; ++i) {
@@ -111,7 +112,11 @@ TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over
                 const Reference abs_den = std::fabs(N.x * D.x) + std::fabs(N.y * D.y) + std::fabs(N.z * D.z);
                 const Reference bound = 8 * u * (abs_num + std::fabs(t) * abs_den) / std::fabs(den);
                 CHECK(std::fabs(Reference(h.t) - t) <= bound);
+                stats.add(std::fabs(Reference(h.t) - t), bound);
             }
+    INFO("plane error / bound: median " << stats.quantile(0.5) << ", 99th " << stats.quantile(0.99) << ", max " << stats.quantile(1.0));
+    CHECK(stats.ratios.size() > 3000u);
+    WARN("plane");
 }
 
 TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy][cone]", float, double) {
@@ -120,6 +125,7 @@ TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over 
     test::Rng rng(63);
     const Cone<T> cone;
     int checked = 0;
+    ErrorStats stats;
     for (double scale : {1e-4, 1.0, 1e4})
         for (double distance : {1e-3, 1.0, 1e3, 1e6})
             for (int i = 0; i < 300; ++i) {
@@ -141,10 +147,14 @@ TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over 
                 const Reference A = dot(d, d);
                 const Reference H = std::fabs(o.x * d.x) + std::fabs(o.y * d.y) + std::fabs(o.z * d.z);
                 const Reference C = dot(o, o);
-                CHECK(std::fabs(Reference(h.t) - hr.t) <= root_error_bound(A, H, C, hr.t, slope, u));
+                const Reference bound = root_error_bound(A, H, C, hr.t, slope, u);
+                CHECK(std::fabs(Reference(h.t) - hr.t) <= bound);
+                stats.add(std::fabs(Reference(h.t) - hr.t), bound);
                 ++checked;
             }
     CHECK(checked > 1500);
+    INFO("cone error / bound: median " << stats.quantile(0.5) << ", 99th " << stats.quantile(0.99) << ", max " << stats.quantile(1.0));
+    WARN("cone");
 }
 
 namespace {
