@@ -218,10 +218,8 @@ TEMPLATE_TEST_CASE("rays spawned from hit points never find the surface they lef
 }
 
 namespace {
-template <class T>
-using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
-template <class T>
-using Ground = Object<Plane<T>, SimpleMaterial<T>>;
+using test::Ball;
+using test::Ground;
 
 /// Two reflective balls on a reflective floor, every length multiplied by `scale`.
 template <class T>

@@ -10,10 +10,8 @@
 using namespace whitted;
 
 namespace {
-template <class T>
-using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
-template <class T>
-using Ground = Object<Plane<T>, SimpleMaterial<T>>;
+using test::Ball;
+using test::Ground;
 
 template <class T>
 LightingProperties<T> matte(Rgb<T> colour, T reflectivity = 0) {

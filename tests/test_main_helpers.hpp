@@ -4,9 +4,19 @@
 #include <cmath>
 #include <random>
 
+#include <whitted/material/simple_material.hpp>
 #include <whitted/math/vec3.hpp>
+#include <whitted/scene/object.hpp>
+#include <whitted/shape/plane.hpp>
+#include <whitted/shape/sphere.hpp>
 
 namespace whitted::test {
+
+/// The object types most tests build scenes from.
+template <class T>
+using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
+template <class T>
+using Ground = Object<Plane<T>, SimpleMaterial<T>>;
 
 /// Reference arithmetic for float and double results.
 using Reference = long double;

@@ -3,6 +3,8 @@
 // number, an unknown flag or a missing value is a one-line error naming the flag.
 
 #include <charconv>
+#include <cstdio>
+#include <exception>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -142,6 +144,21 @@ inline void validate(const CommonOptions& o) {
         o.settings.validate();
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
+    }
+}
+
+/// Runs a program's body and turns what it throws into a one-line error: exit 2 for bad usage,
+/// 1 for anything else. `body` returns the exit code.
+template <class Body>
+int guarded_main(const char* program, Body&& body) {
+    try {
+        return body();
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 1;
     }
 }
 

@@ -87,7 +87,7 @@ void render_to_file(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
+    return whitted::cli::guarded_main(program, [&] {
         const Options o = parse(argc, argv);
         if (o.help) {
             print_help();
@@ -96,11 +96,5 @@ int main(int argc, char** argv) {
         if (o.common.double_precision) render_to_file<double>(o);
         else render_to_file<float>(o);
         return 0;
-    } catch (const whitted::cli::UsageError& e) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
-        return 1;
-    }
+    });
 }

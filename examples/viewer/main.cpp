@@ -452,7 +452,7 @@ bool run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
+    return cli::guarded_main(program, [&] {
         const Options o = parse(argc, argv);
         if (o.help) {
             print_help();
@@ -460,11 +460,5 @@ int main(int argc, char** argv) {
         }
         const bool ok = o.common.double_precision ? run<double>(o) : run<float>(o);
         return ok ? 0 : 1;
-    } catch (const cli::UsageError& e) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: %s\n", program, e.what());
-        return 1;
-    }
+    });
 }
