@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <whitted/whitted.hpp>
@@ -178,4 +179,51 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes",
         if (tree.root()->hit) CHECK(text.find("-> hit \"" + tree.root()->object + "\"") != std::string::npos);
     }
     CHECK(with_children > 50);
+}
+
+TEST_CASE("pixel samples are stratified, deterministic and centred for one sample", "[render][spp]") {
+    CHECK(pixel_sample(0, 1) == std::pair{0.5, 0.5});
+    for (unsigned n : {4u, 16u, 64u}) {
+        std::vector<int> rows(n, 0), cols(n, 0);
+        for (unsigned i = 0; i < n; ++i) {
+            const auto [x, y] = pixel_sample(i, n);
+            REQUIRE(x >= 0.0);
+            REQUIRE(x < 1.0);
+            REQUIRE(y >= 0.0);
+            REQUIRE(y < 1.0);
+            ++cols[std::size_t(x * n)];
+            ++rows[std::size_t(y * n)];
+        }
+        CHECK(std::all_of(rows.begin(), rows.end(), [](int c) { return c == 1; }));
+        CHECK(std::all_of(cols.begin(), cols.end(), [](int c) { return c == 1; }));
+    }
+}
+
+TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample image", "[render][spp]", float, double) {
+    using T = TestType;
+    const auto lab = scenes::make_lab_demo<T>(0.3);
+    const Camera<T> cam = lab.rig.camera(T(4) / T(3));
+    auto image_with = [&](int spp) {
+        Settings s;
+        s.samples_per_pixel = spp;
+        Image image(40, 30);
+        render(lab.scene, cam, s, image);
+        return image;
+    };
+    const Image reference = image_with(256);
+    auto rmse = [&](const Image& a) {
+        double sum = 0;
+        for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+            const Rgb<float> d = a.pixels()[i] - reference.pixels()[i];
+            sum += double(d.r * d.r + d.g * d.g + d.b * d.b) / 3;
+        }
+        return std::sqrt(sum / double(a.pixels().size()));
+    };
+    const double e1 = rmse(image_with(1)), e4 = rmse(image_with(4)), e16 = rmse(image_with(16));
+    CHECK(e4 < 0.8 * e1);
+    CHECK(e16 < 0.8 * e4);
+    // One sample is the pixel centre: the default image.
+    Image centre(40, 30);
+    render(lab.scene, cam, Settings{}, centre);
+    CHECK(image_with(1).pixels() == centre.pixels());
 }

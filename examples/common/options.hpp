@@ -70,6 +70,7 @@ inline constexpr std::string_view common_flags_help =
     "  --max-depth N           reflection bounces (default 5)\n"
     "  --min-contribution X    smallest weight of a secondary ray (default 0.01)\n"
     "  --octaves N             noise octaves of procedural materials (default 4)\n"
+    "  --spp N                 stratified samples per pixel, averaged (default 1)\n"
     "  --no-shadows            light every point as if unblocked\n"
     "  --no-reflections        cast no reflected rays\n"
     "  --no-refraction         cast no transmitted rays through glass\n"
@@ -97,6 +98,7 @@ inline bool parse_common_flag(std::span<const std::string_view> args, std::size_
     else if (flag == "--max-depth") o.settings.max_depth = parse_number<int>(flag, value());
     else if (flag == "--min-contribution") o.settings.min_contribution = parse_number<double>(flag, value());
     else if (flag == "--octaves") o.settings.material.noise_octaves = parse_number<int>(flag, value());
+    else if (flag == "--spp") o.settings.samples_per_pixel = parse_number<int>(flag, value());
     else if (flag == "--no-shadows") o.settings.shadows = false;
     else if (flag == "--no-reflections") o.settings.reflections = false;
     else if (flag == "--no-refraction") o.settings.refraction = false;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "camera.hpp"
@@ -52,6 +53,22 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
     work(0);
 }
 
+/// Position of sample i of n inside a pixel: x = (i + ½)/n and y the base-2 radical inverse of
+/// i, shifted by ½/n. Every horizontal and every vertical stratum of width 1/n holds exactly one
+/// sample when n is a power of two (a (0, 2)-sequence), the pattern is deterministic, and one
+/// sample sits at the pixel centre.
+inline std::pair<double, double> pixel_sample(unsigned i, unsigned n) {
+    unsigned bits = i;
+    bits = (bits << 16u) | (bits >> 16u);
+    bits = ((bits & 0x00ff00ffu) << 8u) | ((bits & 0xff00ff00u) >> 8u);
+    bits = ((bits & 0x0f0f0f0fu) << 4u) | ((bits & 0xf0f0f0f0u) >> 4u);
+    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xccccccccu) >> 2u);
+    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xaaaaaaaau) >> 1u);
+    const double radical_inverse = double(bits) * 0x1p-32;
+    const double y = radical_inverse + 0.5 / double(n);
+    return {(double(i) + 0.5) / double(n), y < 1.0 ? y : y - 1.0};
+}
+
 struct NoThreadGuard {};
 
 template <class SceneT>
@@ -60,7 +77,8 @@ auto thread_guard(const SceneT& scene) {
     else return NoThreadGuard{};
 }
 
-/// Renders one sample through each pixel centre. `recorders[i]` (if given) observes thread i.
+/// Renders `settings.samples_per_pixel` stratified samples per pixel (one, at the centre, by
+/// default) and stores their mean. `recorders[i]` (if given) observes thread i.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
 void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
             Image& image, const RenderOptions& options = {}, std::vector<Recorder>* recorders = nullptr) {
@@ -68,6 +86,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     settings.validate();
     const int threads = resolve_thread_count(options.threads);
     if (recorders) recorders->assign(std::size_t(threads), Recorder{});
+    const unsigned spp = unsigned(settings.samples_per_pixel);
     const T inv_w = T(1) / T(image.width());
     const T inv_h = T(1) / T(image.height());
     parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
@@ -79,9 +98,13 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            [[maybe_unused]] const auto mode = thread_guard(scene);
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
-                                   const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);
-                                   const Rgb<T> c = trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
-                                   image.at(x, y) = Rgb<float>(c);
+                                   Rgb<T> sum{T(0)};
+                                   for (unsigned s = 0; s < spp; ++s) {
+                                       const auto [dx, dy] = pixel_sample(s, spp);
+                                       const Ray<T> ray = camera.ray((T(x) + T(dx)) * inv_w, (T(y) + T(dy)) * inv_h);
+                                       sum += trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
+                                   }
+                                   image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
                                }
                            if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                        });

@@ -27,12 +27,15 @@ struct Settings {
     bool tinted_shadows = true;     ///< shadows of transparent objects let their colour through
     FresnelModel fresnel = FresnelModel::none;  ///< the lab's model by default
     RayOffset ray_offset = RayOffset::error_bound;
+    int samples_per_pixel = 1;      ///< stratified samples averaged per pixel (anti-aliasing)
     MaterialOptions material{};
 
     void validate() const {
         if (max_depth < 0 || max_depth > 64) throw std::invalid_argument("settings: max_depth must lie in [0, 64]");
         if (!(min_contribution >= 0.0 && min_contribution <= 1.0))
             throw std::invalid_argument("settings: min_contribution must lie in [0, 1]");
+        if (samples_per_pixel < 1 || samples_per_pixel > 1024)
+            throw std::invalid_argument("settings: samples per pixel must lie in [1, 1024]");
         if (material.noise_octaves < 1 || material.noise_octaves > 16)
             throw std::invalid_argument("settings: noise octaves must lie in [1, 16]");
     }
