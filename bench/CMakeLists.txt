@@ -1,3 +1,9 @@
+# The speed/accuracy study (bench/tradeoff.sh runs it and adds FLIP); needs only image_io.
+if(TARGET whitted::image_io)
+    add_executable(whitted-tradeoff tradeoff.cpp)
+    target_link_libraries(whitted-tradeoff PRIVATE whitted::image_io whitted_scenes whitted_project_options)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
     message(STATUS "whitted: Google Benchmark not found; bench/ is not built (install libbenchmark-dev)")

@@ -12,7 +12,7 @@ packages=(
   libsdl2-dev                # the viewer
   libbenchmark-dev           # bench/
   xvfb x11-apps imagemagick xdotool  # headless window tests
-  gnuplot-nox                # plots in docs/
+  gnuplot-nox python3-venv   # plots and the FLIP study in docs/
 )
 
 missing=()

@@ -227,3 +227,15 @@ TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample imag
     render(lab.scene, cam, Settings{}, centre);
     CHECK(image_with(1).pixels() == centre.pixels());
 }
+
+TEST_CASE("presets are valid settings ordered from fast to accurate", "[render][presets]") {
+    const Settings realtime = preset("realtime"), balanced = preset("balanced"), reference = preset("reference");
+    CHECK_NOTHROW(realtime.validate());
+    CHECK_NOTHROW(balanced.validate());
+    CHECK_NOTHROW(reference.validate());
+    CHECK(realtime.samples_per_pixel < balanced.samples_per_pixel);
+    CHECK(balanced.samples_per_pixel < reference.samples_per_pixel);
+    CHECK(reference.min_contribution == 0.0);
+    CHECK(reference.fresnel == FresnelModel::exact);
+    CHECK_THROWS_WITH(preset("fast"), Catch::Contains("unknown preset 'fast'"));
+}

@@ -65,6 +65,7 @@ inline bool use_embree(const CommonOptions& o, std::size_t object_count) {
 
 inline constexpr std::string_view common_flags_help =
     "  --scene NAME            scene to render (default lab-demo)\n"
+    "  --preset NAME           realtime, balanced or reference settings (flags after it adjust them)\n"
     "  --width W, --height H   image size in pixels (default 640x480)\n"
     "  --time T                animation time in seconds (default 0)\n"
     "  --max-depth N           reflection bounces (default 5)\n"
@@ -91,6 +92,13 @@ inline bool parse_common_flag(std::span<const std::string_view> args, std::size_
         return args[++i];
     };
     if (flag == "--scene") o.scene = std::string(value());
+    else if (flag == "--preset") {
+        try {
+            o.settings = preset(value());
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--preset: ") + e.what());
+        }
+    }
     else if (flag == "--width") o.width = parse_number<int>(flag, value());
     else if (flag == "--height") o.height = parse_number<int>(flag, value());
     else if (flag == "--time") o.time = parse_number<double>(flag, value());

@@ -40,6 +40,8 @@ struct Options {
 Options parse(int argc, char** argv) {
     std::vector<std::string_view> args(argv + 1, argv + argc);
     Options o;
+    // A still image is worth anti-aliasing: the renderer starts from the balanced preset.
+    o.common.settings = whitted::preset("balanced");
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (whitted::cli::parse_common_flag(args, i, o.common)) continue;
         if (args[i] == "--help" || args[i] == "-h") o.help = true;

@@ -19,6 +19,7 @@ expect_failure("negative contribution is rejected" "min_contribution must lie" $
 expect_failure("unknown fresnel model is rejected" "--fresnel: 'fancy' is not one of" ${render} --fresnel fancy --out ${scratch}/never.png)
 expect_failure("unknown accel is rejected" "--accel: 'kd' is not one of" ${render} --accel kd --out ${scratch}/never.png)
 expect_failure("a malformed spheres:N is rejected" "N must be a whole number" ${render} --scene spheres:lots --out ${scratch}/never.png)
+expect_failure("unknown preset is rejected" "unknown preset 'fast'" ${render} --preset fast --out ${scratch}/never.png)
 expect_failure("missing output is rejected" "--out FILE is required" ${render} --scene lab-demo)
 expect_failure("unwritable directory is reported" "cannot write" ${render} --width 8 --height 8 --out /nonexistent-dir/never.png)
 expect_failure("unknown extension is reported" "no image format" ${render} --width 8 --height 8 --out ${scratch}/never.unknownext)

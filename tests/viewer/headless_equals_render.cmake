@@ -2,7 +2,7 @@
 # on exactly the image whitted-render writes for the same scene, time, camera and settings.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-set(args --scene ${SCENE} --width 160 --height 120 --time 0.3 --yaw -0.9 --pitch 0.25 --max-depth 4 --octaves 3)
+set(args --scene ${SCENE} --preset realtime --width 160 --height 120 --time 0.3 --yaw -0.9 --pitch 0.25 --max-depth 4 --octaves 3)
 execute_process(COMMAND ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${VIEWER} ${args} --paused --frames 30 --screenshot ${WORK}/viewer.exr
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -7,7 +7,7 @@ set -euo pipefail
 viewer=$1 render=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 export SDL_RENDER_DRIVER=software
-common=(--scene lab-demo --width 320 --height 240 --time 0.3)
+common=(--scene lab-demo --preset realtime --width 320 --height 240 --time 0.3)
 "$render" "${common[@]}" --out expected.png >/dev/null
 
 xvfb-run -a -s "-screen 0 320x240x24" bash -c '

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "../material/material.hpp"
@@ -40,5 +41,32 @@ struct Settings {
             throw std::invalid_argument("settings: noise octaves must lie in [1, 16]");
     }
 };
+
+/// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md, measured on
+/// the project's 2-core machine at 160×120 against a 64-sample double reference):
+/// - realtime: the default knobs; the fastest setting whose error is within 10 % (FLIP) of the
+///   best one-sample configuration on every lab scene.
+/// - balanced: 4 stratified samples per pixel and Schlick's Fresnel: about 4× the time of
+///   realtime for the largest error drop on the front (the first anti-aliasing step).
+/// - reference: what the study compares against: 64 samples, 8 octaves, depth 32, no cut-off,
+///   exact Fresnel. (Use --precision double with it for the study's reference exactly.)
+inline Settings preset(std::string_view name) {
+    Settings s;
+    if (name == "realtime") return s;
+    if (name == "balanced") {
+        s.samples_per_pixel = 4;
+        s.fresnel = FresnelModel::schlick;
+        return s;
+    }
+    if (name == "reference") {
+        s.samples_per_pixel = 64;
+        s.max_depth = 32;
+        s.min_contribution = 0;
+        s.material.noise_octaves = 8;
+        s.fresnel = FresnelModel::exact;
+        return s;
+    }
+    throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: realtime, balanced, reference)");
+}
 
 }  // namespace whitted
