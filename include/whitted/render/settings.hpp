@@ -42,20 +42,22 @@ struct Settings {
     }
 };
 
-/// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md, measured on
-/// the project's 2-core machine at 160×120 against a 64-sample double reference):
-/// - realtime: the default knobs; the fastest setting whose error is within 10 % (FLIP) of the
-///   best one-sample configuration on every lab scene.
-/// - balanced: 4 stratified samples per pixel and Schlick's Fresnel: about 4× the time of
-///   realtime for the largest error drop on the front (the first anti-aliasing step).
+/// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md: the project's
+/// 2-core machine, 160×120, against a 64-sample double reference, FLIP as the error):
+/// - realtime: the defaults (one sample, 4 octaves, depth 5, min contribution 0.01). Lowering
+///   octaves or depth below them raises FLIP by 60–90 %; 8 octaves lower it by 20–30 % for
+///   30–40 % more time. It is the setting the viewer and the performance bar use.
+/// - balanced: 4 stratified samples and exact Fresnel: on the front for all four lab scenes, at
+///   about 4× the time of realtime for the largest error drop (FLIP 0.039–0.046 against
+///   0.062–0.080). The renderer's default.
 /// - reference: what the study compares against: 64 samples, 8 octaves, depth 32, no cut-off,
-///   exact Fresnel. (Use --precision double with it for the study's reference exactly.)
+///   exact Fresnel. (With --precision double it is the study's reference exactly.)
 inline Settings preset(std::string_view name) {
     Settings s;
     if (name == "realtime") return s;
     if (name == "balanced") {
         s.samples_per_pixel = 4;
-        s.fresnel = FresnelModel::schlick;
+        s.fresnel = FresnelModel::exact;
         return s;
     }
     if (name == "reference") {
