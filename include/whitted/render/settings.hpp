@@ -44,12 +44,12 @@ struct Settings {
 
 /// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md: the project's
 /// 2-core machine, 160×120, against a 64-sample double reference, FLIP as the error):
-/// - realtime: the defaults (one sample, 4 octaves, depth 5, min contribution 0.01). Lowering
-///   octaves or depth below them raises FLIP by 60–90 %; 8 octaves lower it by 20–30 % for
-///   30–40 % more time. It is the setting the viewer and the performance bar use.
-/// - balanced: 4 stratified samples and exact Fresnel: on the front for all four lab scenes, at
-///   about 4× the time of realtime for the largest error drop (FLIP 0.039–0.046 against
-///   0.062–0.080). The renderer's default.
+/// - realtime: the defaults (one sample, 4 octaves, depth 5, min contribution 0.01): the fastest
+///   setting with FLIP <= 0.080 on every lab scene (min contribution 0.03 reaches 0.0802 on
+///   lab-glass, depth 2 or fewer octaves far more; fixed offsets meet it 7–10 % faster but lose
+///   robustness at other scales). The viewer's setting and the performance bar's.
+/// - balanced: 4 stratified samples and exact Fresnel: the most accurate setting within a budget
+///   of 5× realtime's frame time on every lab scene (FLIP 0.039–0.046); the renderer's default.
 /// - reference: what the study compares against: 64 samples, 8 octaves, depth 32, no cut-off,
 ///   exact Fresnel. (With --precision double it is the study's reference exactly.)
 inline Settings preset(std::string_view name) {
