@@ -20,6 +20,10 @@ add_executable(whitted-tests
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
+add_executable(whitted-allocation-tests test_allocations.cpp)
+target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+catch_discover_tests(whitted-allocation-tests TEST_PREFIX "allocations: ")
+
 if(TARGET whitted::image_io)
     add_executable(whitted-io-tests test_image_io.cpp)
     target_link_libraries(whitted-io-tests PRIVATE whitted::image_io Catch2::Catch2WithMain whitted_project_options)

@@ -38,6 +38,7 @@
 #include "render/render.hpp"
 #include "render/settings.hpp"
 #include "render/srgb.hpp"
+#include "render/thread_pool.hpp"
 
 // Embree (whitted::embree) and image files (whitted::image_io) have headers of their own:
 // <whitted/embree/embree_scene.hpp>, <whitted/io/image_io.hpp>.

@@ -14,6 +14,7 @@
 #include "camera.hpp"
 #include "image.hpp"
 #include "integrator.hpp"
+#include "thread_pool.hpp"
 
 namespace whitted {
 
@@ -47,6 +48,12 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
         }
     };
     threads = std::clamp(threads, 1, std::max(1, tile_count));
+    ThreadPool& pool = ThreadPool::shared();
+    if (threads <= pool.capacity()) {
+        pool.run(threads, work);  // no thread is started and nothing is allocated per frame
+        return;
+    }
+    // More threads than the machine has: start them for this call.
     std::vector<std::jthread> workers;
     workers.reserve(std::size_t(threads - 1));
     for (int i = 1; i < threads; ++i) workers.emplace_back(work, i);
