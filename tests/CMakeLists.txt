@@ -20,9 +20,13 @@ add_executable(whitted-tests
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
-add_executable(whitted-allocation-tests test_allocations.cpp)
-target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
-catch_discover_tests(whitted-allocation-tests TEST_PREFIX "allocations: ")
+# Counting allocations replaces the global operator new, which the sanitizers also replace: the
+# test runs in the builds without them (release, debug).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_executable(whitted-allocation-tests test_allocations.cpp)
+    target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+    catch_discover_tests(whitted-allocation-tests TEST_PREFIX "allocations: ")
+endif()
 
 if(TARGET whitted::image_io)
     add_executable(whitted-io-tests test_image_io.cpp)
