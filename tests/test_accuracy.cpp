@@ -289,7 +289,6 @@ TEMPLATE_TEST_CASE("refraction exactly at and one ulp either side of the critica
         const T eta2 = T(1);
         // sin θc = η2/η1, the incident direction with that sine and unit length.
         const T sin_c = eta2 / eta1;
-        const T cos_c = std::sqrt((T(1) - sin_c) * (T(1) + sin_c));
         const Vec3<T> n{0, 0, 1};
         for (int ulps : {-1, 0, 1}) {
             const T s = ulps == 0 ? sin_c : std::nextafter(sin_c, ulps > 0 ? T(2) : T(0));
@@ -305,7 +304,6 @@ TEMPLATE_TEST_CASE("refraction exactly at and one ulp either side of the critica
             }
             CHECK(fresnel_reflectance(FresnelModel::exact, r, eta1, eta2) <= T(1));
         }
-        (void)cos_c;
     }
     // Indices very close to 1 barely bend; very large ones bend towards the normal.
     const Vec3<T> in = normalize(Vec3<T>{1, 0, -1});
