@@ -2,9 +2,15 @@
 // Ken Perlin's improved gradient noise (SIGGRAPH 2002) in 1, 2 and 3 dimensions, and the two
 // fractal sums built from it.
 //
-// Determinism: the permutation is shuffled by a fixed integer hash of the seed (SplitMix64 and
-// Fisher–Yates written out here), so a seed gives the same pattern on every platform and
-// standard library.
+// Corner gradients: Perlin picks a corner's gradient through a permutation table. Here the
+// corner's lattice coordinates are hashed instead (a multiply per axis and Wellons' lowbias32
+// finaliser): the same twelve cube-edge gradients, spread as evenly, but computable in SIMD
+// lanes without gathers, so a packet of sample points costs little more than one. The code is
+// written once for any lane type (math/lanes.hpp): float, double and packets share it, and a
+// packet's lanes equal the scalar values (tests/test_noise.cpp).
+//
+// Determinism: the hash depends only on the corner and the seed, so a seed gives the same
+// pattern on every platform and standard library.
 //
 // Far from the origin: the lattice has period 256 in every axis, so each coordinate is first
 // reduced with fmod(x, 256), which is exact in IEEE arithmetic. No integer conversion ever sees
@@ -14,10 +20,10 @@
 // noise there is exactly 0 (docs/materials.md shows the pattern dissolve). Non-finite input
 // gives 0, never NaN.
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 
+#include "../math/lanes.hpp"
 #include "../math/vec3.hpp"
 
 namespace whitted {
@@ -26,101 +32,174 @@ template <class T>
 class PerlinNoise {
 public:
     explicit PerlinNoise(std::uint64_t seed = 0) {
-        std::array<std::uint8_t, 256> p{};
-        for (int i = 0; i < 256; ++i) p[std::size_t(i)] = std::uint8_t(i);
         std::uint64_t state = seed;
-        for (int i = 255; i > 0; --i) {
-            const auto j = std::size_t(splitmix64(state) % std::uint64_t(i + 1));
-            std::swap(p[std::size_t(i)], p[j]);
-        }
-        for (std::size_t i = 0; i < 512; ++i) perm_[i] = p[i & 255];
+        seed_ = std::uint32_t(splitmix64(state) >> 32);
     }
 
     /// 1-D noise in about [−0.5, 0.5]; zero at integers.
     T operator()(T x) const {
         using std::isfinite;
         if (!isfinite(x)) return T(0);
-        const Cell cx = cell(x);
-        const T u = fade(cx.frac);
-        return lerp(grad1(perm_[cx.index], cx.frac), grad1(perm_[cx.index + 1], cx.frac - T(1)), u);
+        return lattice1(reduce(x));
     }
 
     /// 2-D noise in about [−1, 1]; zero at lattice points.
     T operator()(T x, T y) const {
         using std::isfinite;
         if (!isfinite(x) || !isfinite(y)) return T(0);
-        const Cell cx = cell(x), cy = cell(y);
-        const T u = fade(cx.frac), v = fade(cy.frac);
-        const int a = perm_[cx.index] + cy.index, b = perm_[cx.index + 1] + cy.index;
-        const T fx = cx.frac, fy = cy.frac;
-        return lerp(lerp(grad2(perm_[a], fx, fy), grad2(perm_[b], fx - 1, fy), u),
-                    lerp(grad2(perm_[a + 1], fx, fy - 1), grad2(perm_[b + 1], fx - 1, fy - 1), u), v);
+        return lattice2(reduce(x), reduce(y));
     }
 
     /// 3-D noise in about [−1, 1]; zero at lattice points.
     T operator()(T x, T y, T z) const {
         using std::isfinite;
         if (!isfinite(x) || !isfinite(y) || !isfinite(z)) return T(0);
-        const Cell cx = cell(x), cy = cell(y), cz = cell(z);
-        const T u = fade(cx.frac), v = fade(cy.frac), w = fade(cz.frac);
-        const T fx = cx.frac, fy = cy.frac, fz = cz.frac;
-        // Hash the eight corners of the cell, as in Perlin's reference implementation.
-        const int a = perm_[cx.index] + cy.index, aa = perm_[a] + cz.index, ab = perm_[a + 1] + cz.index;
-        const int b = perm_[cx.index + 1] + cy.index, ba = perm_[b] + cz.index, bb = perm_[b + 1] + cz.index;
-        return lerp(lerp(lerp(grad3(perm_[aa], fx, fy, fz), grad3(perm_[ba], fx - 1, fy, fz), u),
-                         lerp(grad3(perm_[ab], fx, fy - 1, fz), grad3(perm_[bb], fx - 1, fy - 1, fz), u), v),
-                    lerp(lerp(grad3(perm_[aa + 1], fx, fy, fz - 1), grad3(perm_[ba + 1], fx - 1, fy, fz - 1), u),
-                         lerp(grad3(perm_[ab + 1], fx, fy - 1, fz - 1), grad3(perm_[bb + 1], fx - 1, fy - 1, fz - 1), u),
-                         v),
+        return lattice3(reduce(x), reduce(y), reduce(z));
+    }
+
+    /// 3-D noise of a packet of points. Lanes beyond 2^30 or not finite (rare: they need the
+    /// period reduction) are evaluated one by one.
+    template <class V>
+        requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
+    V operator()(const V& x, const V& y, const V& z) const {
+        using std::fabs;
+        const V limit(T(1 << 30));  // false for NaN and ±∞ as well
+        if (all((fabs(x) < limit) && (fabs(y) < limit) && (fabs(z) < limit))) return lattice3(x, y, z);
+        V result;
+        for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]), T(y[i]), T(z[i]));
+        return result;
+    }
+
+    template <class V>
+    V operator()(const Vec3<V>& p) const {
+        return (*this)(p.x, p.y, p.z);
+    }
+
+private:
+    // Odd multipliers that spread the 256 lattice indices of each axis over all 32 bits.
+    static constexpr std::uint32_t step_x = 0x9E3779B1u, step_y = 0x85EBCA77u, step_z = 0xC2B2AE3Du;
+
+    /// x reduced into [0, 256) when beyond 2^30 (exact, but slow); unchanged otherwise.
+    static T reduce(T x) {
+        using std::fabs;
+        using std::fmod;
+        if (fabs(x) < T(1 << 30)) return x;
+        x = fmod(x, T(256));  // in (−256, 256)
+        return x < T(0) ? x + T(256) : x;
+    }
+
+    /// Lattice cell of x (|x| < 2^30): its corner index in [0, 255] times the axis step, the next
+    /// corner's, and the position inside the cell in [0, 1].
+    template <class V>
+    struct Cell {
+        typename Lanes<V>::UInt lo, hi;
+        V frac;
+    };
+    template <class V>
+    static Cell<V> cell(const V& x, std::uint32_t step) {
+        // floor() fits an int here and x − ⌊x⌋ is exact.
+        const V base = lane_floor(x);
+        const auto index = to_int(base) & 255;
+        return {to_unsigned<V>(index) * step, to_unsigned<V>((index + 1) & 255) * step, x - base};
+    }
+
+    /// Wellons' lowbias32: every input bit affects every output bit.
+    template <class U>
+    static U mix(U h) {
+        h ^= h >> 16;
+        h *= 0x7feb352du;
+        h ^= h >> 15;
+        h *= 0x846ca68bu;
+        h ^= h >> 16;
+        return h;
+    }
+
+    template <class V>
+    static V fade(const V& t) {
+        return t * t * t * (t * (t * T(6) - T(15)) + T(10));
+    }
+
+    template <class V>
+    V lattice1(const V& x) const {
+        const Cell<V> cx = cell(x, step_x);
+        return lerp(grad1(mix(cx.lo + seed_), cx.frac), grad1(mix(cx.hi + seed_), cx.frac - T(1)), fade(cx.frac));
+    }
+
+    template <class V>
+    V lattice2(const V& x, const V& y) const {
+        const Cell<V> cx = cell(x, step_x), cy = cell(y, step_y);
+        const V u = fade(cx.frac), v = fade(cy.frac);
+        const V fx = cx.frac, fy = cy.frac;
+        auto corner = [&](const auto& hx, const auto& hy, const V& dx, const V& dy) {
+            return grad2(mix(hx + hy + seed_), dx, dy);
+        };
+        return lerp(lerp(corner(cx.lo, cy.lo, fx, fy), corner(cx.hi, cy.lo, fx - T(1), fy), u),
+                    lerp(corner(cx.lo, cy.hi, fx, fy - T(1)), corner(cx.hi, cy.hi, fx - T(1), fy - T(1)), u), v);
+    }
+
+    template <class V>
+    V lattice3(const V& x, const V& y, const V& z) const {
+        const Cell<V> cx = cell(x, step_x), cy = cell(y, step_y), cz = cell(z, step_z);
+        const V u = fade(cx.frac), v = fade(cy.frac), w = fade(cz.frac);
+        const V x0 = cx.frac, y0 = cy.frac, z0 = cz.frac;
+        const V x1 = x0 - T(1), y1 = y0 - T(1), z1 = z0 - T(1);
+        // The y and z parts of the corner hashes, shared by the x pairs.
+        const auto yz00 = cy.lo + cz.lo + seed_, yz10 = cy.hi + cz.lo + seed_;
+        const auto yz01 = cy.lo + cz.hi + seed_, yz11 = cy.hi + cz.hi + seed_;
+        auto corner = [&](const auto& hx, const auto& hyz, const V& dx, const V& dy, const V& dz) {
+            return grad3(mix(hx + hyz), dx, dy, dz);
+        };
+        return lerp(lerp(lerp(corner(cx.lo, yz00, x0, y0, z0), corner(cx.hi, yz00, x1, y0, z0), u),
+                         lerp(corner(cx.lo, yz10, x0, y1, z0), corner(cx.hi, yz10, x1, y1, z0), u), v),
+                    lerp(lerp(corner(cx.lo, yz01, x0, y0, z1), corner(cx.hi, yz01, x1, y0, z1), u),
+                         lerp(corner(cx.lo, yz11, x0, y1, z1), corner(cx.hi, yz11, x1, y1, z1), u), v),
                     w);
     }
 
-    T operator()(const Vec3<T>& p) const { return (*this)(p.x, p.y, p.z); }
-
-private:
-    struct Cell {
-        int index;  ///< lattice cell in [0, 255]
-        T frac;     ///< position inside the cell, in [0, 1]
-    };
-
-    static Cell cell(T x) {
-        using std::fabs;
-        using std::floor;
-        using std::fmod;
-        // Near the origin floor() fits an int and the fractional part x − ⌊x⌋ is exact. Beyond
-        // 2^30 the coordinate is first reduced modulo the period (exact, but slow).
-        if (!(fabs(x) < T(1 << 30))) {
-            x = fmod(x, T(256));  // in (−256, 256)
-            if (x < T(0)) x += T(256);
-        }
-        const T base = floor(x);
-        return {int(base) & 255, x - base};
-    }
-
-    static constexpr T fade(T t) { return t * t * t * (t * (t * T(6) - T(15)) + T(10)); }
-
-    static constexpr T grad1(int hash, T x) {
+    template <class V>
+    static V grad1(const typename Lanes<V>::UInt& hash, const V& x) {
         // Sixteen gradients evenly spread over [−1, 1], none zero.
-        return (T(hash & 15) - T(7.5)) / T(7.5) * x;
+        return (to_real<V>(to_signed<V>(hash >> 28)) - T(7.5)) / T(7.5) * x;
     }
-    // Gradients are looked up in small tables rather than chosen by branches: the corner hashes
-    // of random sample points are unpredictable, and a mispredicted branch per corner costs
-    // several times the arithmetic (measured: 208 ns per 3-D sample with branches, see
-    // docs/materials.md for the table version).
-    static constexpr T grad2(int hash, T x, T y) {
+
+    template <class V>
+    static V grad2(const typename Lanes<V>::UInt& hash, const V& x, const V& y) {
         // Eight directions: the axes and the diagonals, all of unit length.
         constexpr T d = T(0.70710678118654752);
         constexpr T gx[8] = {1, -1, 0, 0, d, d, -d, -d};
         constexpr T gy[8] = {0, 0, 1, -1, d, -d, d, -d};
-        return gx[hash & 7] * x + gy[hash & 7] * y;
+        if constexpr (is_packet_v<V>) {
+            V r;
+            for (int i = 0; i < Lanes<V>::size; ++i) {
+                const std::uint32_t h = hash[i] >> 29;
+                r[i] = gx[h] * x[i] + gy[h] * y[i];
+            }
+            return r;
+        } else {
+            const std::uint32_t h = hash >> 29;
+            return gx[h] * x + gy[h] * y;
+        }
     }
-    static constexpr T grad3(int hash, T x, T y, T z) {
-        // Perlin's twelve cube-edge directions, four of them repeated to fill sixteen.
-        constexpr T gx[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
-        constexpr T gy[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
-        constexpr T gz[16] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
-        const int h = hash & 15;
-        return gx[h] * x + gy[h] * y + gz[h] * z;
+
+    /// Perlin's twelve cube-edge directions, four of them repeated to fill sixteen.
+    template <class V>
+    static V grad3(const typename Lanes<V>::UInt& hash, const V& x, const V& y, const V& z) {
+        if constexpr (is_packet_v<V>) {
+            // Branch-free over lanes: the gradient is ±u ± v with u, v two of x, y, z.
+            const auto h = to_signed<V>(hash >> 28);
+            const V code = to_real<V>(h);
+            const V u = select(code < T(8), x, y);
+            const V v = select(code < T(4), y, select(either(code == T(12), code == T(14)), x, z));
+            return (T(1) - T(2) * to_real<V>(h & 1)) * u + (T(1) - to_real<V>(h & 2)) * v;
+        } else {
+            // One scalar: small tables beat the branches (the corner hashes of random points are
+            // unpredictable; a branch per corner cost 5.6x, docs/materials.md).
+            constexpr T gx[16] = {1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0};
+            constexpr T gy[16] = {1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1};
+            constexpr T gz[16] = {0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1};
+            const std::uint32_t h = hash >> 28;
+            return gx[h] * x + gy[h] * y + gz[h] * z;
+        }
     }
 
     static std::uint64_t splitmix64(std::uint64_t& state) {
@@ -130,7 +209,7 @@ private:
         return z ^ (z >> 31);
     }
 
-    std::array<std::uint8_t, 512> perm_{};
+    std::uint32_t seed_ = 0;
 };
 
 /// How octaves of noise are summed: frequency × lacunarity and amplitude × gain per octave.
@@ -149,9 +228,10 @@ struct Fractal {
 };
 
 /// Fractal Brownian motion: Σ gain^k · noise(lacunarity^k · p).
-template <class T>
-T fractal_sum(const PerlinNoise<T>& noise, const Vec3<T>& p, const Fractal<T>& f) {
-    T sum = 0, amplitude = 1, frequency = 1;
+template <class T, class V>
+V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
+    V sum(T(0));
+    T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
         sum += amplitude * noise(p * frequency);
         amplitude *= f.gain;
@@ -161,10 +241,11 @@ T fractal_sum(const PerlinNoise<T>& noise, const Vec3<T>& p, const Fractal<T>& f
 }
 
 /// Perlin's turbulence: Σ gain^k · |noise(lacunarity^k · p)|, creased where the noise is 0.
-template <class T>
-T turbulence(const PerlinNoise<T>& noise, const Vec3<T>& p, const Fractal<T>& f) {
+template <class T, class V>
+V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
     using std::fabs;
-    T sum = 0, amplitude = 1, frequency = 1;
+    V sum(T(0));
+    T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
         sum += amplitude * fabs(noise(p * frequency));
         amplitude *= f.gain;

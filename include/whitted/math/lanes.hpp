@@ -1,0 +1,132 @@
+#pragma once
+// Lanes: the scalar types the geometry and noise code is written for. A "lane type" V is either
+// a plain floating-point scalar (float, double: one lane) or a SIMD packet of them
+// (`Packet<T>`, std::experimental::native_simd: 8 floats with AVX2, 16 with AVX-512). Code that
+// is written with `select`, `any`, `to_int` and the std:: maths functions found by ADL compiles
+// for both, so the packet path and the scalar path are one implementation.
+//
+// `Lanes<V>` names what goes with a lane type: its scalar, its mask (bool for scalars), and the
+// integer lanes of the same width that hashing needs.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <experimental/simd>
+#include <type_traits>
+
+#include "scalar.hpp"
+
+namespace whitted {
+
+namespace stdx = std::experimental;
+
+#ifdef WHITTED_PACKET_WIDTH
+/// A packet of a fixed number of lanes, chosen at configure time (measured in bench/).
+template <class T>
+using Packet = stdx::simd<T, stdx::simd_abi::deduce_t<T, WHITTED_PACKET_WIDTH>>;
+#else
+/// The widest packet the target's vector unit holds natively.
+template <class T>
+using Packet = stdx::native_simd<T>;
+#endif
+
+template <class V>
+struct Lanes {
+    using Scalar = V;
+    using Mask = bool;
+    using Int = std::int32_t;
+    using UInt = std::uint32_t;
+    static constexpr int size = 1;
+};
+
+template <class T, class Abi>
+struct Lanes<stdx::simd<T, Abi>> {
+    using Scalar = T;
+    using Mask = stdx::simd_mask<T, Abi>;
+    using Int = stdx::rebind_simd_t<std::int32_t, stdx::simd<T, Abi>>;
+    using UInt = stdx::rebind_simd_t<std::uint32_t, stdx::simd<T, Abi>>;
+    static constexpr int size = int(stdx::simd_size_v<T, Abi>);
+};
+
+template <class V>
+inline constexpr bool is_packet_v = stdx::is_simd_v<V>;
+
+template <class V>
+using MaskOf = typename Lanes<V>::Mask;
+
+// --- masks --------------------------------------------------------------------------------
+
+constexpr bool any(bool m) { return m; }
+constexpr bool all(bool m) { return m; }
+constexpr bool none(bool m) { return !m; }
+template <class T, class Abi>
+bool any(const stdx::simd_mask<T, Abi>& m) { return stdx::any_of(m); }
+template <class T, class Abi>
+bool all(const stdx::simd_mask<T, Abi>& m) { return stdx::all_of(m); }
+template <class T, class Abi>
+bool none(const stdx::simd_mask<T, Abi>& m) { return stdx::none_of(m); }
+
+/// a || b for scalars, lane-wise a | b for masks.
+template <class M>
+M either(const M& a, const M& b) {
+    if constexpr (std::is_same_v<M, bool>) return a || b;
+    else return a | b;
+}
+
+/// Lane-wise `m ? a : b` for packets (the scalar overload lives in scalar.hpp).
+template <class T, class Abi>
+stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a,
+                          const stdx::simd<T, Abi>& b) {
+    stdx::simd<T, Abi> r = b;
+    where(m, r) = a;
+    return r;
+}
+
+// --- conversions between real and integer lanes ---------------------------------------------
+//
+// GCC 12's AVX-512 intrinsics (roundscale, cvttpd2dq) start from an "undefined" register that
+// -Wuninitialized reports once inlined; the warning names no defect of ours and is silenced for
+// these wrappers only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
+template <class V>
+V lane_floor(const V& x) {
+    using std::floor;
+    return floor(x);
+}
+
+/// Truncation to 32-bit integer lanes; the caller keeps |x| < 2^31.
+template <class V>
+typename Lanes<V>::Int to_int(const V& x) {
+    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(x);
+    else return static_cast<std::int32_t>(x);
+}
+
+template <class V>
+V to_real(const typename Lanes<V>::Int& i) {
+    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<V>(i);
+    else return static_cast<V>(i);
+}
+
+template <class V>
+typename Lanes<V>::UInt to_unsigned(const typename Lanes<V>::Int& i) {
+    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::UInt>(i);
+    else return static_cast<std::uint32_t>(i);
+}
+
+template <class V>
+typename Lanes<V>::Int to_signed(const typename Lanes<V>::UInt& u) {
+    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(u);
+    else return static_cast<std::int32_t>(u);
+}
+
+#pragma GCC diagnostic pop
+
+/// A lane type holding `value` in every lane.
+template <class V>
+constexpr V splat(typename Lanes<V>::Scalar value) {
+    return V(value);
+}
+
+}  // namespace whitted
