@@ -1,4 +1,6 @@
-// One frame of the lab demo on all cores: ms per frame and rays per second, by kind.
+// One frame of the lab demo: ms per frame and rays per second, by kind, for the packet and the
+// scalar path and for one and two threads. Compare variants within one run, ideally with
+// --benchmark_enable_random_interleaving=true --benchmark_repetitions=N.
 #include <benchmark/benchmark.h>
 
 #include <type_traits>
@@ -11,6 +13,7 @@
 namespace {
 using namespace whitted;
 
+/// Arguments: width, height, packets (1) or scalar (0), threads (0: all cores).
 template <class T>
 void BM_LabDemoFrame(benchmark::State& state) {
     const int width = int(state.range(0)), height = int(state.range(1));
@@ -19,8 +22,11 @@ void BM_LabDemoFrame(benchmark::State& state) {
     Image image(width, height);
     std::vector<RayCounter> counters;
     RayCounter total;
+    RenderOptions options;
+    options.packets = state.range(2) != 0;
+    options.threads = int(state.range(3));
     for (auto _ : state) {
-        render(lab.scene, camera, Settings{}, image, {}, &counters);
+        render(lab.scene, camera, Settings{}, image, options, &counters);
         for (const auto& c : counters) total += c;
         benchmark::ClobberMemory();
     }
@@ -72,6 +78,20 @@ void BM_LabGlassFrame(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_LabGlassFrame, float)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_LabDemoFrame, double)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)
+    ->ArgNames({"w", "h", "packets", "threads"})
+    ->Args({640, 480, 1, 0})
+    ->Args({640, 480, 0, 0})
+    ->Args({1280, 720, 1, 0})
+    ->Args({1280, 720, 0, 0})
+    ->Args({640, 480, 1, 1})
+    ->Args({640, 480, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_TEMPLATE(BM_LabDemoFrame, double)
+    ->ArgNames({"w", "h", "packets", "threads"})
+    ->Args({640, 480, 1, 0})
+    ->Args({640, 480, 0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 }  // namespace

@@ -5,15 +5,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "../math/lanes.hpp"
 #include "rgb.hpp"
 
 namespace whitted {
 
+/// T is a scalar, or a packet of one value per lane.
 template <class T>
 struct LightingProperties {
-    Rgb<T> ambient{T(0.1)};
-    Rgb<T> diffuse{T(0.7)};
-    Rgb<T> specular{T(0.3)};
+    using S = typename Lanes<T>::Scalar;
+    Rgb<T> ambient{T(S(0.1))};
+    Rgb<T> diffuse{T(S(0.7))};
+    Rgb<T> specular{T(S(0.3))};
     T shininess = T(32);     ///< Phong exponent
     T reflectivity = T(0);   ///< weight of the mirror-reflected ray
     Rgb<T> transparency{T(0)};  ///< per-channel weight of the transmitted ray (tinted glass)
@@ -31,6 +34,13 @@ constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const Ligh
             lerp(a.specular, b.specular, weight), lerp(a.shininess, b.shininess, weight),
             lerp(a.reflectivity, b.reflectivity, weight), lerp(a.transparency, b.transparency, weight),
             lerp(a.index_of_refraction, b.index_of_refraction, weight)};
+}
+
+/// The same properties as another scalar type, or in every lane of a packet (V).
+template <class V, class T>
+LightingProperties<V> splat(const LightingProperties<T>& p) {
+    return {Rgb<V>(p.ambient), Rgb<V>(p.diffuse), Rgb<V>(p.specular), V(p.shininess),
+            V(p.reflectivity), Rgb<V>(p.transparency), V(p.index_of_refraction)};
 }
 
 /// Throws std::invalid_argument naming the first bad coefficient; `who` names the material.

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "../simd/packet.hpp"
 #include "material.hpp"
 #include "noise.hpp"
 
@@ -47,6 +48,23 @@ public:
         return blend(lo.properties, hi.properties, (v - lo.value) / (hi.value - lo.value));
     }
 
+    /// The same map over a packet of values: every segment is blended and the one each lane
+    /// falls in kept, which gives the scalar result lane for lane.
+    template <class V>
+        requires is_packet_v<V>
+    LightingProperties<V> operator()(const V& v) const {
+        LightingProperties<V> result = splat<V>(knots_.front().properties);
+        for (std::size_t i = 1; i < knots_.size(); ++i) {
+            const Knot& lo = knots_[i - 1];
+            const Knot& hi = knots_[i];
+            const auto inside = v > lo.value;
+            if (none(inside)) break;  // knots increase: no lane lies further on
+            const V weight = (v - lo.value) / (hi.value - lo.value);
+            result = select(inside, blend(splat<V>(lo.properties), splat<V>(hi.properties), weight), result);
+        }
+        return select(!(v < knots_.back().value) && (v == v), splat<V>(knots_.back().properties), result);
+    }
+
     const std::vector<Knot>& knots() const { return knots_; }
 
 private:
@@ -75,6 +93,14 @@ public:
     LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const {
         return map_(T(field_(p, o)));
     }
+    /// The same for a packet of points (V), when the field can evaluate one.
+    template <class V>
+        requires(is_packet_v<V> && requires(const Field& f, const SurfacePoint<V>& p, const MaterialOptions& o) {
+                    { f(p, o) } -> std::same_as<V>;
+                })
+    LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
+        return map_(field_(p, o));
+    }
 
     const Field& field() const { return field_; }
     const PiecewiseLinearMap<T>& map() const { return map_; }
@@ -95,11 +121,12 @@ struct MarbleField {
     T gain = T(0.5);
     PerlinNoise<T> noise{1};
 
-    T operator()(const SurfacePoint<T>& p, const MaterialOptions& o) const {
-        using std::sin;
+    /// V is T or a packet of T.
+    template <class V>
+    V operator()(const SurfacePoint<V>& p, const MaterialOptions& o) const {
         const Fractal<T> fractal{o.noise_octaves, T(2), gain};
-        const T turb = turbulence(noise, p.local * noise_scale, fractal);
-        return T(0.5) + T(0.5) * sin(frequency * dot(p.local, direction) + distortion * turb);
+        const V turb = turbulence(noise, p.local * noise_scale, fractal);
+        return T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
     }
 };
 

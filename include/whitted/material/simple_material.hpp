@@ -21,6 +21,11 @@ public:
     }
 
     LightingProperties<T> properties(const SurfacePoint<T>&, const MaterialOptions&) const { return properties_; }
+    /// The same for a packet of points (V): the properties in every lane.
+    template <class V>
+    LightingProperties<V> properties(const SurfacePoint<V>&, const MaterialOptions&) const {
+        return splat<V>(properties_);
+    }
 
 private:
     LightingProperties<T> properties_;

@@ -84,11 +84,19 @@ stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, 
 
 // --- conversions between real and integer lanes ---------------------------------------------
 //
-// GCC 12's AVX-512 intrinsics (roundscale, cvttpd2dq) start from an "undefined" register that
-// -Wuninitialized reports once inlined; the warning names no defect of ours and is silenced for
-// these wrappers only.
+// GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined"
+// register that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no
+// defect of ours and is silenced for these wrappers only. Packet code calls them rather than
+// std::experimental's functions directly.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+template <class V>
+V lane_sqrt(const V& x) {
+    using std::sqrt;
+    return sqrt(x);
+}
 
 template <class V>
 V lane_floor(const V& x) {
@@ -123,10 +131,27 @@ typename Lanes<V>::Int to_signed(const typename Lanes<V>::UInt& u) {
 
 #pragma GCC diagnostic pop
 
-/// A lane type holding `value` in every lane.
+/// sin over lanes. Float packets: reduced to [−π/2, π/2] (Cody–Waite 2π in two parts, exact for
+/// |x| < 2^12) and a degree-11 Taylor polynomial, within 2e-7 of std::sin; std::experimental's
+/// own sin trips the GCC warning above in its out-of-line body. Double packets: std::sin per
+/// lane (accuracy first), scalars: std::sin.
 template <class V>
-constexpr V splat(typename Lanes<V>::Scalar value) {
-    return V(value);
+V lane_sin(const V& x) {
+    if constexpr (!is_packet_v<V>) {
+        using std::sin;
+        return sin(x);
+    } else if constexpr (std::is_same_v<typename Lanes<V>::Scalar, double>) {
+        V r;
+        for (int i = 0; i < Lanes<V>::size; ++i) r[i] = std::sin(double(x[i]));
+        return r;
+    } else {
+        const V turns = lane_floor(x * 0.159154943091895336f + 0.5f);
+        V r = (x - turns * 6.28125f) - turns * 1.93530717958647692e-3f;  // in about [−π, π]
+        r = select(r > 1.57079632679489662f, 3.14159265358979324f - r, r);
+        r = select(r < -1.57079632679489662f, -3.14159265358979324f - r, r);
+        const V r2 = r * r;
+        return r * (1.0f + r2 * (-1.0f / 6 + r2 * (1.0f / 120 + r2 * (-1.0f / 5040 + r2 * (1.0f / 362880 + r2 * (-1.0f / 39916800))))));
+    }
 }
 
 }  // namespace whitted

@@ -12,15 +12,17 @@
 
 #include <cmath>
 
+#include "lanes.hpp"
 #include "scalar.hpp"
 
 namespace whitted {
 
+/// T is a scalar or a packet (then `real` is a lane mask).
 template <class T>
 struct QuadraticRoots {
-    T near = infinity<T>();  ///< smaller root (−∞ or +∞ when the equation is linear)
-    T far = infinity<T>();   ///< larger root
-    bool real = false;       ///< false when the discriminant is negative or there is no root
+    T near = T(infinity<typename Lanes<T>::Scalar>());  ///< smaller root (−∞ or +∞ when linear)
+    T far = T(infinity<typename Lanes<T>::Scalar>());   ///< larger root
+    MaskOf<T> real = MaskOf<T>(false);  ///< false when the discriminant is negative or no root
 };
 
 /// h² − a·c with the rounding error of the products compensated.

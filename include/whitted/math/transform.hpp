@@ -16,8 +16,11 @@ template <class T>
 struct Mat3 {
     Vec3<T> row[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
 
-    constexpr Vec3<T> operator*(const Vec3<T>& v) const {
-        return {dot(row[0], v), dot(row[1], v), dot(row[2], v)};
+    /// M·v, for v of this scalar type or a packet of it.
+    template <class U>
+    constexpr Vec3<U> operator*(const Vec3<U>& v) const {
+        auto row_dot = [&](const Vec3<T>& r) { return r.x * v.x + r.y * v.y + r.z * v.z; };
+        return {row_dot(row[0]), row_dot(row[1]), row_dot(row[2])};
     }
     constexpr Mat3 transposed() const {
         Mat3 m;
@@ -90,16 +93,22 @@ public:
         return {a.linear_ * b.linear_, a.linear_ * b.translation_ + a.translation_};
     }
 
-    Vec3<T> point_to_world(const Vec3<T>& p) const { return linear_ * p + translation_; }
-    Vec3<T> point_to_local(const Vec3<T>& p) const { return inverse_linear_ * (p - translation_); }
-    Vec3<T> vector_to_local(const Vec3<T>& v) const { return inverse_linear_ * v; }
-    Vec3<T> vector_to_world(const Vec3<T>& v) const { return linear_ * v; }
+    // Points and vectors of this scalar type or packets of it (U).
+    template <class U>
+    Vec3<U> point_to_world(const Vec3<U>& p) const { return linear_ * p + Vec3<U>(translation_); }
+    template <class U>
+    Vec3<U> point_to_local(const Vec3<U>& p) const { return inverse_linear_ * (p - Vec3<U>(translation_)); }
+    template <class U>
+    Vec3<U> vector_to_local(const Vec3<U>& v) const { return inverse_linear_ * v; }
+    template <class U>
+    Vec3<U> vector_to_world(const Vec3<U>& v) const { return linear_ * v; }
     /// Normals transform by the inverse transpose; the result is not normalised.
     Vec3<T> normal_to_world(const Vec3<T>& n) const { return inverse_linear_.transposed() * n; }
     Vec3<T> normal_to_local(const Vec3<T>& n) const { return linear_.transposed() * n; }
 
     /// The same line in local coordinates, with the same parameter t for the same point.
-    Ray<T> ray_to_local(const Ray<T>& r) const {
+    template <class U>
+    Ray<U> ray_to_local(const Ray<U>& r) const {
         return {point_to_local(r.origin), vector_to_local(r.direction)};
     }
 

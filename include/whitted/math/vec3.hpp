@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "lanes.hpp"
 #include "scalar.hpp"
 
 namespace whitted {
@@ -56,8 +57,7 @@ constexpr T length_squared(const Vec3<T>& v) {
 
 template <class T>
 T length(const Vec3<T>& v) {
-    using std::sqrt;
-    return sqrt(dot(v, v));
+    return lane_sqrt(dot(v, v));
 }
 
 template <class T>
@@ -67,8 +67,12 @@ Vec3<T> normalize(const Vec3<T>& v) {
 
 template <class T>
 constexpr T max_component(const Vec3<T>& v) {
-    using std::fmax;
-    return fmax(v.x, fmax(v.y, v.z));
+    if constexpr (is_packet_v<T>) {
+        return stdx::max(v.x, stdx::max(v.y, v.z));  // stdx::fmax runs lane by lane through libm
+    } else {
+        using std::fmax;
+        return fmax(v.x, fmax(v.y, v.z));
+    }
 }
 
 template <class T>

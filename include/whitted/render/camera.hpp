@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "../math/lanes.hpp"
 #include "../math/ray.hpp"
 
 namespace whitted {
@@ -34,9 +35,11 @@ public:
     }
 
     /// Ray through the film point (u, v), both in [0, 1]: (0, 0) is the top-left corner.
-    Ray<T> ray(T u, T v) const {
-        const Vec3<T> d = forward_ + right_ * (T(2) * u - T(1)) + up_ * (T(1) - T(2) * v);
-        return {position_, normalize(d)};
+    /// U is T, or a packet of T for a packet of rays.
+    template <class U = T>
+    Ray<U> ray(U u, U v) const {
+        const Vec3<U> d = Vec3<U>(forward_) + Vec3<U>(right_) * (T(2) * u - T(1)) + Vec3<U>(up_) * (T(1) - T(2) * v);
+        return {Vec3<U>(position_), normalize(d)};
     }
 
     const Vec3<T>& position() const { return position_; }

@@ -58,6 +58,13 @@ struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
     template <class T> void light(int, const Rgb<T>&, const Rgb<T>&) {}
     template <class T> void refraction(T, T, bool) {}
     template <class T> void end_ray(const Rgb<T>&) {}
+    /// `n` rays of one kind at once (the packet path counts a packet's live lanes).
+    void count(RayKind kind, std::uint64_t n) {
+        if (kind == RayKind::primary) primary += n;
+        else if (kind == RayKind::reflection) reflection += n;
+        else if (kind == RayKind::shadow) shadow += n;
+        else transmission += n;
+    }
 
     std::uint64_t total() const { return primary + reflection + transmission + shadow; }
     RayCounter& operator+=(const RayCounter& o) {

@@ -14,6 +14,8 @@
 #include "camera.hpp"
 #include "image.hpp"
 #include "integrator.hpp"
+#include "packet_tracer.hpp"
+#include "pixel_sample.hpp"
 #include "thread_pool.hpp"
 
 namespace whitted {
@@ -24,6 +26,9 @@ struct RenderOptions {
     /// Called by the worker that finished the tile [x0, x1) × [y0, y1), while its pixels are
     /// still in that core's cache: the viewer converts them for display there.
     std::function<void(int x0, int y0, int x1, int y1)> on_tile_done{};
+    /// Trace W rays at once in SIMD lanes where the scene and recorder allow it (opaque
+    /// scenes; no recorder, or a ray counter): render/packet_tracer.hpp. False: one at a time.
+    bool packets = true;
 };
 
 inline int resolve_thread_count(int requested) {
@@ -60,22 +65,6 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
     work(0);
 }
 
-/// Position of sample i of n inside a pixel: x = (i + ½)/n and y the base-2 radical inverse of
-/// i, shifted by ½/n. Every horizontal and every vertical stratum of width 1/n holds exactly one
-/// sample when n is a power of two (a (0, 2)-sequence), the pattern is deterministic, and one
-/// sample sits at the pixel centre.
-inline std::pair<double, double> pixel_sample(unsigned i, unsigned n) {
-    unsigned bits = i;
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x00ff00ffu) << 8u) | ((bits & 0xff00ff00u) >> 8u);
-    bits = ((bits & 0x0f0f0f0fu) << 4u) | ((bits & 0xf0f0f0f0u) >> 4u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xccccccccu) >> 2u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xaaaaaaaau) >> 1u);
-    const double radical_inverse = double(bits) * 0x1p-32;
-    const double y = radical_inverse + 0.5 / double(n);
-    return {(double(i) + 0.5) / double(n), y < 1.0 ? y : y - 1.0};
-}
-
 struct NoThreadGuard {};
 
 template <class SceneT>
@@ -103,6 +92,13 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            // A scene may ask for a floating-point mode while it is traced
                            // (Embree: flush-to-zero); the guard restores the thread's mode.
                            [[maybe_unused]] const auto mode = thread_guard(scene);
+                           if constexpr (PacketTraceable<SceneT> && PacketRecorder<Recorder> && !Transmission) {
+                               if (options.packets) {
+                                   render_tile_packets(scene, camera, settings, image, x0, y0, x1, y1, recorder);
+                                   if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
+                                   return;
+                               }
+                           }
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
                                    Rgb<T> sum{T(0)};

@@ -62,17 +62,22 @@ public:
         return hit ? ShapeHit<T>{t, 0} : ShapeHit<T>{};
     }
 
-    Vec3<T> normal(const Vec3<T>&, SurfaceId = 0) const { return normal_; }
+    // The geometry at a point, for a point of this scalar type or a packet of points (U).
+    template <class U = T>
+    Vec3<U> normal(const Vec3<U>&, SurfaceId = 0) const { return Vec3<U>(normal_); }
 
     /// p − n·(n·p − d): the foot of p on the plane, within a few roundings of |p| + |d|.
-    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
-        const Vec3<T> q = p - normal_ * signed_distance(p);
+    template <class U = T>
+    SurfacePosition<U> refine(const Vec3<U>& p, SurfaceId = 0) const {
+        const Vec3<U> n(normal_);
+        const Vec3<U> q = p - n * (dot(n, p) - offset_);
         return {q, gamma<T>(8) * (max_abs(p) + std::fabs(offset_))};
     }
     bool contains(const Vec3<T>& p) const { return dot(normal_, p) <= offset_; }
-    Vec3<T> local_point(const Vec3<T>& p) const {
-        const Vec3<T> rel = p - anchor_;
-        return {dot(rel, tangent_u_), dot(rel, tangent_v_), dot(rel, normal_)};
+    template <class U = T>
+    Vec3<U> local_point(const Vec3<U>& p) const {
+        const Vec3<U> rel = p - Vec3<U>(anchor_);
+        return {dot(rel, Vec3<U>(tangent_u_)), dot(rel, Vec3<U>(tangent_v_)), dot(rel, Vec3<U>(normal_))};
     }
     std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
 

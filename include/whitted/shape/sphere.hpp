@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../math/bounds.hpp"
+#include "../math/lanes.hpp"
 #include "../math/quadratic.hpp"
 #include "../math/ray.hpp"
 #include "span.hpp"
@@ -32,29 +33,33 @@ public:
     const Vec3<T>& center() const { return center_; }
     T radius() const { return radius_; }
 
-    /// Roots of |o + t·d − c|² = r².
-    QuadraticRoots<T> roots(const Ray<T>& ray) const {
+    /// Roots of |o + t·d − c|² = r², for a ray of this scalar type or a packet of rays (U).
+    template <class U = T>
+    QuadraticRoots<U> roots(const Ray<U>& ray) const {
+        using std::copysign;
         using std::sqrt;
         // With f = o − c: a = d·d, h = f·d, c = f·f − r². The discriminant h² − a·c is computed
         // as a·(r² − |l|²), l = f − (h/a)·d being the vector from the centre to the point of the
         // line closest to it: that difference stays accurate for rays far from the sphere
         // (Ray Tracing Gems, ch. 7), where h² and a·c would cancel.
-        const Vec3<T> f = ray.origin - center_;
-        const T a = dot(ray.direction, ray.direction);
-        const T h = dot(f, ray.direction);
-        const Vec3<T> l = f - ray.direction * (h / a);
-        const T l_len = length(l);
-        const T disc = a * ((radius_ - l_len) * (radius_ + l_len));
-        QuadraticRoots<T> r;
-        if (!(disc >= T(0))) return r;
-        using std::copysign;
-        const T c = dot(f, f) - radius_ * radius_;
-        const T q = -(h + copysign(sqrt(disc), h));
-        const T t0 = q / a;
-        const T t1 = q != T(0) ? c / q : t0;
-        r.near = t0 < t1 ? t0 : t1;
-        r.far = t0 < t1 ? t1 : t0;
-        r.real = true;
+        const Vec3<U> f = ray.origin - Vec3<U>(center_);
+        const U a = dot(ray.direction, ray.direction);
+        const U h = dot(f, ray.direction);
+        const Vec3<U> l = f - ray.direction * (h / a);
+        const U l_len = length(l);
+        const U disc = a * ((radius_ - l_len) * (radius_ + l_len));
+        QuadraticRoots<U> r;
+        r.real = disc >= T(0);
+        if constexpr (!is_packet_v<U>) {
+            if (!r.real) return r;  // one ray: stop here; a packet computes every lane
+        }
+        const U c = dot(f, f) - radius_ * radius_;
+        const U q = -(h + copysign(lane_sqrt(disc), h));
+        const U t0 = q / a;
+        const U t1 = select(q != T(0), c / q, t0);
+        const U inf(infinity<T>());
+        r.near = select(r.real, select(t0 < t1, t0, t1), inf);
+        r.far = select(r.real, select(t0 < t1, t1, t0), inf);
         return r;
     }
 
@@ -72,17 +77,21 @@ public:
         return hit ? ShapeHit<T>{t, 0} : ShapeHit<T>{};
     }
 
-    Vec3<T> normal(const Vec3<T>& p, SurfaceId = 0) const { return normalize(p - center_); }
+    // The geometry at a point, for a point of this scalar type or a packet of points (U).
+    template <class U = T>
+    Vec3<U> normal(const Vec3<U>& p, SurfaceId = 0) const { return normalize(p - Vec3<U>(center_)); }
 
     /// c + r·(p − c)/|p − c|: exact up to a few roundings of magnitude |c| + r.
-    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
-        const Vec3<T> v = p - center_;
-        const T len = length(v);
-        if (!(len > T(0))) return {p, gamma<T>(8) * (max_abs(center_) + radius_)};
-        return {center_ + v * (radius_ / len), gamma<T>(8) * (max_abs(center_) + radius_)};
+    template <class U = T>
+    SurfacePosition<U> refine(const Vec3<U>& p, SurfaceId = 0) const {
+        const Vec3<U> v = p - Vec3<U>(center_);
+        const U len = length(v);
+        const U error(gamma<T>(8) * (max_abs(center_) + radius_));
+        return {select(len > T(0), Vec3<U>(center_) + v * (radius_ / len), p), error};
     }
     bool contains(const Vec3<T>& p) const { return length_squared(p - center_) <= radius_ * radius_; }
-    Vec3<T> local_point(const Vec3<T>& p) const { return p - center_; }
+    template <class U = T>
+    Vec3<U> local_point(const Vec3<U>& p) const { return p - Vec3<U>(center_); }
     std::optional<Bounds3<T>> bounds() const {
         return Bounds3<T>{center_ - Vec3<T>(radius_), center_ + Vec3<T>(radius_)};
     }

@@ -1,0 +1,252 @@
+#pragma once
+// The Whitted integrator over packets of rays: one ray per SIMD lane, W = 8 (AVX2) or 16
+// (AVX-512) neighbouring pixels at once, for opaque scenes.
+//
+// It computes what `trace` (integrator.hpp) computes, lane by lane — the same shape, material
+// and offset code instantiated for packets — and differs only in the order of the sums (the
+// reflection chain is a loop: pixel = Σ weight_k · local_k instead of nested products) and in
+// `pow`, evaluated by polynomials (simd/packet.hpp). tests/test_packet.cpp holds the two paths
+// to the same image.
+//
+// Lanes drop out as their rays miss, as the reflected weight falls below `min_contribution`,
+// or at `max_depth`; a packet is traced while any lane is alive. Each distinct object a packet
+// hits is shaded once, for the lanes that hit it (masks), so a coherent packet costs about one
+// shading evaluation of W lanes.
+//
+// Transmissive scenes and recorders that explain single rays stay on the scalar path.
+
+#include <bit>
+#include <cstdint>
+
+#include "../scene/scene.hpp"
+#include "../simd/packet_shapes.hpp"
+#include "camera.hpp"
+#include "image.hpp"
+#include "pixel_sample.hpp"
+#include "ray_offset.hpp"
+#include "recorder.hpp"
+#include "settings.hpp"
+
+namespace whitted {
+
+/// What a scene must offer to be traced in packets: typed object arrays to loop over.
+template <class SceneT>
+concept PacketTraceable = !SceneT::may_transmit && requires(const SceneT& s) {
+    { SceneT::type_count } -> std::convertible_to<std::size_t>;
+    s.template objects<0>();
+    s.lights();
+    s.background;
+    s.ambient_light;
+};
+
+/// Recorders the packet path can feed: none, or one that counts rays by kind.
+template <class Recorder>
+concept PacketRecorder = std::same_as<Recorder, NoRecorder> || requires(Recorder& r) {
+    r.count(RayKind::primary, std::uint64_t{1});
+};
+
+/// Lane by lane through the scalar interface when a material has no packet version.
+template <class M, class P>
+LightingProperties<P> properties_packet(const M& material, const SurfacePoint<P>& p, const MaterialOptions& options,
+                                        const MaskOf<P>& active) {
+    using T = ScalarOf<P>;
+    if constexpr (requires {
+                      { material.template properties<P>(p, options) } -> std::same_as<LightingProperties<P>>;
+                  }) {
+        return material.template properties<P>(p, options);
+    } else {
+        LightingProperties<P> props;
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            if (!active[i]) continue;
+            set_lane(props, i, material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i)}, options));
+        }
+        return props;
+    }
+}
+
+template <class SceneT, class Recorder = NoRecorder>
+    requires PacketTraceable<SceneT> && PacketRecorder<Recorder>
+class PacketTracer {
+public:
+    using T = typename SceneT::Scalar;
+    using P = Packet<T>;
+    using Mask = MaskOf<P>;
+    static constexpr int width = Lanes<P>::size;
+
+    PacketTracer(const SceneT& scene, const Settings& settings, Recorder& recorder)
+        : scene_(scene), settings_(settings), recorder_(recorder) {}
+
+    /// Nearest hits among all objects; `type` and `index` say which object (as exact reals).
+    struct Hits {
+        P t, type, index, surface;
+    };
+
+    Hits intersect(const Ray<P>& ray, const Mask& active) const {
+        const P inf(infinity<T>());
+        Hits best{select(active, inf, P(-infinity<T>())), P(T(0)), P(T(0)), P(T(0))};
+        for_each_type([&]<std::size_t I>() {
+            const auto& list = scene_.template objects<I>();
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                const PacketHit<P> h = intersect_packet(list[k].shape, ray, best.t, active);
+                const Mask closer = h.t < inf && h.t <= best.t;
+                if (none(closer)) continue;
+                best.t = select(closer, h.t, best.t);
+                best.type = select(closer, P(T(I)), best.type);
+                best.index = select(closer, P(T(k)), best.index);
+                best.surface = select(closer, h.surface, best.surface);
+            }
+        });
+        where(!active, best.t) = inf;
+        return best;
+    }
+
+    /// Lanes whose ray meets something with 0 < t <= 1 (shadow rays end at the light).
+    Mask occluded(const Ray<P>& ray, const Mask& active) const {
+        Mask blocked(false);
+        const P tmax = select(active, P(T(1)), P(-infinity<T>()));
+        for_each_type([&]<std::size_t I>() {
+            for (const auto& object : scene_.template objects<I>()) {
+                if (all(blocked || !active)) return;
+                blocked = blocked || intersect_packet(object.shape, ray, tmax, active && !blocked).t < infinity<T>();
+            }
+        });
+        return blocked && active;
+    }
+
+    /// Colour seen along each active lane's camera ray.
+    Rgb<P> trace(Ray<P> ray, Mask active) {
+        const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
+        Rgb<P> color(P(T(0)));
+        Rgb<P> weight(P(T(1)));
+        for (int depth = 0;; ++depth) {
+            count(depth == 0 ? RayKind::primary : RayKind::reflection, active);
+            const Hits hit = intersect(ray, active);
+            const Mask found = active && hit.t < infinity<T>();
+            color += select(active && !found, weight * Rgb<P>(scene_.background), Rgb<P>(P(T(0))));
+            active = found;
+            if (none(active)) break;
+
+            // Geometry and material of each object the packet hit, for the lanes that hit it.
+            PacketSurface<P> surface;
+            LightingProperties<P> props;
+            for (Mask remaining = active; any(remaining);) {
+                const int first = stdx::find_first_set(remaining);
+                const T type = hit.type[first], index = hit.index[first];
+                const Mask same = remaining && hit.type == type && hit.index == index;
+                remaining = remaining && !same;
+                const SceneHit<T> which{T(hit.t[first]), std::uint32_t(type), std::uint32_t(index), 0};
+                scene_.visit(which, [&](const auto& object) {
+                    const PacketSurface<P> s = surface_packet(object.shape, ray, hit_of(hit), error_bound, same);
+                    const LightingProperties<P> pr =
+                        properties_packet(object.material, SurfacePoint<P>{s.at.point, s.local, s.outward}, settings_.material, same);
+                    merge(same, s, surface);
+                    props = select(same, pr, props);
+                });
+            }
+
+            // Shading normal towards the incoming ray, as the scalar integrator.
+            const Vec3<P> view = normalize(ray.direction);
+            const Mask entering = dot(surface.outward, view) < T(0);
+            const Vec3<P> normal = select(entering, surface.outward, -surface.outward);
+            const Vec3<P>& point = surface.at.point;
+
+            Rgb<P> local = props.ambient * Rgb<P>(scene_.ambient_light);
+            for (const PointLight<T>& light : scene_.lights()) {
+                const Vec3<P> light_position(light.position);
+                const Vec3<P> light_dir = normalize(light_position - point);
+                const P n_dot_l = dot(normal, light_dir);
+                Mask lit = active && n_dot_l > T(0);
+                if (none(lit)) continue;
+                if (settings_.shadows) {
+                    const Vec3<P> origin = spawn(surface.at, normal, light_position - point, error_bound);
+                    count(RayKind::shadow, lit);
+                    lit = lit && !occluded(Ray<P>{origin, light_position - origin}, lit);
+                    if (none(lit)) continue;
+                }
+                const P r_dot_v = dot(reflect(-light_dir, normal), -view);
+                const P specular = select(r_dot_v > T(0), pow_packet(select(r_dot_v > T(0), r_dot_v, P(T(0))), props.shininess), P(T(0)));
+                const Rgb<P> contribution = (props.diffuse * n_dot_l + props.specular * specular) * Rgb<P>(light.color);
+                local += select(lit, contribution, Rgb<P>(P(T(0))));
+            }
+            color += select(active, weight * local, Rgb<P>(P(T(0))));
+
+            // Mirror reflection while it can still matter to the pixel.
+            if (!settings_.reflections || depth >= settings_.max_depth) break;
+            const Rgb<P> path_weight = weight * Rgb<P>(props.reflectivity);
+            active = active && props.reflectivity > T(0) && max_channel(path_weight) >= T(settings_.min_contribution);
+            if (none(active)) break;
+            const Vec3<P> direction = reflect(view, normal);
+            ray = Ray<P>{spawn(surface.at, normal, direction, error_bound), direction};
+            weight = path_weight;
+        }
+        return color;
+    }
+
+private:
+    static PacketHit<P> hit_of(const Hits& h) { return {h.t, h.surface}; }
+
+    static void merge(const Mask& m, const PacketSurface<P>& from, PacketSurface<P>& into) {
+        into.at.point = select(m, from.at.point, into.at.point);
+        into.at.error = select(m, from.at.error, into.at.error);
+        into.outward = select(m, from.outward, into.outward);
+        into.local = select(m, from.local, into.local);
+    }
+
+    static Vec3<P> spawn(const SurfacePosition<P>& at, const Vec3<P>& normal, const Vec3<P>& direction, bool error_bound) {
+        if (error_bound) return offset_ray_origin(at, normal, direction);
+        return offset_ray_origin(at.point, normal, direction);
+    }
+
+    void count(RayKind kind, const Mask& lanes) {
+        if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, std::uint64_t(stdx::popcount(lanes)));
+    }
+
+    template <class F>
+    static constexpr void for_each_type(F&& f) {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (f.template operator()<I>(), ...);
+        }(std::make_index_sequence<SceneT::type_count>{});
+    }
+
+    const SceneT& scene_;
+    const Settings& settings_;
+    Recorder& recorder_;
+};
+
+/// Pixels of a packet: a block `packet_block_width` wide and width / packet_block_width tall,
+/// so that neighbouring rays share a packet in both directions.
+inline constexpr int packet_block_width = 4;
+
+/// Renders the tile [x0, x1) × [y0, y1) in packets: the packet counterpart of the pixel loop
+/// in render.hpp (the same sample positions; samples averaged the same way).
+template <class SceneT, class Recorder>
+void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
+                         Image& image, int x0, int y0, int x1, int y1, Recorder& recorder) {
+    using Tracer = PacketTracer<SceneT, Recorder>;
+    using T = typename Tracer::T;
+    using P = typename Tracer::P;
+    constexpr int width = Tracer::width;
+    constexpr int block_w = width < packet_block_width ? width : packet_block_width;
+    constexpr int block_h = width / block_w;
+    const P lane_x([](int i) { return T(i % block_w); });
+    const P lane_y([](int i) { return T(i / block_w); });
+    const unsigned spp = unsigned(settings.samples_per_pixel);
+    const T inv_w = T(1) / T(image.width());
+    const T inv_h = T(1) / T(image.height());
+    Tracer tracer(scene, settings, recorder);
+    for (int by = y0; by < y1; by += block_h)
+        for (int bx = x0; bx < x1; bx += block_w) {
+            const P px = P(T(bx)) + lane_x, py = P(T(by)) + lane_y;
+            const typename Tracer::Mask inside = px < T(x1) && py < T(y1);
+            Rgb<P> sum(P(T(0)));
+            for (unsigned s = 0; s < spp; ++s) {
+                const auto [dx, dy] = pixel_sample(s, spp);
+                sum += tracer.trace(camera.ray((px + T(dx)) * inv_w, (py + T(dy)) * inv_h), inside);
+            }
+            const Rgb<P> mean = sum * P(T(1) / T(spp));
+            for (int i = 0; i < width; ++i)
+                if (inside[i]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(lane(mean, i));
+        }
+}
+
+}  // namespace whitted

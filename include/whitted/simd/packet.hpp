@@ -1,0 +1,134 @@
+#pragma once
+// Packets of geometric values: a Vec3<Packet<T>> is W points, one per lane, stored as three
+// registers (structure of arrays). Helpers here move values between one lane and a scalar, so
+// that code without a packet version (a CSG solid, the wood) can run lane by lane and still
+// feed the packet path; and `pow`, which the standard library evaluates lane by lane.
+
+#include <cmath>
+#include <cstdint>
+
+#include "../material/lighting_properties.hpp"
+#include "../math/lanes.hpp"
+#include "../math/ray.hpp"
+
+namespace whitted {
+
+template <class P>
+using ScalarOf = typename Lanes<P>::Scalar;
+
+template <class P>
+Vec3<ScalarOf<P>> lane(const Vec3<P>& v, int i) {
+    return {v.x[i], v.y[i], v.z[i]};
+}
+template <class P>
+Rgb<ScalarOf<P>> lane(const Rgb<P>& c, int i) {
+    return {c.r[i], c.g[i], c.b[i]};
+}
+template <class P>
+Ray<ScalarOf<P>> lane(const Ray<P>& r, int i) {
+    return {lane(r.origin, i), lane(r.direction, i)};
+}
+
+template <class P>
+void set_lane(Vec3<P>& v, int i, const Vec3<ScalarOf<P>>& s) {
+    v.x[i] = s.x;
+    v.y[i] = s.y;
+    v.z[i] = s.z;
+}
+template <class P>
+void set_lane(Rgb<P>& c, int i, const Rgb<ScalarOf<P>>& s) {
+    c.r[i] = s.r;
+    c.g[i] = s.g;
+    c.b[i] = s.b;
+}
+template <class P>
+void set_lane(LightingProperties<P>& p, int i, const LightingProperties<ScalarOf<P>>& s) {
+    set_lane(p.ambient, i, s.ambient);
+    set_lane(p.diffuse, i, s.diffuse);
+    set_lane(p.specular, i, s.specular);
+    p.shininess[i] = s.shininess;
+    p.reflectivity[i] = s.reflectivity;
+    set_lane(p.transparency, i, s.transparency);
+    p.index_of_refraction[i] = s.index_of_refraction;
+}
+
+/// Lane-wise m ? a : b for vectors and colours of packets.
+template <class P>
+Vec3<P> select(const MaskOf<P>& m, const Vec3<P>& a, const Vec3<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+template <class P>
+Rgb<P> select(const MaskOf<P>& m, const Rgb<P>& a, const Rgb<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.r, b.r), select(m, a.g, b.g), select(m, a.b, b.b)};
+}
+template <class P>
+LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a, const LightingProperties<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.ambient, b.ambient),
+            select(m, a.diffuse, b.diffuse),
+            select(m, a.specular, b.specular),
+            select(m, a.shininess, b.shininess),
+            select(m, a.reflectivity, b.reflectivity),
+            select(m, a.transparency, b.transparency),
+            select(m, a.index_of_refraction, b.index_of_refraction)};
+}
+
+/// Largest channel of each lane.
+template <class P>
+P max_channel(const Rgb<P>& c)
+    requires is_packet_v<P>
+{
+    return stdx::max(c.r, stdx::max(c.g, c.b));
+}
+
+/// x^y for x >= 0 over float lanes, as 2^(y·log2 x) with polynomials accurate to a few ulps
+/// of float (tests/test_packet.cpp measures the error against std::pow). libstdc++ evaluates
+/// pow on a packet one lane at a time, which costs more than the rest of the Phong term.
+/// Double lanes keep std::pow per lane: the packet path must not lose double's accuracy.
+template <class P>
+P pow_packet(const P& x, const P& y)
+    requires(is_packet_v<P> && std::is_same_v<ScalarOf<P>, float>)
+{
+    using Int = typename Lanes<P>::Int;
+    // x = m·2^e with m in [√½, √2): log2 x = e + log2 m, log2 m by the atanh series in
+    // s = (m − 1)/(m + 1), |s| <= 0.172, to s⁹ (truncation below 1e-9).
+    const Int bits = std::bit_cast<Int>(x);
+    P exponent = to_real<P>(((bits >> 23) & 0xff) - 127);
+    P m = std::bit_cast<P>((bits & 0x007fffff) | 0x3f800000);  // in [1, 2)
+    const auto high = m > 1.41421356f;
+    where(high, m) = m * 0.5f;
+    where(high, exponent) = exponent + 1.0f;
+    const P s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
+    const P series = s * (2.0f + s2 * (2.0f / 3.0f + s2 * (2.0f / 5.0f + s2 * (2.0f / 7.0f + s2 * (2.0f / 9.0f)))));
+    const P log2x = exponent + series * 1.44269504088896341f;
+
+    // 2^z = 2^n · 2^f with n = round(z), |f| <= ½: e^(f ln 2) by its Taylor series to degree 7.
+    P z = y * log2x;
+    z = select(z < -126.0f, P(-126.0f), select(z > 127.0f, P(127.0f), z));
+    const P n = lane_floor(z + 0.5f);
+    const P g = (z - n) * 0.693147180559945309f;
+    const P e = 1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f + g * (1.0f / 120.0f + g * (1.0f / 720.0f + g * (1.0f / 5040.0f)))))));
+    const P scale = std::bit_cast<P>((to_int(n) + 127) << 23);
+    P result = e * scale;
+    // Exact special cases: x = 0 gives 0 (y > 0) or 1 (y = 0), and anything to the power 0 is 1.
+    where(x == 0.0f, result) = 0.0f;
+    where(y == 0.0f, result) = 1.0f;
+    where(z <= -126.0f, result) = 0.0f;  // below float's normal range: the term is negligible
+    return result;
+}
+
+template <class P>
+P pow_packet(const P& x, const P& y)
+    requires(is_packet_v<P> && std::is_same_v<ScalarOf<P>, double>)
+{
+    P r;
+    for (int i = 0; i < int(P::size()); ++i) r[i] = std::pow(double(x[i]), double(y[i]));
+    return r;
+}
+
+}  // namespace whitted

@@ -1,0 +1,105 @@
+#pragma once
+// Shapes asked about a packet of rays at once.
+//
+// Spheres, planes and transformed shapes answer with their own code instantiated for packets
+// (`Sphere::roots<U>`, `Plane::refine<U>`, …): every lane gets the arithmetic the scalar path
+// does. Any other shape — the cone, CSG solids — is asked lane by lane through its scalar
+// interface, so every scene can be traced in packets and the vector code grows one shape at a
+// time, where a profile says it pays.
+
+#include <concepts>
+
+#include "../shape/plane.hpp"
+#include "../shape/sphere.hpp"
+#include "../shape/transformed.hpp"
+#include "packet.hpp"
+
+namespace whitted {
+
+/// Nearest hits of a packet of rays: `t` is +∞ in lanes without one; `surface` holds the
+/// SurfaceId as an (exact) real, so that it shares the ray lanes' masks.
+template <class P>
+struct PacketHit {
+    P t;
+    P surface;
+};
+
+/// Lane by lane through the scalar interface: any shape.
+template <class S, class P>
+PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
+    using T = ScalarOf<P>;
+    PacketHit<P> hits{P(infinity<T>()), P(T(0))};
+    for (int i = 0; i < Lanes<P>::size; ++i) {
+        if (!active[i]) continue;
+        const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
+        hits.t[i] = h.t;
+        hits.surface[i] = T(h.surface);
+    }
+    return hits;
+}
+
+template <class T, class P>
+PacketHit<P> intersect_packet(const Sphere<T>& sphere, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
+    const QuadraticRoots<P> r = sphere.roots(ray);
+    const P t = select(r.near > T(0), r.near, r.far);
+    const auto hit = r.real && t > T(0) && t <= tmax;
+    return {select(hit, t, P(infinity<T>())), P(T(0))};
+}
+
+template <class T, class P>
+PacketHit<P> intersect_packet(const Plane<T>& plane, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
+    const Vec3<P> n(plane.unit_normal());
+    const P t = (plane.offset() - dot(n, ray.origin)) / dot(n, ray.direction);
+    const auto hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
+    return {select(hit, t, P(infinity<T>())), P(T(0))};
+}
+
+template <class S, class P>
+PacketHit<P> intersect_packet(const Transformed<S>& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
+    return intersect_packet(shape.shape(), shape.to_world().ray_to_local(ray), tmax, active);
+}
+
+/// Where a packet of rays meets one shape: the hit points (reprojected when the error-bound
+/// offsets need it), their outward normals and the points in the shape's own frame.
+template <class P>
+struct PacketSurface {
+    SurfacePosition<P> at;
+    Vec3<P> outward;
+    Vec3<P> local;
+};
+
+template <class S, class P>
+concept PacketGeometry = requires(const S& s, const Vec3<P>& p) {
+    { s.template refine<P>(p, SurfaceId{0}) } -> std::same_as<SurfacePosition<P>>;
+    { s.template normal<P>(p, SurfaceId{0}) } -> std::same_as<Vec3<P>>;
+    { s.template local_point<P>(p) } -> std::same_as<Vec3<P>>;
+};
+
+/// `refine_point` false: the raw hit o + t·d with no error bound (the fixed-epsilon offsets).
+template <class S, class P>
+PacketSurface<P> surface_packet(const S& shape, const Ray<P>& ray, const PacketHit<P>& hit, bool refine_point,
+                                const MaskOf<P>& active) {
+    using T = ScalarOf<P>;
+    PacketSurface<P> s;
+    if constexpr (PacketGeometry<S, P>) {
+        // Single-surface shapes: every lane is on surface 0.
+        const Vec3<P> raw = ray.at(hit.t);
+        s.at = refine_point ? shape.template refine<P>(raw, 0) : SurfacePosition<P>{raw, P(T(0))};
+        s.outward = shape.template normal<P>(s.at.point, 0);
+        s.local = shape.template local_point<P>(s.at.point);
+    } else {
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            if (!active[i]) continue;
+            const SurfaceId surface = SurfaceId(T(hit.surface[i]));
+            const Vec3<T> raw = lane(ray, i).at(T(hit.t[i]));
+            const SurfacePosition<T> at = refine_point ? shape.refine(raw, surface) : SurfacePosition<T>{raw, T(0)};
+            set_lane(s.at.point, i, at.point);
+            s.at.error[i] = at.error;
+            set_lane(s.outward, i, shape.normal(at.point, surface));
+            set_lane(s.local, i, shape.local_point(at.point));
+        }
+    }
+    return s;
+}
+
+}  // namespace whitted

@@ -1,0 +1,176 @@
+// The packet path against the scalar path it must agree with.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+#include "test_main_helpers.hpp"
+
+using namespace whitted;
+using whitted::scenes::with_lab_scene;
+using whitted::scenes::standing_cone;
+
+namespace {
+
+template <class P>
+P packet_of(const std::vector<typename Lanes<P>::Scalar>& values, std::size_t first) {
+    return P([&](auto i) { return values[first + std::size_t(i)]; });
+}
+
+/// Largest per-channel difference between two images, and how many pixels differ by more than
+/// `threshold` in some channel.
+struct ImageDifference {
+    double max = 0, mean = 0;
+    std::size_t above = 0;
+};
+ImageDifference compare(const Image& a, const Image& b, double threshold) {
+    ImageDifference d;
+    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+        const Rgb<float> x = a.pixels()[i], y = b.pixels()[i];
+        const double e = std::max({std::fabs(double(x.r) - double(y.r)), std::fabs(double(x.g) - double(y.g)), std::fabs(double(x.b) - double(y.b))});
+        d.max = std::max(d.max, e);
+        d.mean += e / double(a.pixels().size());
+        d.above += e > threshold;
+    }
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("packet pow is as accurate as float evaluation of y·log2 x allows", "[packet]") {
+    using P = Packet<float>;
+    test::Rng rng(31);
+    double worst = 0;
+    for (int n = 0; n < 20000; ++n) {
+        std::vector<float> xs, ys;
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            xs.push_back(float(n % 3 == 0 ? rng.uniform(0.95, 1.0) : rng.uniform(1e-6, 1.0)));
+            ys.push_back(float(rng.uniform(0, 400)));
+        }
+        const P r = pow_packet(packet_of<P>(xs, 0), packet_of<P>(ys, 0));
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const double exact = std::pow(double(xs[std::size_t(i)]), double(ys[std::size_t(i)]));
+            if (exact < 1e-30) {
+                CHECK(double(r[i]) <= 1e-30);  // flushed where float would be subnormal
+                continue;
+            }
+            // y·log2 x is rounded to float: its absolute error, |log2 x^y|·2^-24, becomes the
+            // relative error of the result. Measured against that law:
+            const double allowed = 2e-7 * (1.0 + std::fabs(std::log2(exact)));
+            worst = std::max(worst, std::fabs(double(r[i]) - exact) / exact / allowed);
+        }
+    }
+    // The series are accurate to ~1e-9; what remains is the rounding of y·log2 x.
+    INFO("worst error relative to the allowed one " << worst);
+    CHECK(worst <= 1.0);
+    const P zero(0.0f), one(1.0f);
+    CHECK(all(pow_packet(zero, P(5.0f)) == zero));
+    CHECK(all(pow_packet(zero, zero) == one));
+    CHECK(all(pow_packet(P(0.3f), zero) == one));
+    CHECK(all(pow_packet(one, P(120.0f)) == one));
+}
+
+TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-finite lanes too", "[packet][noise]",
+                   float, double) {
+    using T = TestType;
+    using P = Packet<T>;
+    const PerlinNoise<T> noise(3);
+    test::Rng rng(5);
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    std::size_t exact = 0, total = 0;
+    for (int n = 0; n < 3000; ++n) {
+        std::vector<T> xs, ys, zs;
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const Vec3<T> p = rng.in_box<T>(300);
+            xs.push_back(p.x);
+            ys.push_back(p.y);
+            zs.push_back(p.z);
+        }
+        if (n % 50 == 0) xs[1] = T(3e9 + 0.25);  // needs the period reduction
+        if (n % 70 == 0) ys[2] = nan;
+        if (n % 90 == 0) zs[0] = -inf;
+        const P v = noise(packet_of<P>(xs, 0), packet_of<P>(ys, 0), packet_of<P>(zs, 0));
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const auto k = std::size_t(i);
+            const T s = noise(xs[k], ys[k], zs[k]);
+            CHECK(std::fabs(double(v[i]) - double(s)) <= 4 * double(std::numeric_limits<T>::epsilon()));
+            exact += T(v[i]) == s;
+            ++total;
+        }
+    }
+    // The same operations in the same order: nearly all lanes agree to the bit.
+    CHECK(exact >= total * 99 / 100);
+}
+
+TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes and transformed spheres", "[packet]",
+                   float, double) {
+    using T = TestType;
+    using P = Packet<T>;
+    const Sphere<T> sphere({T(0.5), T(-0.2), T(0.3)}, T(1.2));
+    const Plane<T> plane({T(0.2), T(0.1), T(1)}, {T(0), T(0), T(-0.4)});
+    const Transformed<Sphere<T>> moved(Sphere<T>({}, T(0.7)), Transform<T>::translation({T(1), T(0), T(0)}) *
+                                                               Transform<T>::rotation({T(0), T(1), T(1)}, T(0.7)) *
+                                                               Transform<T>::scale({T(1), T(2), T(0.5)}));
+    test::Rng rng(17);
+    auto check_shape = [&](const auto& shape) {
+        for (int n = 0; n < 500; ++n) {
+            std::vector<Ray<T>> rays;
+            Ray<P> packet;
+            for (int i = 0; i < Lanes<P>::size; ++i) {
+                const Ray<T> r{rng.in_box<T>(3), rng.unit_vector<T>()};
+                rays.push_back(r);
+                set_lane(packet.origin, i, r.origin);
+                set_lane(packet.direction, i, r.direction);
+            }
+            const PacketHit<P> hits = intersect_packet(shape, packet, P(infinity<T>()), MaskOf<P>(true));
+            for (int i = 0; i < Lanes<P>::size; ++i) {
+                const ShapeHit<T> h = shape.intersect(rays[std::size_t(i)], infinity<T>());
+                REQUIRE(h.hit() == (T(hits.t[i]) < infinity<T>()));
+                if (!h.hit()) continue;
+                // Grazing rays make t ill-conditioned, and the two paths may contract different
+                // products into FMAs: what must hold is that the packet's hit lies on the
+                // surface as closely as rounding allows, and near the scalar one.
+                const Vec3<T> p = rays[std::size_t(i)].at(T(hits.t[i]));
+                const SurfacePosition<T> on = shape.refine(p, SurfaceId(T(hits.surface[i])));
+                CHECK(max_abs(p - on.point) <= T(64) * std::numeric_limits<T>::epsilon() * (max_abs(p) + T(4)) + on.error);
+                CHECK(T(hits.t[i]) == Approx(h.t).epsilon(1e-3));
+            }
+        }
+    };
+    check_shape(sphere);
+    check_shape(plane);
+    check_shape(moved);
+    check_shape(standing_cone<T>({}, T(1)));  // lane by lane through the scalar code
+}
+
+TEMPLATE_TEST_CASE("packets render the scalar path's image of every opaque lab scene", "[packet][render]", float, double) {
+    using T = TestType;
+    for (const char* name : {"lab-demo", "lab-cone", "csg", "spheres:40"}) {
+        with_lab_scene<T>(name, 0.35, [&](const auto& lab) {
+            const Camera<T> camera = lab.rig.camera(T(160) / T(120));
+            for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
+                Settings settings = preset("realtime");
+                settings.ray_offset = offset;
+                Image scalar(160, 120), packets(160, 120);
+                RenderOptions options;
+                options.packets = false;
+                render(lab.scene, camera, settings, scalar, options);
+                options.packets = true;
+                render(lab.scene, camera, settings, packets, options);
+                const ImageDifference d = compare(scalar, packets, 1e-3);
+                INFO(name << " offset " << to_string(offset) << ": max difference " << d.max << ", mean " << d.mean
+                          << ", " << d.above << " pixels above 1e-3");
+                // Same arithmetic, but the compiler may fuse different products into FMAs and
+                // the packet's sin and pow are polynomials: colours agree to ~1e-6, and a ray
+                // grazing a silhouette may land on the other side of it in a pixel or two.
+                CHECK(d.mean < 2e-5);
+                CHECK(d.above <= scalar.pixels().size() / 2000);
+            }
+        });
+    }
+}
