@@ -315,7 +315,9 @@ TEST_CASE("only scenes with a transmissive material type compile the transmissio
     const auto opaque = scenes::make_lab_demo<float>(0.4);
     const auto forced = scenes::make_lab_demo<float, GlassMaterial<float>>(0.4);
     Image a(40, 30), b(40, 30);
-    render(opaque.scene, opaque.rig.camera(4.0f / 3.0f), Settings{}, a);
+    RenderOptions scalar;
+    scalar.packets = false;  // compare scalar path with scalar path
+    render(opaque.scene, opaque.rig.camera(4.0f / 3.0f), Settings{}, a, scalar);
     render(forced.scene, forced.rig.camera(4.0f / 3.0f), Settings{}, b);
     // Same arithmetic, compiled in another context: FMA contraction may differ in the last bit.
     for (std::size_t i = 0; i < a.pixels().size(); ++i) {

@@ -70,6 +70,17 @@ public:
         return result;
     }
 
+    /// 1-D noise of a packet of values (lanes needing the period reduction one by one).
+    template <class V>
+        requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
+    V operator()(const V& x) const {
+        using std::fabs;
+        if (all(fabs(x) < T(1 << 30))) return lattice1(x);
+        V result;
+        for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]));
+        return result;
+    }
+
     template <class V>
     V operator()(const Vec3<V>& p) const {
         return (*this)(p.x, p.y, p.z);

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "material.hpp"
+#include "../simd/packet.hpp"
 #include "noise.hpp"
 
 namespace whitted {
@@ -55,28 +56,30 @@ public:
         check(params.grain_frequency > T(0) && isfinite(params.grain_frequency), "grain_frequency must be positive");
     }
 
+    // V is T, or a packet of T for a packet of points.
+
     /// The ring coordinate s at a point of the object's frame; ⌊s⌋ counts the rings.
-    T ring_coordinate(const Vec3<T>& local, int octaves) const {
-        using std::pow;
-        using std::sqrt;
-        T r = sqrt(local.x * local.x + local.y * local.y);
+    template <class V = T>
+    V ring_coordinate(const Vec3<V>& local, int octaves) const {
+        V r = lane_sqrt(local.x * local.x + local.y * local.y);
         if (params_.grain_amplitude > T(0)) {
             const Fractal<T> fractal{octaves, T(2), T(0.5)};
             r += params_.grain_amplitude * turbulence(noise_, local * params_.grain_frequency, fractal);
         }
-        const T base = params_.ring_constant * pow(r, params_.ring_exponent);
+        const V base = params_.ring_constant * lane_pow(r, V(params_.ring_exponent));
         return base + params_.year_jitter * noise_(base + T(0.5));
     }
 
     /// The sawtooth blend b in [0, 1): 0 is dark wood, towards 1 light wood.
-    T blend_weight(const Vec3<T>& local, int octaves) const {
-        using std::floor;
-        const T s = ring_coordinate(local, octaves);
-        return s - floor(s);
+    template <class V = T>
+    V blend_weight(const Vec3<V>& local, int octaves) const {
+        const V s = ring_coordinate(local, octaves);
+        return s - lane_floor(s);
     }
 
-    LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const {
-        return blend(dark_, light_, blend_weight(p.local, o.noise_octaves));
+    template <class V = T>
+    LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
+        return blend(splat<V>(dark_), splat<V>(light_), blend_weight(p.local, o.noise_octaves));
     }
 
     const WoodParameters<T>& parameters() const { return params_; }

@@ -16,6 +16,11 @@
 
 #include "scalar.hpp"
 
+// Packet helpers are tiny but take and return whole registers; GCC's inliner gives up on them
+// inside the large packet functions, and a call then passes every operand through memory
+// (measured: a non-inlined select was 17 % of a packet frame).
+#define WHITTED_LANE_INLINE [[gnu::always_inline]] inline
+
 namespace whitted {
 
 namespace stdx = std::experimental;
@@ -60,22 +65,22 @@ constexpr bool any(bool m) { return m; }
 constexpr bool all(bool m) { return m; }
 constexpr bool none(bool m) { return !m; }
 template <class T, class Abi>
-bool any(const stdx::simd_mask<T, Abi>& m) { return stdx::any_of(m); }
+WHITTED_LANE_INLINE bool any(const stdx::simd_mask<T, Abi>& m) { return stdx::any_of(m); }
 template <class T, class Abi>
-bool all(const stdx::simd_mask<T, Abi>& m) { return stdx::all_of(m); }
+WHITTED_LANE_INLINE bool all(const stdx::simd_mask<T, Abi>& m) { return stdx::all_of(m); }
 template <class T, class Abi>
-bool none(const stdx::simd_mask<T, Abi>& m) { return stdx::none_of(m); }
+WHITTED_LANE_INLINE bool none(const stdx::simd_mask<T, Abi>& m) { return stdx::none_of(m); }
 
 /// a || b for scalars, lane-wise a | b for masks.
 template <class M>
-M either(const M& a, const M& b) {
+WHITTED_LANE_INLINE M either(const M& a, const M& b) {
     if constexpr (std::is_same_v<M, bool>) return a || b;
     else return a | b;
 }
 
 /// Lane-wise `m ? a : b` for packets (the scalar overload lives in scalar.hpp).
 template <class T, class Abi>
-stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a,
+WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a,
                           const stdx::simd<T, Abi>& b) {
     stdx::simd<T, Abi> r = b;
     where(m, r) = a;
@@ -93,38 +98,38 @@ stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 template <class V>
-V lane_sqrt(const V& x) {
+WHITTED_LANE_INLINE V lane_sqrt(const V& x) {
     using std::sqrt;
     return sqrt(x);
 }
 
 template <class V>
-V lane_floor(const V& x) {
+WHITTED_LANE_INLINE V lane_floor(const V& x) {
     using std::floor;
     return floor(x);
 }
 
 /// Truncation to 32-bit integer lanes; the caller keeps |x| < 2^31.
 template <class V>
-typename Lanes<V>::Int to_int(const V& x) {
+WHITTED_LANE_INLINE typename Lanes<V>::Int to_int(const V& x) {
     if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(x);
     else return static_cast<std::int32_t>(x);
 }
 
 template <class V>
-V to_real(const typename Lanes<V>::Int& i) {
+WHITTED_LANE_INLINE V to_real(const typename Lanes<V>::Int& i) {
     if constexpr (is_packet_v<V>) return stdx::static_simd_cast<V>(i);
     else return static_cast<V>(i);
 }
 
 template <class V>
-typename Lanes<V>::UInt to_unsigned(const typename Lanes<V>::Int& i) {
+WHITTED_LANE_INLINE typename Lanes<V>::UInt to_unsigned(const typename Lanes<V>::Int& i) {
     if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::UInt>(i);
     else return static_cast<std::uint32_t>(i);
 }
 
 template <class V>
-typename Lanes<V>::Int to_signed(const typename Lanes<V>::UInt& u) {
+WHITTED_LANE_INLINE typename Lanes<V>::Int to_signed(const typename Lanes<V>::UInt& u) {
     if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(u);
     else return static_cast<std::int32_t>(u);
 }

@@ -50,9 +50,7 @@ public:
         const U disc = a * ((radius_ - l_len) * (radius_ + l_len));
         QuadraticRoots<U> r;
         r.real = disc >= T(0);
-        if constexpr (!is_packet_v<U>) {
-            if (!r.real) return r;  // one ray: stop here; a packet computes every lane
-        }
+        if (none(r.real)) return r;  // a packet goes on while any lane meets the sphere
         const U c = dot(f, f) - radius_ * radius_;
         const U q = -(h + copysign(lane_sqrt(disc), h));
         const U t0 = q / a;

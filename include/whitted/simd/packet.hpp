@@ -54,13 +54,13 @@ void set_lane(LightingProperties<P>& p, int i, const LightingProperties<ScalarOf
 
 /// Lane-wise m ? a : b for vectors and colours of packets.
 template <class P>
-Vec3<P> select(const MaskOf<P>& m, const Vec3<P>& a, const Vec3<P>& b)
+WHITTED_LANE_INLINE Vec3<P> select(const MaskOf<P>& m, const Vec3<P>& a, const Vec3<P>& b)
     requires is_packet_v<P>
 {
     return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 template <class P>
-Rgb<P> select(const MaskOf<P>& m, const Rgb<P>& a, const Rgb<P>& b)
+WHITTED_LANE_INLINE Rgb<P> select(const MaskOf<P>& m, const Rgb<P>& a, const Rgb<P>& b)
     requires is_packet_v<P>
 {
     return {select(m, a.r, b.r), select(m, a.g, b.g), select(m, a.b, b.b)};
@@ -129,6 +129,17 @@ P pow_packet(const P& x, const P& y)
     P r;
     for (int i = 0; i < int(P::size()); ++i) r[i] = std::pow(double(x[i]), double(y[i]));
     return r;
+}
+
+/// x^y for x >= 0: std::pow for scalars, pow_packet for packets.
+template <class V>
+V lane_pow(const V& x, const V& y) {
+    if constexpr (is_packet_v<V>) {
+        return pow_packet(x, y);
+    } else {
+        using std::pow;
+        return pow(x, y);
+    }
 }
 
 }  // namespace whitted
