@@ -107,7 +107,7 @@ private:
         V frac;
     };
     template <class V>
-    static Cell<V> cell(const V& x, std::uint32_t step) {
+    WHITTED_LANE_INLINE static Cell<V> cell(const V& x, std::uint32_t step) {
         // floor() fits an int here and x − ⌊x⌋ is exact.
         const V base = lane_floor(x);
         const auto index = to_int(base) & 255;
@@ -116,7 +116,7 @@ private:
 
     /// Wellons' lowbias32: every input bit affects every output bit.
     template <class U>
-    static U mix(U h) {
+    WHITTED_LANE_INLINE static U mix(U h) {
         h ^= h >> 16;
         h *= 0x7feb352du;
         h ^= h >> 15;
@@ -126,7 +126,7 @@ private:
     }
 
     template <class V>
-    static V fade(const V& t) {
+    WHITTED_LANE_INLINE static V fade(const V& t) {
         return t * t * t * (t * (t * T(6) - T(15)) + T(10));
     }
 
@@ -194,7 +194,7 @@ private:
 
     /// Perlin's twelve cube-edge directions, four of them repeated to fill sixteen.
     template <class V>
-    static V grad3(const typename Lanes<V>::UInt& hash, const V& x, const V& y, const V& z) {
+    WHITTED_LANE_INLINE static V grad3(const typename Lanes<V>::UInt& hash, const V& x, const V& y, const V& z) {
         if constexpr (is_packet_v<V>) {
             // Branch-free over lanes: the gradient is ±u ± v with u, v two of x, y, z.
             const auto h = to_signed<V>(hash >> 28);

@@ -103,7 +103,8 @@ public:
     template <class U>
     Vec3<U> vector_to_world(const Vec3<U>& v) const { return linear_ * v; }
     /// Normals transform by the inverse transpose; the result is not normalised.
-    Vec3<T> normal_to_world(const Vec3<T>& n) const { return inverse_linear_.transposed() * n; }
+    template <class U>
+    Vec3<U> normal_to_world(const Vec3<U>& n) const { return inverse_linear_.transposed() * n; }
     Vec3<T> normal_to_local(const Vec3<T>& n) const { return linear_.transposed() * n; }
 
     /// The same line in local coordinates, with the same parameter t for the same point.

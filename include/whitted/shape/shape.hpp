@@ -41,4 +41,13 @@ concept Shape = requires(const S& shape, const Ray<typename S::Scalar>& ray,
     { shape.bounds() } -> std::same_as<std::optional<Bounds3<typename S::Scalar>>>;
 };
 
+/// A shape whose geometry at a point can also be asked for a packet of points (U): the packet
+/// path uses it where it exists and asks lane by lane elsewhere.
+template <class S, class U>
+concept LaneGeometry = requires(const S& s, const Vec3<U>& p) {
+    { s.template refine<U>(p, SurfaceId{0}) } -> std::same_as<SurfacePosition<U>>;
+    { s.template normal<U>(p, SurfaceId{0}) } -> std::same_as<Vec3<U>>;
+    { s.template local_point<U>(p) } -> std::same_as<Vec3<U>>;
+};
+
 }  // namespace whitted

@@ -68,20 +68,13 @@ struct PacketSurface {
     Vec3<P> local;
 };
 
-template <class S, class P>
-concept PacketGeometry = requires(const S& s, const Vec3<P>& p) {
-    { s.template refine<P>(p, SurfaceId{0}) } -> std::same_as<SurfacePosition<P>>;
-    { s.template normal<P>(p, SurfaceId{0}) } -> std::same_as<Vec3<P>>;
-    { s.template local_point<P>(p) } -> std::same_as<Vec3<P>>;
-};
-
 /// `refine_point` false: the raw hit o + t·d with no error bound (the fixed-epsilon offsets).
 template <class S, class P>
 PacketSurface<P> surface_packet(const S& shape, const Ray<P>& ray, const PacketHit<P>& hit, bool refine_point,
                                 const MaskOf<P>& active) {
     using T = ScalarOf<P>;
     PacketSurface<P> s;
-    if constexpr (PacketGeometry<S, P>) {
+    if constexpr (LaneGeometry<S, P>) {
         // Single-surface shapes: every lane is on surface 0.
         const Vec3<P> raw = ray.at(hit.t);
         s.at = refine_point ? shape.template refine<P>(raw, 0) : SurfacePosition<P>{raw, P(T(0))};
