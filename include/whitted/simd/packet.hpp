@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "../material/lighting_properties.hpp"
 #include "../math/lanes.hpp"
@@ -78,6 +79,16 @@ LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a,
             select(m, a.index_of_refraction, b.index_of_refraction)};
 }
 
+/// The bits of one lane type read as another of the same size (std::bit_cast wants trivially
+/// copyable types, which std::experimental's fixed-size packets are not).
+template <class To, class From>
+WHITTED_LANE_INLINE To lane_bit_cast(const From& from) {
+    static_assert(sizeof(To) == sizeof(From));
+    To to;
+    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from), sizeof(To));
+    return to;
+}
+
 /// Largest channel of each lane.
 template <class P>
 P max_channel(const Rgb<P>& c)
@@ -97,9 +108,9 @@ P pow_packet(const P& x, const P& y)
     using Int = typename Lanes<P>::Int;
     // x = m·2^e with m in [√½, √2): log2 x = e + log2 m, log2 m by the atanh series in
     // s = (m − 1)/(m + 1), |s| <= 0.172, to s⁹ (truncation below 1e-9).
-    const Int bits = std::bit_cast<Int>(x);
+    const Int bits = lane_bit_cast<Int>(x);
     P exponent = to_real<P>(((bits >> 23) & 0xff) - 127);
-    P m = std::bit_cast<P>((bits & 0x007fffff) | 0x3f800000);  // in [1, 2)
+    P m = lane_bit_cast<P>((bits & 0x007fffff) | 0x3f800000);  // in [1, 2)
     const auto high = m > 1.41421356f;
     where(high, m) = m * 0.5f;
     where(high, exponent) = exponent + 1.0f;
@@ -113,7 +124,7 @@ P pow_packet(const P& x, const P& y)
     const P n = lane_floor(z + 0.5f);
     const P g = (z - n) * 0.693147180559945309f;
     const P e = 1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f + g * (1.0f / 120.0f + g * (1.0f / 720.0f + g * (1.0f / 5040.0f)))))));
-    const P scale = std::bit_cast<P>((to_int(n) + 127) << 23);
+    const P scale = lane_bit_cast<P>((to_int(n) + 127) << 23);
     P result = e * scale;
     // Exact special cases: x = 0 gives 0 (y > 0) or 1 (y = 0), and anything to the power 0 is 1.
     where(x == 0.0f, result) = 0.0f;
