@@ -80,6 +80,7 @@ install(FILES
 # --- Project programs -------------------------------------------------------------------------
 if(WHITTED_BUILD_EXAMPLES OR WHITTED_BUILD_TESTS OR WHITTED_BUILD_BENCHMARKS)
     add_subdirectory(examples/scenes)
+    add_subdirectory(examples/allocation_counter)
 endif()
 if(WHITTED_BUILD_EXAMPLES)
     add_subdirectory(examples)

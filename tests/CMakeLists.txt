@@ -21,11 +21,11 @@ add_executable(whitted-tests
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
-# Counting allocations replaces the global operator new, which the sanitizers also replace: the
-# test runs in the builds without them (release, debug).
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# The allocation counter exists only in builds without sanitizers (release, debug).
+if(TARGET whitted_allocation_counter)
     add_executable(whitted-allocation-tests test_allocations.cpp)
-    target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+    target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes whitted_allocation_counter
+        Catch2::Catch2WithMain whitted_project_options)
     catch_discover_tests(whitted-allocation-tests TEST_PREFIX "allocations: ")
 endif()
 

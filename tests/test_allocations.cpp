@@ -1,5 +1,6 @@
 // Rendering a frame allocates nothing once the program runs: counted with a replaced global
-// operator new (this test has its own executable so the replacement affects nothing else).
+// operator new (examples/allocation_counter; this test has its own executable so the
+// replacement affects nothing else).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -8,23 +9,8 @@
 
 #include <whitted/whitted.hpp>
 
+#include "allocation_counter.hpp"
 #include "scenes/lab_scenes.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    return std::malloc(size ? size : 1);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace whitted;
 
@@ -33,13 +19,33 @@ TEST_CASE("rendering a frame allocates nothing after the first", "[render][alloc
     const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
     Image image(64, 48);
     render(lab.scene, camera, Settings{}, image);  // warm-up: the shared thread pool starts here
-    const long before = allocations.load();
+    const auto before = diagnostics::heap_allocations();
     for (int frame = 0; frame < 5; ++frame) render(lab.scene, camera, Settings{}, image);
-    CHECK(allocations.load() - before == 0);
+    CHECK(diagnostics::heap_allocations() - before == 0);
     // The counter works: a vector allocates.
-    const long probe = allocations.load();
+    const auto probe = diagnostics::heap_allocations();
     std::vector<int> v(10);
-    CHECK(allocations.load() - probe >= 1);
+    CHECK(diagnostics::heap_allocations() - probe >= 1);
+}
+
+TEST_CASE("an animated frame in packets allocates nothing: the scene moves in place", "[render][allocations]") {
+    auto lab = scenes::make_lab_demo<float>(0.0);
+    REQUIRE(lab.animated());
+    const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
+    Image image(64, 48), first(64, 48);
+    render(lab.scene, camera, Settings{}, first);
+    const auto before = diagnostics::heap_allocations();
+    for (int frame = 1; frame <= 5; ++frame) {
+        lab.set_time(0.1 * frame);
+        render(lab.scene, camera, Settings{}, image);
+    }
+    CHECK(diagnostics::heap_allocations() - before == 0);
+    // The balls did move: the scene rebuilt at the last time renders the same image.
+    const auto rebuilt = scenes::make_lab_demo<float>(0.5);
+    Image expected(64, 48);
+    render(rebuilt.scene, camera, Settings{}, expected);
+    CHECK(expected.pixels() == image.pixels());
+    CHECK(first.pixels() != image.pixels());
 }
 
 TEST_CASE("the thread pool runs every index once, and repeatedly", "[render][threads]") {

@@ -21,9 +21,18 @@ namespace whitted::scenes {
 
 template <class SceneT>
 struct LabScene {
+    using T = typename SceneT::Scalar;
     SceneT scene;
-    OrbitRig<typename SceneT::Scalar> rig;
-    bool animated = true;  ///< whether the scene changes with time (the viewer rebuilds it per frame)
+    OrbitRig<T> rig;
+    Vec3<T> origin{};
+    /// Moves what moves in the scene to `time`, in place: nothing is allocated, so the viewer
+    /// animates without touching the heap. Null for a still scene.
+    void (*animate)(SceneT& scene, double time, const Vec3<T>& origin) = nullptr;
+
+    bool animated() const { return animate != nullptr; }
+    void set_time(double time) {
+        if (animate) animate(scene, time, origin);
+    }
 };
 
 struct SceneInfo {
@@ -142,16 +151,29 @@ void add_lab_room(SceneT& s, const Vec3<typename SceneT::Scalar>& origin = {}) {
     s.add(PointLight<T>{origin + Vec3<T>{T(4), T(-5), T(8)}, Rgb<T>(T(0.9))});
 }
 
+/// The two mirror balls at `time`: bouncing out of phase.
+template <class T>
+Sphere<T> demo_ball(int which, double time, const Vec3<T>& origin) {
+    const T radius = T(1);
+    if (which == 0) return Sphere<T>(origin + Vec3<T>{T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius);
+    return Sphere<T>(origin + Vec3<T>{T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius);
+}
+
+/// Moves the mirror balls added by add_demo_objects (the first two of their type) to `time`.
+template <class SceneT, class BallMaterial = SimpleMaterial<typename SceneT::Scalar>>
+void animate_demo_objects(SceneT& s, double time, const Vec3<typename SceneT::Scalar>& origin) {
+    using T = typename SceneT::Scalar;
+    using Ball = Object<Sphere<T>, BallMaterial>;
+    for (int which = 0; which < 2; ++which) s.template object<Ball>(std::size_t(which)).shape = demo_ball<T>(which, time, origin);
+}
+
 /// The two mirror balls bouncing out of phase, and the wood ball resting behind them.
 template <class SceneT, class BallMaterial = SimpleMaterial<typename SceneT::Scalar>>
 void add_demo_objects(SceneT& s, double time, const Vec3<typename SceneT::Scalar>& origin = {}) {
     using T = typename SceneT::Scalar;
     using Ball = Object<Sphere<T>, BallMaterial>;
-    const T radius = T(1);
-    s.add(Ball{Sphere<T>(origin + Vec3<T>{T(-1.4), T(0), radius + bounce_height<T>(time, 1.2, 1.5, 0.0)}, radius),
-               BallMaterial(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
-    s.add(Ball{Sphere<T>(origin + Vec3<T>{T(1.4), T(0.4), radius + bounce_height<T>(time, 1.2, 1.5, 0.5)}, radius),
-               BallMaterial(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
+    s.add(Ball{demo_ball<T>(0, time, origin), BallMaterial(mirror_ball(Rgb<T>(T(0.9), T(0.25), T(0.2)))), "red ball"});
+    s.add(Ball{demo_ball<T>(1, time, origin), BallMaterial(mirror_ball(Rgb<T>(T(0.2), T(0.4), T(0.9)))), "blue ball"});
     // The growth axis is tilted so that the rings show.
     const Transform<T> wood_place = Transform<T>::translation(origin + Vec3<T>{T(3.4), T(2.4), T(0.9)}) *
                                     Transform<T>::rotation({T(1), T(0.3), T(0)}, T(1.1));
@@ -190,6 +212,8 @@ void default_rig(OrbitRig<T>& rig, const Vec3<T>& origin = {}) {
 template <class T, class BallMaterial = SimpleMaterial<T>>
 LabScene<DemoScene<T, BallMaterial>> make_lab_demo(double time, const Vec3<T>& origin = {}) {
     LabScene<DemoScene<T, BallMaterial>> lab;
+    lab.origin = origin;
+    lab.animate = animate_demo_objects<DemoScene<T, BallMaterial>, BallMaterial>;
     add_lab_room(lab.scene, origin);
     add_demo_objects<DemoScene<T, BallMaterial>, BallMaterial>(lab.scene, time, origin);
     default_rig(lab.rig, origin);
@@ -221,6 +245,8 @@ void add_glass_ball(SceneT& s, const Vec3<typename SceneT::Scalar>& origin = {})
 template <class T>
 LabScene<GlassScene<T>> make_lab_glass(double time, const Vec3<T>& origin = {}) {
     LabScene<GlassScene<T>> lab;
+    lab.origin = origin;
+    lab.animate = animate_demo_objects<GlassScene<T>>;
     add_lab_room(lab.scene, origin);
     add_demo_objects(lab.scene, time, origin);
     add_glass_ball(lab.scene, origin);
@@ -231,7 +257,6 @@ LabScene<GlassScene<T>> make_lab_glass(double time, const Vec3<T>& origin = {}) 
 template <class T>
 LabScene<ConeScene<T>> make_lab_cone(double, const Vec3<T>& origin = {}) {
     LabScene<ConeScene<T>> lab;
-    lab.animated = false;
     add_lab_room(lab.scene, origin);
     lab.scene.add(ConeObject<T>{standing_cone<T>(origin, T(1.6)),
                                 SimpleMaterial<T>(glazed(Rgb<T>(T(0.95), T(0.55), T(0.15)), T(0.15))), "finite cone"});
@@ -246,6 +271,8 @@ LabScene<ConeScene<T>> make_lab_cone(double, const Vec3<T>& origin = {}) {
 template <class T>
 LabScene<FullScene<T>> make_lab_full(double time, const Vec3<T>& origin = {}) {
     LabScene<FullScene<T>> lab;
+    lab.origin = origin;
+    lab.animate = animate_demo_objects<FullScene<T>>;
     add_lab_room(lab.scene, origin);
     add_demo_objects(lab.scene, time, origin);
     lab.scene.add(ConeObject<T>{standing_cone<T>(origin + Vec3<T>{T(-2.2), T(-2.0), T(0)}, T(1.0)),
@@ -260,7 +287,6 @@ LabScene<FullScene<T>> make_lab_full(double time, const Vec3<T>& origin = {}) {
 template <class T>
 LabScene<CsgScene<T>> make_csg_gallery(double, const Vec3<T>& origin = {}) {
     LabScene<CsgScene<T>> lab;
-    lab.animated = false;
     add_lab_room(lab.scene, origin);
     CsgScene<T>& s = lab.scene;
     s.add(ConeObject<T>{standing_cone<T>(origin + Vec3<T>{T(-2.4), T(0), T(0)}, T(1.4)),
@@ -287,7 +313,6 @@ using SpheresScene = Scene<T, MirrorBall<T>, Object<Plane<T>, SimpleMaterial<T>>
 template <class T>
 LabScene<SpheresScene<T>> make_spheres(std::size_t count, std::uint64_t seed = 1) {
     LabScene<SpheresScene<T>> lab;
-    lab.animated = false;
     SpheresScene<T>& s = lab.scene;
     s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
     const double side = 2.0 * std::sqrt(double(std::max<std::size_t>(count, 1)));

@@ -25,6 +25,9 @@
 #include <whitted/whitted.hpp>
 
 #include "common/options.hpp"
+#if defined(WHITTED_COUNT_ALLOCATIONS)
+#include "allocation_counter.hpp"
+#endif
 #include "scenes/lab_scenes.hpp"
 
 namespace {
@@ -190,7 +193,7 @@ public:
         return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     }
 
-    void set_title(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }
+    void set_title(const char* title) { SDL_SetWindowTitle(window_, title); }
     bool minimized() const { return (SDL_GetWindowFlags(window_) & SDL_WINDOW_MINIMIZED) != 0; }
 
     /// Window coordinates to a pixel of the internal image.
@@ -227,16 +230,26 @@ bool save_screenshot(const Image& image, const std::filesystem::path& path) {
     }
 }
 
-std::string settings_summary(const Settings& s) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, "depth %d, min %.3g, octaves %d, shadows %s, reflections %s, refraction %s, tint %s, fresnel %s",
+/// The settings in a line, in a buffer of its own: the title is updated while frames run, and
+/// a running viewer allocates nothing.
+std::array<char, 256> settings_summary(const Settings& s) {
+    std::array<char, 256> buffer{};
+    const std::string_view fresnel = to_string(s.fresnel);
+    std::snprintf(buffer.data(), buffer.size(),
+                  "depth %d, min %.3g, octaves %d, shadows %s, reflections %s, refraction %s, tint %s, fresnel %.*s",
                   s.max_depth, s.min_contribution, s.material.noise_octaves, s.shadows ? "on" : "off",
                   s.reflections ? "on" : "off", s.refraction ? "on" : "off", s.tinted_shadows ? "on" : "off",
-                  std::string(to_string(s.fresnel)).c_str());
+                  int(fresnel.size()), fresnel.data());
     return buffer;
 }
 
 enum class Next { quit, next_scene };
+
+#if defined(WHITTED_COUNT_ALLOCATIONS)
+using diagnostics::heap_allocations;
+#else
+std::uint64_t heap_allocations() { return 0; }
+#endif
 
 /// State that outlives a scene switch.
 struct Session {
@@ -247,6 +260,7 @@ struct Session {
     int frames_rendered = 0;
     std::vector<double> frame_ms, present_ms;  ///< kept for --frames statistics
     int screenshots = 0;
+    std::uint64_t allocations_after_first_frame = 0;
 };
 
 template <class T, class Build>
@@ -373,9 +387,14 @@ Next run_scene(Window& window, Session& session, Build build) {
         last_tick = now;
         if (!session.paused) {
             session.animation_time += dt;
-            if (lab.animated) {
-                lab.scene = build(session.animation_time).scene;
-                commit();
+            if (lab.animated()) {
+                if (embree) {
+                    // Embree's BVH owns the objects: rebuilt from the scene at the new time.
+                    lab.scene = build(session.animation_time).scene;
+                    commit();
+                } else {
+                    lab.set_time(session.animation_time);  // in place, nothing allocated
+                }
             }
         }
 
@@ -388,6 +407,7 @@ Next run_scene(Window& window, Session& session, Build build) {
         const double frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double present_ms = window.present();
         ++session.frames_rendered;
+        if (session.frames_rendered == 1) session.allocations_after_first_frame = heap_allocations();
         if (session.options.frames) {
             session.frame_ms.push_back(frame_ms);
             session.present_ms.push_back(present_ms);
@@ -400,7 +420,7 @@ Next run_scene(Window& window, Session& session, Build build) {
             char title[512];
             std::snprintf(title, sizeof title, "whitted - %s - %dx%d - %.1f ms (%.0f FPS) - %s%s", session.options.common.scene.c_str(),
                           image.width(), image.height(), frame_ms, 1000.0 / std::max(frame_ms + present_ms, 1e-3),
-                          settings_summary(session.settings).c_str(), session.paused ? " - paused" : "");
+                          settings_summary(session.settings).data(), session.paused ? " - paused" : "");
             window.set_title(title);
             last_title = Clock::now();
         }
@@ -408,7 +428,7 @@ Next run_scene(Window& window, Session& session, Build build) {
         if (session.options.stats && stats_elapsed >= 1.0) {
             std::printf("%s: %d frames in %.2f s, mean render %.2f ms, %.1f FPS, %dx%d, %s\n", program, stats_frames, stats_elapsed,
                         stats_ms / stats_frames, stats_frames / stats_elapsed, image.width(), image.height(),
-                        settings_summary(session.settings).c_str());
+                        settings_summary(session.settings).data());
             std::fflush(stdout);
             stats_start = Clock::now();
             stats_frames = 0;
@@ -439,12 +459,17 @@ bool run(const Options& options) {
         std::printf("%s: scene %s\n", program, session.options.common.scene.c_str());
     }
     if (options.frames) {
+        [[maybe_unused]] const std::uint64_t allocations = heap_allocations() - session.allocations_after_first_frame;
         const FrameStats render = FrameStats::of(session.frame_ms), present = FrameStats::of(session.present_ms);
         std::printf("%s: %d frames of %s at %dx%d (%s): render median %.2f ms (min %.2f, max %.2f), "
                     "present median %.3f ms (min %.3f, max %.3f)\n",
                     program, session.frames_rendered, session.options.common.scene.c_str(), window.image().width(),
                     window.image().height(), sizeof(T) == 4 ? "float" : "double", render.median, render.min, render.max,
                     present.median, present.min, present.max);
+#if defined(WHITTED_COUNT_ALLOCATIONS)
+        std::printf("%s: heap allocations after the first frame: %llu\n", program,
+                    static_cast<unsigned long long>(allocations));
+#endif
     }
     return options.screenshot.empty() || save_screenshot(window.image(), options.screenshot);
 }

@@ -35,3 +35,16 @@ expect_viewer_failure("no display without the dummy driver is a clear error" "no
     ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${viewer} --frames 1)
 expect_viewer_failure("a failed screenshot is reported" "screenshot failed"
     ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${viewer} --width 16 --height 16 --frames 2 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png)
+
+# A running viewer allocates nothing per frame: the animated lab scenes move their objects in
+# place, the title is formatted on the stack (counted by the replaced operator new, in builds
+# without sanitizers).
+if(TARGET whitted_allocation_counter)
+    foreach(scene lab-demo lab-glass)
+        add_test(NAME "viewer: ${scene} allocates nothing per frame after the first"
+            COMMAND ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${viewer} --scene ${scene} --width 320 --height 240 --frames 60)
+        set_tests_properties("viewer: ${scene} allocates nothing per frame after the first" PROPERTIES
+            PASS_REGULAR_EXPRESSION "heap allocations after the first frame: 0\n"
+            FAIL_REGULAR_EXPRESSION "heap allocations after the first frame: [1-9]")
+    endforeach()
+endif()

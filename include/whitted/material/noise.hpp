@@ -195,8 +195,18 @@ private:
     /// Perlin's twelve cube-edge directions, four of them repeated to fill sixteen.
     template <class V>
     WHITTED_LANE_INLINE static V grad3(const typename Lanes<V>::UInt& hash, const V& x, const V& y, const V& z) {
-        if constexpr (is_packet_v<V>) {
-            // Branch-free over lanes: the gradient is ±u ± v with u, v two of x, y, z.
+        if constexpr (is_packet_v<V> && sizeof(T) == sizeof(std::int32_t)) {
+            // Branch-free over lanes: the gradient is ±u ± v with u, v two of x, y, z, chosen by
+            // bits of the code (u = x for codes 0–7, v = y for 0–3 and x for 12 and 14) and
+            // signed by flipping sign bits, all in the integer lanes.
+            using Int = typename Lanes<V>::Int;
+            const Int h = to_signed<V>(hash >> 28);
+            auto real_mask = [](const auto& m) { return stdx::__proposed::static_simd_cast<V>(m); };
+            const V u = select(real_mask((h & 8) == 0), x, y);
+            const V v = select(real_mask((h & 12) == 0), y, select(real_mask((h & 13) == 12), x, z));
+            return lane_bit_cast<V>(lane_bit_cast<Int>(u) ^ ((h & 1) << 31)) +
+                   lane_bit_cast<V>(lane_bit_cast<Int>(v) ^ ((h & 2) << 30));
+        } else if constexpr (is_packet_v<V>) {
             const auto h = to_signed<V>(hash >> 28);
             const V code = to_real<V>(h);
             const V u = select(code < T(8), x, y);

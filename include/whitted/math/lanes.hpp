@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <experimental/simd>
 #include <type_traits>
 
@@ -135,6 +136,16 @@ WHITTED_LANE_INLINE typename Lanes<V>::Int to_signed(const typename Lanes<V>::UI
 }
 
 #pragma GCC diagnostic pop
+
+/// The bits of one lane type read as another of the same size (std::bit_cast wants trivially
+/// copyable types, which std::experimental's fixed-size packets are not).
+template <class To, class From>
+WHITTED_LANE_INLINE To lane_bit_cast(const From& from) {
+    static_assert(sizeof(To) == sizeof(From));
+    To to;
+    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from), sizeof(To));
+    return to;
+}
 
 /// sin over lanes. Float packets: reduced to [−π/2, π/2] (Cody–Waite 2π in two parts, exact for
 /// |x| < 2^12) and a degree-11 Taylor polynomial, within 2e-7 of std::sin; std::experimental's

@@ -67,6 +67,10 @@ public:
     const std::vector<O>& objects() const { return std::get<std::vector<O>>(objects_); }
     template <std::size_t I>
     const std::vector<ObjectType<I>>& objects() const { return std::get<I>(objects_); }
+    /// Object i of type O, to change it in place between frames (an animation moves a shape
+    /// this way without allocating). Throws std::out_of_range for a bad index.
+    template <class O>
+    O& object(std::size_t i) { return std::get<std::vector<O>>(objects_).at(i); }
     const std::vector<PointLight<T>>& lights() const { return lights_; }
     std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
 

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "../material/lighting_properties.hpp"
 #include "../math/lanes.hpp"
@@ -77,16 +76,6 @@ LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a,
             select(m, a.reflectivity, b.reflectivity),
             select(m, a.transparency, b.transparency),
             select(m, a.index_of_refraction, b.index_of_refraction)};
-}
-
-/// The bits of one lane type read as another of the same size (std::bit_cast wants trivially
-/// copyable types, which std::experimental's fixed-size packets are not).
-template <class To, class From>
-WHITTED_LANE_INLINE To lane_bit_cast(const From& from) {
-    static_assert(sizeof(To) == sizeof(From));
-    To to;
-    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from), sizeof(To));
-    return to;
 }
 
 /// Largest channel of each lane.

@@ -1,0 +1,8 @@
+# Counting allocations replaces the global operator new, which the sanitizers also replace: the
+# counter exists only in builds without them (release, debug).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_library(whitted_allocation_counter STATIC allocation_counter.cpp)
+    target_include_directories(whitted_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(whitted_allocation_counter INTERFACE WHITTED_COUNT_ALLOCATIONS)
+    target_link_libraries(whitted_allocation_counter PRIVATE whitted_project_options)
+endif()
