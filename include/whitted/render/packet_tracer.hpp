@@ -22,7 +22,6 @@
 #include "../simd/packet_shapes.hpp"
 #include "camera.hpp"
 #include "image.hpp"
-#include "pixel_sample.hpp"
 #include "ray_offset.hpp"
 #include "recorder.hpp"
 #include "settings.hpp"
@@ -218,10 +217,11 @@ private:
 inline constexpr int packet_block_width = 4;
 
 /// Renders the tile [x0, x1) × [y0, y1) in packets: the packet counterpart of the pixel loop
-/// in render.hpp (the same sample positions; samples averaged the same way).
-template <class SceneT, class Recorder>
+/// in render.hpp (the same sample positions, sample_position(s) for s < spp, averaged the
+/// same way).
+template <class SceneT, class Recorder, class SamplePosition>
 void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
-                         Image& image, int x0, int y0, int x1, int y1, Recorder& recorder) {
+                         Image& image, int x0, int y0, int x1, int y1, Recorder& recorder, SamplePosition&& sample_position) {
     using Tracer = PacketTracer<SceneT, Recorder>;
     using T = typename Tracer::T;
     using P = typename Tracer::P;
@@ -240,7 +240,7 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
             const typename Tracer::Mask inside = px < T(x1) && py < T(y1);
             Rgb<P> sum(P(T(0)));
             for (unsigned s = 0; s < spp; ++s) {
-                const auto [dx, dy] = pixel_sample(s, spp);
+                const auto [dx, dy] = sample_position(s);
                 sum += tracer.trace(camera.ray((px + T(dx)) * inv_w, (py + T(dy)) * inv_h), inside);
             }
             const Rgb<P> mean = sum * P(T(1) / T(spp));

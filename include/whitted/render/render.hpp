@@ -29,6 +29,17 @@ struct RenderOptions {
     /// Trace W rays at once in SIMD lanes where the scene and recorder allow it (opaque
     /// scenes; no recorder, or a ray counter): render/packet_tracer.hpp. False: one at a time.
     bool packets = true;
+    /// Progressive rendering: when non-zero, the frame's samples are numbers first_sample …
+    /// first_sample + spp − 1 of a pattern of `sample_pattern` samples per pixel, so that frames
+    /// averaged together form that pattern (the viewer refines a still image this way).
+    unsigned first_sample = 0;
+    unsigned sample_pattern = 0;
+
+    /// Position inside the pixel of this frame's sample s of spp.
+    std::pair<double, double> sample_position(unsigned s, unsigned spp) const {
+        if (sample_pattern == 0) return pixel_sample(s, spp);
+        return pixel_sample((first_sample + s) % sample_pattern, sample_pattern);
+    }
 };
 
 inline int resolve_thread_count(int requested) {
@@ -94,7 +105,8 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            [[maybe_unused]] const auto mode = thread_guard(scene);
                            if constexpr (PacketTraceable<SceneT> && PacketRecorder<Recorder> && !Transmission) {
                                if (options.packets) {
-                                   render_tile_packets(scene, camera, settings, image, x0, y0, x1, y1, recorder);
+                                   render_tile_packets(scene, camera, settings, image, x0, y0, x1, y1, recorder,
+                                                       [&](unsigned s) { return options.sample_position(s, spp); });
                                    if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                                    return;
                                }
@@ -103,7 +115,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                for (int x = x0; x < x1; ++x) {
                                    Rgb<T> sum{T(0)};
                                    for (unsigned s = 0; s < spp; ++s) {
-                                       const auto [dx, dy] = pixel_sample(s, spp);
+                                       const auto [dx, dy] = options.sample_position(s, spp);
                                        const Ray<T> ray = camera.ray((T(x) + T(dx)) * inv_w, (T(y) + T(dy)) * inv_h);
                                        sum += trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
                                    }
