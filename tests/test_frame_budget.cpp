@@ -86,11 +86,13 @@ TEST_CASE("a still view refines to full quality and accumulates the whole patter
     CHECK(b.plan().level == quality_ladder.size() - 1);
     for (unsigned s = 0; s < 16; ++s) {
         CHECK(b.plan().sample == s);
-        CHECK(b.plan().done == (s == 15));
+        CHECK_FALSE(b.plan().done);
         b.frame_done(60.0, false, 60.0);
     }
-    CHECK(b.plan().done);
-    CHECK(b.plan().sample == 15);  // stays complete: nothing more is rendered
+    CHECK(b.plan().done);  // after the 16th sample was rendered
+    b.frame_done(60.0, false, 60.0);
+    CHECK(b.plan().done);  // stays complete: nothing more is rendered
+    CHECK(b.plan().sample == 15);
     // Moving again: back to the level that held the budget, accumulation dropped.
     b.frame_done(60.0, true, 60.0);
     CHECK_FALSE(b.plan().accumulating);

@@ -47,12 +47,15 @@ public:
         std::size_t level;
         bool accumulating;       ///< the view stands still: add a sample to the average
         unsigned sample;         ///< this frame's sample number when accumulating
-        bool done;               ///< the pattern is complete: nothing left to render
+        bool done;               ///< every sample of the pattern is averaged: nothing left to render
     };
 
     /// `budget_ms` the target frame time; `still_after_ms` how long the view must stand still
     /// before refining; `pattern` samples per pixel of the refined image.
-    explicit FrameBudget(double budget_ms, double still_after_ms = 250.0, unsigned pattern = 64)
+    /// The viewer's refinement pattern: 64 samples per pixel.
+    static constexpr unsigned pattern_samples = 64;
+
+    explicit FrameBudget(double budget_ms, double still_after_ms = 250.0, unsigned pattern = pattern_samples)
         : budget_ms_(budget_ms), still_after_ms_(still_after_ms), pattern_(pattern) {
         if (!(budget_ms > 0.0)) throw std::invalid_argument("frame budget: the target frame time must be positive");
         if (pattern == 0) throw std::invalid_argument("frame budget: the sample pattern needs at least one sample");
@@ -76,8 +79,14 @@ public:
     double scale() const { return quality_ladder[plan_.level].scale; }
 
     /// Reports the frame just rendered (its time, at the plan's level) and whether the view
-    /// changed since the frame before, and plans the next frame.
+    /// changed since, and plans the next frame.
     const Plan& frame_done(double frame_ms, bool view_changed, double elapsed_ms) {
+        rendered(frame_ms);
+        return plan_frame(view_changed, elapsed_ms);
+    }
+
+    /// The render time of the frame just planned.
+    void rendered(double frame_ms) {
         ++frame_;
         if (!plan_.accumulating) {
             double& m = measured_ms_[plan_.level];
@@ -85,6 +94,10 @@ public:
             m = stale ? frame_ms : 0.5 * m + 0.5 * frame_ms;
             measured_at_[plan_.level] = frame_;
         }
+    }
+
+    /// Plans the next frame: whether the view changed since the last one, and the time since.
+    const Plan& plan_frame(bool view_changed, double elapsed_ms) {
         if (view_changed) {
             still_ms_ = 0.0;
             if (plan_.accumulating) plan_ = {level_, false, 0, false};  // motion resumes where it was
@@ -95,10 +108,10 @@ public:
         if (!view_changed && still_ms_ >= still_after_ms_) {
             // Refine: full quality, one pattern sample per frame, until the pattern is complete.
             if (!plan_.accumulating) {
-                plan_ = {quality_ladder.size() - 1, true, 0, pattern_ == 1};
+                plan_ = {quality_ladder.size() - 1, true, 0, false};
             } else if (!plan_.done) {
-                plan_.sample += 1;
-                plan_.done = plan_.sample + 1 >= pattern_;
+                if (plan_.sample + 1 >= pattern_) plan_.done = true;  // every sample is in the average
+                else plan_.sample += 1;
             }
             return plan_;
         }

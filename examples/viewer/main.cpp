@@ -24,6 +24,7 @@
 #include <whitted/io/image_io.hpp>
 #include <whitted/whitted.hpp>
 
+#include "common/frame_budget.hpp"
 #include "common/options.hpp"
 #if defined(WHITTED_COUNT_ALLOCATIONS)
 #include "allocation_counter.hpp"
@@ -40,6 +41,8 @@ void print_help() {
     std::printf(
         "usage: %s [options]\n\nRay traces a scene in real time in a window.\n\noptions:\n%.*s"
         "  --scale S               internal resolution as a fraction of the window (default 1)\n"
+        "  --budget MS             adaptive quality: hold MS per frame while the view moves, refine\n"
+        "                          and accumulate 64 anti-aliasing samples while it stands still\n"
         "  --paused                start with the animation paused at --time\n"
         "  --frames N              render N frames, print frame-time statistics and exit\n"
         "  --screenshot FILE       save the last frame to FILE (.exr or .png) on exit\n"
@@ -48,6 +51,7 @@ void print_help() {
         "mouse: drag (left button) orbits, wheel zooms, click prints the ray tree of that pixel\n"
         "keys:  space pause   s shadows   r reflections   t refraction   h tinted shadows\n"
         "       f Fresnel model   [ ] max depth   - = min contribution   o noise octaves\n"
+        "       b frame budget on/off (--budget, or 16.7 ms)\n"
         "       n next scene   p screenshot (EXR and PNG)   escape quit\n\nscenes:\n",
         program, int(cli::common_flags_help.size()), cli::common_flags_help.data());
     for (const auto& info : scenes::lab_scene_list())
@@ -57,6 +61,7 @@ void print_help() {
 struct Options {
     cli::CommonOptions common;
     double scale = 1.0;
+    std::optional<double> budget_ms;
     bool paused = false;
     std::optional<int> frames;
     std::filesystem::path screenshot;
@@ -76,6 +81,7 @@ Options parse(int argc, char** argv) {
         };
         if (flag == "--help" || flag == "-h") o.help = true;
         else if (flag == "--scale") o.scale = cli::parse_number<double>(flag, value());
+        else if (flag == "--budget") o.budget_ms = cli::parse_number<double>(flag, value());
         else if (flag == "--paused") o.paused = true;
         else if (flag == "--frames") o.frames = cli::parse_number<int>(flag, value());
         else if (flag == "--screenshot") o.screenshot = std::string(value());
@@ -86,6 +92,8 @@ Options parse(int argc, char** argv) {
     cli::validate(o.common);
     if (!(o.scale > 0.05 && o.scale <= 1.0)) throw cli::UsageError("--scale: must lie in (0.05, 1]");
     if (o.frames && *o.frames < 1) throw cli::UsageError("--frames: must be at least 1");
+    if (o.budget_ms && !(*o.budget_ms >= 1.0 && *o.budget_ms <= 10000.0))
+        throw cli::UsageError("--budget: the frame time must lie in [1, 10000] ms");
     // Check the scene name before a window opens.
     try {
         scenes::with_lab_scene_builder<float>(o.common.scene, [](auto) {});
@@ -123,7 +131,7 @@ private:
 
 class Window {
 public:
-    explicit Window(const Options& o) : options_(o) {
+    explicit Window(const Options& o) : scale_(o.scale) {
         auto set = [](const char* name) {
             const char* v = SDL_getenv(name);
             return v && *v;
@@ -161,20 +169,43 @@ public:
     void resize(int window_width, int window_height) {
         window_width_ = std::max(1, window_width);
         window_height_ = std::max(1, window_height);
-        const int w = std::max(1, int(std::lround(window_width_ * options_.scale)));
-        const int h = std::max(1, int(std::lround(window_height_ * options_.scale)));
+        const int w = std::max(1, int(std::lround(window_width_ * scale_)));
+        const int h = std::max(1, int(std::lround(window_height_ * scale_)));
         if (w == image_.width() && h == image_.height() && texture_) return;
+        // assign() keeps the buffers' capacity: returning to a size seen before allocates nothing.
         image_.resize(w, h);
         pixels_.assign(std::size_t(w) * std::size_t(h), 0u);
+        accumulated_.assign(std::size_t(w) * std::size_t(h), Rgb<float>{});
         if (texture_) SDL_DestroyTexture(texture_);
         texture_ = SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_STREAMING, w, h);
         if (!texture_) fail("cannot create a texture");
     }
 
+    /// Internal resolution as a fraction of the window (the frame budget changes it).
+    void set_scale(double scale) {
+        if (scale == scale_) return;
+        scale_ = scale;
+        resize(window_width_, window_height_);
+    }
+
+    /// Accumulation of still frames: the next frame is sample `sample` of the average (0 starts
+    /// it afresh); negative: frames are shown as rendered.
+    void set_accumulation(int sample) { accumulation_sample_ = sample; }
+
     /// Converts a finished tile of the framebuffer to display pixels. Render workers call it,
-    /// so the conversion runs in parallel on data still in cache.
+    /// so the conversion (and the running average of still frames) runs in parallel on data
+    /// still in cache.
     void convert_tile(int x0, int y0, int x1, int y1) {
         const int w = image_.width();
+        if (accumulation_sample_ >= 0) {
+            const float weight = 1.0f / float(accumulation_sample_ + 1);
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x) {
+                    Rgb<float>& sum = accumulated_[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+                    sum = accumulation_sample_ == 0 ? image_.at(x, y) : sum + image_.at(x, y);
+                    image_.at(x, y) = sum * weight;
+                }
+        }
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
                 const Rgb<float>& c = image_.at(x, y);
@@ -207,7 +238,9 @@ public:
 private:
     [[noreturn]] static void fail(const char* what) { throw std::runtime_error(std::string(what) + ": " + SDL_GetError()); }
 
-    const Options& options_;
+    double scale_;
+    int accumulation_sample_ = -1;
+    std::vector<Rgb<float>> accumulated_;  ///< running sum of still frames
     SDL_Window* window_ = nullptr;
     SDL_Renderer* renderer_ = nullptr;
     SDL_Texture* texture_ = nullptr;
@@ -288,8 +321,17 @@ Next run_scene(Window& window, Session& session, Build build) {
     commit();
     std::printf("%s: scene %s, %zu objects, %s\n", program, session.options.common.scene.c_str(),
                 object_count, embree ? "Embree" : "brute force");
-    const RenderOptions render_options{.threads = session.options.common.threads,
+    RenderOptions render_options{.threads = session.options.common.threads,
                                        .on_tile_done = [&window](int x0, int y0, int x1, int y1) { window.convert_tile(x0, y0, x1, y1); }};
+
+    std::optional<cli::FrameBudget> budget;
+    if (session.options.budget_ms) budget.emplace(*session.options.budget_ms);
+    auto stop_budget = [&] {
+        budget.reset();
+        window.set_scale(session.options.scale);
+        window.set_accumulation(-1);
+        render_options.sample_pattern = 0;
+    };
 
     bool dragging = false, pressed = false;
     int press_x = 0, press_y = 0;
@@ -300,13 +342,17 @@ Next run_scene(Window& window, Session& session, Build build) {
     auto last_title = Clock::now() - std::chrono::seconds(1);
 
     for (;;) {
-        // Events.
+        // Events. Anything that changes the picture restarts the frame budget's refinement.
+        bool view_changed = false;
         SDL_Event e;
         while (SDL_PollEvent(&e)) {
             switch (e.type) {
                 case SDL_QUIT: return Next::quit;
                 case SDL_WINDOWEVENT:
-                    if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) window.resize(e.window.data1, e.window.data2);
+                    if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) {
+                        window.resize(e.window.data1, e.window.data2);
+                        view_changed = true;
+                    }
                     break;
                 case SDL_MOUSEBUTTONDOWN:
                     if (e.button.button == SDL_BUTTON_LEFT) {
@@ -321,7 +367,10 @@ Next run_scene(Window& window, Session& session, Build build) {
                     if (pressed && !(e.motion.state & SDL_BUTTON_LMASK)) pressed = dragging = false;  // released outside
                     if (pressed) {
                         if (std::abs(e.motion.x - press_x) + std::abs(e.motion.y - press_y) > 3) dragging = true;
-                        if (dragging) rig.orbit(T(-0.008) * T(e.motion.xrel), T(0.008) * T(e.motion.yrel));
+                        if (dragging) {
+                            rig.orbit(T(-0.008) * T(e.motion.xrel), T(0.008) * T(e.motion.yrel));
+                            view_changed = true;
+                        }
                     }
                     break;
                 case SDL_MOUSEBUTTONUP:
@@ -343,9 +392,13 @@ Next run_scene(Window& window, Session& session, Build build) {
                         pressed = dragging = false;
                     }
                     break;
-                case SDL_MOUSEWHEEL: rig.zoom(e.wheel.y > 0 ? T(0.9) : T(1) / T(0.9)); break;
+                case SDL_MOUSEWHEEL:
+                    rig.zoom(e.wheel.y > 0 ? T(0.9) : T(1) / T(0.9));
+                    view_changed = true;
+                    break;
                 case SDL_KEYDOWN: {
                     Settings& s = session.settings;
+                    view_changed = true;
                     switch (e.key.keysym.sym) {
                         case SDLK_ESCAPE: return Next::quit;
                         case SDLK_SPACE: session.paused = !session.paused; break;
@@ -359,6 +412,10 @@ Next run_scene(Window& window, Session& session, Build build) {
                         case SDLK_MINUS: s.min_contribution = std::min(1.0, std::max(1e-4, s.min_contribution) * 2); break;
                         case SDLK_EQUALS: s.min_contribution = s.min_contribution / 2 < 1e-4 ? 0.0 : s.min_contribution / 2; break;
                         case SDLK_o: s.material.noise_octaves = s.material.noise_octaves >= 8 ? 1 : s.material.noise_octaves * 2; break;
+                        case SDLK_b:
+                            if (budget) stop_budget();
+                            else budget.emplace(session.options.budget_ms.value_or(1000.0 / 60.0));
+                            break;
                         case SDLK_n: return Next::next_scene;
                         case SDLK_p: {
                             const std::string stem = "whitted-" + session.options.common.scene + "-" + std::to_string(session.screenshots++);
@@ -387,6 +444,7 @@ Next run_scene(Window& window, Session& session, Build build) {
         last_tick = now;
         if (!session.paused) {
             session.animation_time += dt;
+            if (lab.animated()) view_changed = true;
             if (lab.animated()) {
                 if (embree) {
                     // Embree's BVH owns the objects: rebuilt from the scene at the new time.
@@ -398,13 +456,30 @@ Next run_scene(Window& window, Session& session, Build build) {
             }
         }
 
+        // The frame budget picks this frame's quality, or the sample of a still view's refinement.
+        Settings frame_settings = session.settings;
+        if (budget) {
+            const cli::FrameBudget::Plan& plan = budget->plan_frame(view_changed, dt * 1000.0);
+            if (plan.done) {
+                if (session.options.frames) return Next::quit;  // the refined image is the last frame
+                SDL_WaitEventTimeout(nullptr, 30);  // complete: nothing to render until something changes
+                continue;
+            }
+            window.set_scale(budget->scale());
+            frame_settings = budget->settings(session.settings);
+            render_options.first_sample = plan.sample;
+            render_options.sample_pattern = plan.accumulating ? cli::FrameBudget::pattern_samples : 0;
+            window.set_accumulation(plan.accumulating ? int(plan.sample) : -1);
+        }
+
         // Render and present.
         Image& image = window.image();
         const auto start = Clock::now();
         with_traced([&](const auto& scene) {
-            render(scene, rig.camera(T(image.width()) / T(image.height())), session.settings, image, render_options);
+            render(scene, rig.camera(T(image.width()) / T(image.height())), frame_settings, image, render_options);
         });
         const double frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        if (budget) budget->rendered(frame_ms);
         const double present_ms = window.present();
         ++session.frames_rendered;
         if (session.frames_rendered == 1) session.allocations_after_first_frame = heap_allocations();
@@ -417,10 +492,19 @@ Next run_scene(Window& window, Session& session, Build build) {
         ++stats_frames;
         stats_ms += frame_ms;
         if (Clock::now() - last_title > std::chrono::milliseconds(250)) {
-            char title[512];
-            std::snprintf(title, sizeof title, "whitted - %s - %dx%d - %.1f ms (%.0f FPS) - %s%s", session.options.common.scene.c_str(),
+            char title[512], quality[96] = "";
+            if (budget) {
+                const auto& plan = budget->plan();
+                if (plan.accumulating)
+                    std::snprintf(quality, sizeof quality, " - budget %.1f ms: refining, sample %u of %u", budget->budget_ms(),
+                                  plan.sample + 1, cli::FrameBudget::pattern_samples);
+                else
+                    std::snprintf(quality, sizeof quality, " - budget %.1f ms: level %zu of %zu", budget->budget_ms(), plan.level,
+                                  cli::quality_ladder.size() - 1);
+            }
+            std::snprintf(title, sizeof title, "whitted - %s - %dx%d - %.1f ms (%.0f FPS) - %s%s%s", session.options.common.scene.c_str(),
                           image.width(), image.height(), frame_ms, 1000.0 / std::max(frame_ms + present_ms, 1e-3),
-                          settings_summary(session.settings).data(), session.paused ? " - paused" : "");
+                          settings_summary(frame_settings).data(), quality, session.paused ? " - paused" : "");
             window.set_title(title);
             last_title = Clock::now();
         }

@@ -48,3 +48,11 @@ if(TARGET whitted_allocation_counter)
             FAIL_REGULAR_EXPRESSION "heap allocations after the first frame: [1-9]")
     endforeach()
 endif()
+
+foreach(scene lab-demo lab-glass)
+    add_test(NAME "viewer: frame budget refines a still ${scene} into the 64-sample render"
+        COMMAND ${CMAKE_COMMAND} -DVIEWER=${viewer} -DRENDER=${render} -DIDIFF=${IDIFF} -DSCENE=${scene}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/budget-${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_refines_to_render.cmake)
+endforeach()
+expect_viewer_failure("a frame budget out of range is rejected" "--budget: the frame time must lie in"
+    ${viewer} --budget 0.2)
