@@ -16,7 +16,11 @@ int differing_pixels(Lab lab, int width = 64, int height = 48) {
     using T = typename decltype(lab.scene)::Scalar;
     const Camera<T> cam = lab.rig.camera(T(width) / T(height));
     Image brute(width, height), embree(width, height);
-    render(lab.scene, cam, Settings{}, brute);
+    // EmbreeScene traces one ray at a time: compared with the scalar path over the same objects
+    // (the packet path agrees with that one to rounding, tests/test_packet.cpp).
+    RenderOptions scalar;
+    scalar.packets = false;
+    render(lab.scene, cam, Settings{}, brute, scalar);
     const EmbreeScene accelerated(std::move(lab.scene));
     render(accelerated, cam, Settings{}, embree);
     int differing = 0;

@@ -132,14 +132,21 @@ public:
                 const int first = stdx::find_first_set(remaining);
                 const T type = hit.type[first], index = hit.index[first];
                 const Mask same = remaining && hit.type == type && hit.index == index;
+                // A coherent packet usually hit one object: then nothing needs merging.
+                const bool whole = all(same == active);
                 remaining = remaining && !same;
                 const SceneHit<T> which{T(hit.t[first]), std::uint32_t(type), std::uint32_t(index), 0};
                 scene_.visit(which, [&](const auto& object) {
                     const PacketSurface<P> s = surface_packet(object.shape, ray, hit_of(hit), error_bound, same);
                     const LightingProperties<P> pr =
                         properties_packet(object.material, SurfacePoint<P>{s.at.point, s.local, s.outward}, settings_.material, same);
-                    merge(same, s, surface);
-                    props = select(same, pr, props);
+                    if (whole) {
+                        surface = s;
+                        props = pr;
+                    } else {
+                        merge(same, s, surface);
+                        props = select(same, pr, props);
+                    }
                 });
             }
 
