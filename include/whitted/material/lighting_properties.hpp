@@ -29,7 +29,7 @@ struct LightingProperties {
 /// Every coefficient blends linearly, the Phong exponent included, so a blend of two glossy
 /// surfaces stays between them.
 template <class T>
-constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const LightingProperties<T>& b, T weight) {
+WHITTED_LANE_INLINE constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const LightingProperties<T>& b, T weight) {
     return {lerp(a.ambient, b.ambient, weight), lerp(a.diffuse, b.diffuse, weight),
             lerp(a.specular, b.specular, weight), lerp(a.shininess, b.shininess, weight),
             lerp(a.reflectivity, b.reflectivity, weight), lerp(a.transparency, b.transparency, weight),
@@ -38,7 +38,7 @@ constexpr LightingProperties<T> blend(const LightingProperties<T>& a, const Ligh
 
 /// The same properties as another scalar type, or in every lane of a packet (V).
 template <class V, class T>
-LightingProperties<V> splat(const LightingProperties<T>& p) {
+WHITTED_LANE_INLINE LightingProperties<V> splat(const LightingProperties<T>& p) {
     return {Rgb<V>(p.ambient), Rgb<V>(p.diffuse), Rgb<V>(p.specular), V(p.shininess),
             V(p.reflectivity), Rgb<V>(p.transparency), V(p.index_of_refraction)};
 }

@@ -61,7 +61,7 @@ public:
     /// period reduction) are evaluated one by one.
     template <class V>
         requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
-    V operator()(const V& x, const V& y, const V& z) const {
+    WHITTED_LANE_INLINE V operator()(const V& x, const V& y, const V& z) const {
         using std::fabs;
         const V limit(T(1 << 30));  // false for NaN and ±∞ as well
         if (all((fabs(x) < limit) && (fabs(y) < limit) && (fabs(z) < limit))) return lattice3(x, y, z);
@@ -157,14 +157,18 @@ private:
         // The y and z parts of the corner hashes, shared by the x pairs.
         const auto yz00 = cy.lo + cz.lo + seed_, yz10 = cy.hi + cz.lo + seed_;
         const auto yz01 = cy.lo + cz.hi + seed_, yz11 = cy.hi + cz.hi + seed_;
-        auto corner = [&](const auto& hx, const auto& hyz, const V& dx, const V& dy, const V& dz) {
-            return grad3(mix(hx + hyz), dx, dy, dz);
-        };
-        return lerp(lerp(lerp(corner(cx.lo, yz00, x0, y0, z0), corner(cx.hi, yz00, x1, y0, z0), u),
-                         lerp(corner(cx.lo, yz10, x0, y1, z0), corner(cx.hi, yz10, x1, y1, z0), u), v),
-                    lerp(lerp(corner(cx.lo, yz01, x0, y0, z1), corner(cx.hi, yz01, x1, y0, z1), u),
-                         lerp(corner(cx.lo, yz11, x0, y1, z1), corner(cx.hi, yz11, x1, y1, z1), u), v),
+        return lerp(lerp(lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
+                         lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v),
+                    lerp(lerp(corner3(cx.lo, yz01, x0, y0, z1), corner3(cx.hi, yz01, x1, y0, z1), u),
+                         lerp(corner3(cx.lo, yz11, x0, y1, z1), corner3(cx.hi, yz11, x1, y1, z1), u), v),
                     w);
+    }
+
+    /// One corner's term: its gradient (from the hash of its x part and its y, z and seed part)
+    /// dotted with the offset from the corner.
+    template <class U, class V>
+    WHITTED_LANE_INLINE static V corner3(const U& hx, const U& hyz, const V& dx, const V& dy, const V& dz) {
+        return grad3(mix(hx + hyz), dx, dy, dz);
     }
 
     template <class V>

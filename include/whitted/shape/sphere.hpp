@@ -35,7 +35,7 @@ public:
 
     /// Roots of |o + t·d − c|² = r², for a ray of this scalar type or a packet of rays (U).
     template <class U = T>
-    QuadraticRoots<U> roots(const Ray<U>& ray) const {
+    WHITTED_LANE_INLINE QuadraticRoots<U> roots(const Ray<U>& ray) const {
         using std::copysign;
         using std::sqrt;
         // With f = o − c: a = d·d, h = f·d, c = f·f − r². The discriminant h² − a·c is computed

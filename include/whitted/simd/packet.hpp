@@ -66,7 +66,7 @@ WHITTED_LANE_INLINE Rgb<P> select(const MaskOf<P>& m, const Rgb<P>& a, const Rgb
     return {select(m, a.r, b.r), select(m, a.g, b.g), select(m, a.b, b.b)};
 }
 template <class P>
-LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a, const LightingProperties<P>& b)
+WHITTED_LANE_INLINE LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a, const LightingProperties<P>& b)
     requires is_packet_v<P>
 {
     return {select(m, a.ambient, b.ambient),

@@ -39,7 +39,7 @@ PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, 
 }
 
 template <class T, class P>
-PacketHit<P> intersect_packet(const Sphere<T>& sphere, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
+WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Sphere<T>& sphere, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
     const QuadraticRoots<P> r = sphere.roots(ray);
     const P t = select(r.near > T(0), r.near, r.far);
     const auto hit = r.real && t > T(0) && t <= tmax;
@@ -47,7 +47,7 @@ PacketHit<P> intersect_packet(const Sphere<T>& sphere, const Ray<P>& ray, const 
 }
 
 template <class T, class P>
-PacketHit<P> intersect_packet(const Plane<T>& plane, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
+WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Plane<T>& plane, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
     const Vec3<P> n(plane.unit_normal());
     const P t = (plane.offset() - dot(n, ray.origin)) / dot(n, ray.direction);
     const auto hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
@@ -55,7 +55,7 @@ PacketHit<P> intersect_packet(const Plane<T>& plane, const Ray<P>& ray, const P&
 }
 
 template <class S, class P>
-PacketHit<P> intersect_packet(const Transformed<S>& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
+WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Transformed<S>& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
     return intersect_packet(shape.shape(), shape.to_world().ray_to_local(ray), tmax, active);
 }
 
