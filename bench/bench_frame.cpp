@@ -13,29 +13,31 @@
 namespace {
 using namespace whitted;
 
-/// Arguments: width, height, packets (1) or scalar (0), threads (0: all cores).
+/// Arguments: width, height, packets (1) or scalar (0), threads (0: all cores). Rays are
+/// counted in one frame before the timed ones, which render as the viewer does, with no recorder.
 template <class T>
 void BM_LabDemoFrame(benchmark::State& state) {
     const int width = int(state.range(0)), height = int(state.range(1));
     const auto lab = scenes::make_lab_demo<T>(0.35);
     const Camera<T> camera = lab.rig.camera(T(width) / T(height));
     Image image(width, height);
-    std::vector<RayCounter> counters;
-    RayCounter total;
     RenderOptions options;
     options.packets = state.range(2) != 0;
     options.threads = int(state.range(3));
+    std::vector<RayCounter> counters;
+    render(lab.scene, camera, Settings{}, image, options, &counters);
+    RayCounter rays;
+    for (const auto& c : counters) rays += c;
     for (auto _ : state) {
-        render(lab.scene, camera, Settings{}, image, options, &counters);
-        for (const auto& c : counters) total += c;
+        render(lab.scene, camera, Settings{}, image, options);
         benchmark::ClobberMemory();
     }
     const double n = double(state.iterations());
-    state.counters["rays/s"] = benchmark::Counter(double(total.total()), benchmark::Counter::kIsRate);
-    state.counters["primary/frame"] = double(total.primary) / n;
-    state.counters["reflection/frame"] = double(total.reflection) / n;
-    state.counters["transmission/frame"] = double(total.transmission) / n;
-    state.counters["shadow/frame"] = double(total.shadow) / n;
+    state.counters["rays/s"] = benchmark::Counter(double(rays.total()) * n, benchmark::Counter::kIsRate);
+    state.counters["primary/frame"] = double(rays.primary);
+    state.counters["reflection/frame"] = double(rays.reflection);
+    state.counters["transmission/frame"] = double(rays.transmission);
+    state.counters["shadow/frame"] = double(rays.shadow);
     state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 
@@ -86,6 +88,7 @@ BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)
     ->Args({1280, 720, 0, 0})
     ->Args({640, 480, 1, 1})
     ->Args({640, 480, 0, 1})
+    ->Args({1280, 720, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, double)

@@ -51,7 +51,7 @@ inline void write_image(const Image& image, const std::filesystem::path& path) {
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
     if (!linear_float) spec.attribute("oiio:ColorSpace", "sRGB");
 
-    const std::vector<Rgb<float>>& pixels = image.pixels();
+    const Image::Pixels& pixels = image.pixels();
     std::vector<std::uint8_t> encoded;
     const void* data = pixels.data();
     if (!linear_float) {
@@ -94,7 +94,7 @@ inline Image read_image(const std::filesystem::path& path) {
     if (!input->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, data.data()))
         throw ImageIoError("cannot read '" + path.string() + "': " + input->geterror());
     const bool encoded = spec.format == OIIO::TypeDesc::UINT8 || spec.format == OIIO::TypeDesc::UINT16;
-    std::vector<Rgb<float>>& pixels = image.pixels();
+    Image::Pixels& pixels = image.pixels();
     for (std::size_t i = 0; i < pixels.size(); ++i) {
         Rgb<float> c{data[3 * i], data[3 * i + 1], data[3 * i + 2]};
         if (encoded) c = {srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)};

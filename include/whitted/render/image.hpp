@@ -2,12 +2,31 @@
 // Linear float RGB framebuffer, row-major, top row first.
 
 #include <cstddef>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
 #include "../material/rgb.hpp"
 
 namespace whitted {
+
+/// Storage aligned to cache lines. Render workers write neighbouring tiles at the same time; with
+/// the rows starting on a line (and a tile row 16 · 12 = 192 bytes, three lines) no two threads
+/// write into one cache line.
+template <class T>
+struct CacheAlignedAllocator {
+    using value_type = T;
+    static constexpr std::align_val_t alignment{64};
+    CacheAlignedAllocator() = default;
+    template <class U>
+    constexpr CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
+    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, alignment); }
+    template <class U>
+    friend constexpr bool operator==(const CacheAlignedAllocator&, const CacheAlignedAllocator<U>&) noexcept {
+        return true;
+    }
+};
 
 class Image {
 public:
@@ -26,13 +45,14 @@ public:
     int height() const { return height_; }
     Rgb<float>& at(int x, int y) { return pixels_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
     const Rgb<float>& at(int x, int y) const { return pixels_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
-    const std::vector<Rgb<float>>& pixels() const { return pixels_; }
-    std::vector<Rgb<float>>& pixels() { return pixels_; }
+    using Pixels = std::vector<Rgb<float>, CacheAlignedAllocator<Rgb<float>>>;
+    const Pixels& pixels() const { return pixels_; }
+    Pixels& pixels() { return pixels_; }
 
 private:
     int width_ = 0;
     int height_ = 0;
-    std::vector<Rgb<float>> pixels_;
+    Pixels pixels_;
 };
 
 }  // namespace whitted

@@ -4,7 +4,16 @@
 //
 // `run(count, job)` calls job(i) for i = 0 … count − 1 on count threads — the caller is thread 0 —
 // and returns when all have finished. Calls are serialised; jobs must not throw.
+//
+// Waking a sleeping thread goes through the kernel and, in a virtual machine, through the host:
+// on this project's machine that cost about a tenth of a 9 ms frame, twice per frame (start and
+// finish). So a helper that finished a job spins for a short while (`spin_time`) before it
+// sleeps, and so does the caller waiting for the helpers: a viewer's next frame, or the last
+// tile of this one, usually comes within that window. Idle longer, the threads block on
+// condition variables and cost nothing.
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -15,6 +24,9 @@ namespace whitted {
 
 class ThreadPool {
 public:
+    /// How long a thread polls for work (or for the helpers to finish) before it blocks.
+    static constexpr std::chrono::microseconds spin_time{2000};
+
     /// `helpers` threads besides the caller.
     explicit ThreadPool(int helpers) {
         threads_.reserve(std::size_t(helpers > 0 ? helpers : 0));
@@ -23,7 +35,7 @@ public:
     ~ThreadPool() {
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
+            stop_.store(true);
         }
         start_.notify_all();
         for (std::thread& t : threads_) t.join();
@@ -43,13 +55,14 @@ public:
             job_ = &job;
             call_ = [](void* j, int i) { (*static_cast<Job*>(j))(i); };
             participants_ = count;
-            remaining_ = count - 1;
-            ++generation_;
+            remaining_.store(count - 1, std::memory_order_relaxed);
+            generation_.fetch_add(1, std::memory_order_release);
         }
         if (count > 1) start_.notify_all();
         job(0);
+        if (spin_until([this] { return remaining_.load(std::memory_order_acquire) == 0; })) return;
         std::unique_lock<std::mutex> lock(mutex_);
-        done_.wait(lock, [this] { return remaining_ == 0; });
+        done_.wait(lock, [this] { return remaining_.load(std::memory_order_acquire) == 0; });
     }
 
     /// One pool for the process, with a helper per hardware thread beyond the first.
@@ -59,30 +72,51 @@ public:
     }
 
 private:
+    /// Polls `ready` for up to spin_time; whether it became true.
+    template <class Ready>
+    static bool spin_until(Ready&& ready) {
+        const auto deadline = std::chrono::steady_clock::now() + spin_time;
+        for (;;) {
+            for (int i = 0; i < 64; ++i) {
+                if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+                __builtin_ia32_pause();
+#endif
+            }
+            if (std::chrono::steady_clock::now() > deadline) return false;
+        }
+    }
+
     void work(int index) {
         std::uint64_t seen = 0;
-        std::unique_lock<std::mutex> lock(mutex_);
         for (;;) {
-            start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-            if (index >= participants_) continue;
-            void* job = job_;
-            void (*call)(void*, int) = call_;
-            lock.unlock();
+            spin_until([&] { return stop_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_acquire) != seen; });
+            void* job = nullptr;
+            void (*call)(void*, int) = nullptr;
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                start_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
+                if (stop_.load()) return;
+                seen = generation_.load();
+                if (index >= participants_) continue;
+                job = job_;
+                call = call_;
+            }
             call(job, index);
-            lock.lock();
-            if (--remaining_ == 0) done_.notify_all();
+            if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+                std::lock_guard<std::mutex> lock(mutex_);  // the caller may be about to wait
+                done_.notify_all();
+            }
         }
     }
 
     std::mutex run_mutex_;  // one run at a time
     std::mutex mutex_;
     std::condition_variable start_, done_;
-    std::uint64_t generation_ = 0;
+    std::atomic<std::uint64_t> generation_{0};
+    std::atomic<int> remaining_{0};
+    std::atomic<bool> stop_{false};
     int participants_ = 0;
-    int remaining_ = 0;
-    bool stop_ = false;
     void* job_ = nullptr;
     void (*call_)(void*, int) = nullptr;
     std::vector<std::thread> threads_;
