@@ -41,6 +41,32 @@ void BM_LabDemoFrame(benchmark::State& state) {
     state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 
+/// What each ray kind costs: the 640×480 lab-demo frame (packets, all cores) with primary rays
+/// only (0), plus shadow rays (1), plus reflections (2: the full frame). Differences of the
+/// times over differences of the ray counts give seconds per ray of each kind.
+void BM_LabDemoRayKinds(benchmark::State& state) {
+    using T = float;
+    const auto lab = scenes::make_lab_demo<T>(0.35);
+    const Camera<T> camera = lab.rig.camera(T(640) / T(480));
+    Image image(640, 480);
+    Settings settings;
+    settings.shadows = state.range(0) >= 1;
+    settings.reflections = state.range(0) >= 2;
+    std::vector<RayCounter> counters;
+    render(lab.scene, camera, settings, image, {}, &counters);
+    RayCounter rays;
+    for (const auto& c : counters) rays += c;
+    for (auto _ : state) {
+        render(lab.scene, camera, settings, image);
+        benchmark::ClobberMemory();
+    }
+    state.counters["primary/frame"] = double(rays.primary);
+    state.counters["reflection/frame"] = double(rays.reflection);
+    state.counters["shadow/frame"] = double(rays.shadow);
+    state.counters["rays/s"] = benchmark::Counter(double(rays.total()) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LabDemoRayKinds)->ArgName("kinds")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 /// The opaque lab-demo with the transmission path compiled out (its own scene type) and
 /// compiled in (the same scene built with a transmissive material type, all transparencies 0):
 /// the same image, so the ratio is the cost of carrying a path the scene does not need.

@@ -59,6 +59,8 @@ public:
             const Knot& hi = knots_[i];
             const auto inside = v > lo.value;
             if (none(inside)) break;  // knots increase: no lane lies further on
+            // Lanes beyond this segment are set by a later one: skip it when none is in it.
+            if (none(inside && !(v > hi.value))) continue;
             const V weight = (v - lo.value) / (hi.value - lo.value);
             result = select(inside, blend(splat<V>(lo.properties), splat<V>(hi.properties), weight), result);
         }

@@ -2,6 +2,7 @@
 // Sphere |p − c|² = r², solid inside.
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -45,13 +46,24 @@ public:
         const Vec3<U> f = ray.origin - Vec3<U>(center_);
         const U a = dot(ray.direction, ray.direction);
         const U h = dot(f, ray.direction);
+        const U ff = dot(f, f);
+        if constexpr (is_packet_v<U>) {
+            // A packet most often misses the sphere in every lane. The textbook discriminant
+            // h² − a·(f·f − r²) says so without a division or a square root; it is trusted only
+            // where it is negative beyond its own rounding error (a few ulps of the terms), so
+            // no lane the accurate test below would keep is dropped.
+            const U r2(radius_ * radius_);
+            const U rough = h * h - a * (ff - r2);
+            const U slack = T(8) * std::numeric_limits<T>::epsilon() * (h * h + a * (ff + r2));
+            if (none(rough >= -slack)) return QuadraticRoots<U>{};
+        }
         const Vec3<U> l = f - ray.direction * (h / a);
         const U l_len = length(l);
         const U disc = a * ((radius_ - l_len) * (radius_ + l_len));
         QuadraticRoots<U> r;
         r.real = disc >= T(0);
         if (none(r.real)) return r;  // a packet goes on while any lane meets the sphere
-        const U c = dot(f, f) - radius_ * radius_;
+        const U c = ff - radius_ * radius_;
         const U q = -(h + copysign(lane_sqrt(disc), h));
         const U t0 = q / a;
         const U t1 = select(q != T(0), c / q, t0);
