@@ -91,8 +91,10 @@ TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-
             ys.push_back(p.y);
             zs.push_back(p.z);
         }
-        if (n % 50 == 0) xs[1] = T(3e9 + 0.25);  // needs the period reduction
-        if (n % 70 == 0) ys[2] = nan;
+        // Packets may be as narrow as 2 lanes (double without AVX): lane indices wrap.
+        constexpr std::size_t width = std::size_t(Lanes<P>::size);
+        if (n % 50 == 0) xs[1 % width] = T(3e9 + 0.25);  // needs the period reduction
+        if (n % 70 == 0) ys[2 % width] = nan;
         if (n % 90 == 0) zs[0] = -inf;
         const P v = noise(packet_of<P>(xs, 0), packet_of<P>(ys, 0), packet_of<P>(zs, 0));
         for (int i = 0; i < Lanes<P>::size; ++i) {

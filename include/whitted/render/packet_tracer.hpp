@@ -251,8 +251,13 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
                 sum += tracer.trace(camera.ray((px + T(dx)) * inv_w, (py + T(dy)) * inv_h), inside);
             }
             const Rgb<P> mean = sum * P(T(1) / T(spp));
+            // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
+            alignas(64) T r[width], g[width], b[width];
+            mean.r.copy_to(r, stdx::vector_aligned);
+            mean.g.copy_to(g, stdx::vector_aligned);
+            mean.b.copy_to(b, stdx::vector_aligned);
             for (int i = 0; i < width; ++i)
-                if (inside[i]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(lane(mean, i));
+                if (inside[i]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(Rgb<T>(r[i], g[i], b[i]));
         }
 }
 
