@@ -14,6 +14,7 @@
 using namespace whitted;
 using whitted::scenes::with_lab_scene;
 using whitted::scenes::standing_cone;
+namespace scenes = whitted::scenes;
 
 namespace {
 
@@ -152,6 +153,9 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
 
 TEMPLATE_TEST_CASE("packets render the scalar path's image of every opaque lab scene", "[packet][render]", float, double) {
     using T = TestType;
+    // Otherwise render() would quietly take the scalar path twice and this test could not fail.
+    static_assert(PacketTraceable<scenes::DemoScene<T>> && PacketTraceable<scenes::ConeScene<T>> &&
+                  PacketTraceable<scenes::CsgScene<T>> && !PacketTraceable<scenes::GlassScene<T>>);
     for (const char* name : {"lab-demo", "lab-cone", "csg", "spheres:40"}) {
         with_lab_scene<T>(name, 0.35, [&](const auto& lab) {
             const Camera<T> camera = lab.rig.camera(T(160) / T(120));

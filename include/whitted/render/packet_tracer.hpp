@@ -31,7 +31,7 @@ namespace whitted {
 /// What a scene must offer to be traced in packets: typed object arrays to loop over.
 template <class SceneT>
 concept PacketTraceable = !SceneT::may_transmit && requires(const SceneT& s) {
-    { SceneT::type_count } -> std::convertible_to<std::size_t>;
+    SceneT::for_each_type([]<std::size_t>() {});
     s.template objects<0>();
     s.lights();
     s.background;
@@ -83,7 +83,7 @@ public:
     Hits intersect(const Ray<P>& ray, const Mask& active) const {
         const P inf(infinity<T>());
         Hits best{select(active, inf, P(-infinity<T>())), P(T(0)), P(T(0)), P(T(0))};
-        for_each_type([&]<std::size_t I>() {
+        SceneT::for_each_type([&]<std::size_t I>() {
             const auto& list = scene_.template objects<I>();
             for (std::size_t k = 0; k < list.size(); ++k) {
                 const PacketHit<P> h = intersect_packet(list[k].shape, ray, best.t, active);
@@ -103,7 +103,7 @@ public:
     Mask occluded(const Ray<P>& ray, const Mask& active) const {
         Mask blocked(false);
         const P tmax = select(active, P(T(1)), P(-infinity<T>()));
-        for_each_type([&]<std::size_t I>() {
+        SceneT::for_each_type([&]<std::size_t I>() {
             for (const auto& object : scene_.template objects<I>()) {
                 if (all(blocked || !active)) return;
                 blocked = blocked || intersect_packet(object.shape, ray, tmax, active && !blocked).t < infinity<T>();
@@ -205,13 +205,6 @@ private:
 
     void count(RayKind kind, const Mask& lanes) {
         if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, std::uint64_t(stdx::popcount(lanes)));
-    }
-
-    template <class F>
-    static constexpr void for_each_type(F&& f) {
-        [&]<std::size_t... I>(std::index_sequence<I...>) {
-            (f.template operator()<I>(), ...);
-        }(std::make_index_sequence<SceneT::type_count>{});
     }
 
     const SceneT& scene_;

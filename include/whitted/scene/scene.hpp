@@ -145,13 +145,16 @@ public:
         return visit_impl<0>(hit, f);
     }
 
-private:
+    /// Calls f.template operator()<I>() for each object type I, in order (the fold every query
+    /// above loops with; the packet tracer loops the same way).
     template <class F>
     static constexpr void for_each_type(F&& f) {
         [&]<std::size_t... I>(std::index_sequence<I...>) {
             (f.template operator()<I>(), ...);
         }(std::index_sequence_for<Objects...>{});
     }
+
+private:
 
     template <std::size_t I, class F>
     decltype(auto) visit_impl(const SceneHit<T>& hit, F& f) const {
