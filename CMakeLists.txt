@@ -20,6 +20,11 @@ target_include_directories(whitted INTERFACE
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(whitted INTERFACE cxx_std_20)
 target_link_libraries(whitted INTERFACE Threads::Threads)
+# Exact answers need the same rounding wherever a shape's code is inlined: GCC and Clang fuse
+# a·b + c into one FMA where they see fit (GCC by default in C++), so the same ray test inlined
+# into Scene::intersect, Scene::occluded and an Embree callback could differ by an ulp, and
+# occluded(ray, t) could miss the very t intersect found. Fusing stays explicit (std::fma).
+target_compile_options(whitted INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 set(whitted_export_targets whitted)
 
 # --- whitted::image_io: EXR/PNG through OpenImageIO ------------------------------------------

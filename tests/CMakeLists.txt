@@ -37,7 +37,7 @@ if(TARGET whitted::image_io)
 endif()
 
 if(TARGET whitted::embree)
-    add_executable(whitted-embree-tests test_embree.cpp)
+    add_executable(whitted-embree-tests test_embree.cpp test_embree_exactness.cpp embree_sweep.hpp)
     target_link_libraries(whitted-embree-tests PRIVATE whitted::embree whitted_scenes Catch2::Catch2WithMain whitted_project_options)
     catch_discover_tests(whitted-embree-tests TEST_PREFIX "embree: ")
 endif()

@@ -193,3 +193,53 @@ TEMPLATE_TEST_CASE("the finite cone's base is hit from below with the downward n
     // Above the cap at z = 1.5 the infinite cone would be hit; the finite one is not.
     CHECK_FALSE(cone.intersect({{-3, 0, T(1.5)}, {1, 0, 0}}, infinity<T>()).hit());
 }
+
+TEMPLATE_TEST_CASE("a NaN or infinite ray meets neither the cone nor the finite cone", "[cone]", float, double) {
+    using T = TestType;
+    const T nan = std::numeric_limits<T>::quiet_NaN(), inf = infinity<T>();
+    const Cone<T> cone;
+    const FiniteCone<T> finite = finite_cone<T>();
+    for (const Ray<T>& bad : {Ray<T>{{nan, 0, 3}, {0, 0, -1}}, Ray<T>{{0, 0, 3}, {0, nan, -1}}, Ray<T>{{0, 0, 3}, {0, 0, nan}},
+                              Ray<T>{{inf, 0, 3}, {0, 0, -1}}, Ray<T>{{0, 0, 3}, {0, 0, -inf}}, Ray<T>{{0, 0, 3}, {0, 0, 0}}}) {
+        CHECK_FALSE(cone.intersect(bad, inf).hit());
+        CHECK(cone.spans(bad).empty());
+        CHECK_FALSE(finite.intersect(bad, inf).hit());
+        CHECK(finite.spans(bad).empty());
+    }
+}
+
+TEMPLATE_TEST_CASE("a finite cone needs a positive finite height", "[cone][csg]", float, double) {
+    using T = TestType;
+    CHECK_THROWS_WITH(finite_cone<T>(T(0)), Catch::Contains("height"));
+    CHECK_THROWS_WITH(finite_cone<T>(T(-1)), Catch::Contains("height"));
+    CHECK_THROWS_WITH(finite_cone<T>(std::numeric_limits<T>::quiet_NaN()), Catch::Contains("height"));
+    CHECK_THROWS_WITH(finite_cone<T>(infinity<T>()), Catch::Contains("height"));
+    CHECK_NOTHROW(finite_cone<T>(T(1e-3)));
+}
+
+TEMPLATE_TEST_CASE("a placed cone hit from 1e7 away lands on its surface", "[cone]", float, double) {
+    // The quadratic solved at the far origin would put the hit ~0.6 units off in double; the
+    // placed shape moves the ray up to its bounds first.
+    using T = TestType;
+    const Transform<T> place = Transform<T>::translation({T(0.3), T(-0.2), T(0.1)}) *
+                               Transform<T>::rotation({T(1), T(2), T(3)}, T(0.9)) * Transform<T>::scale(T(0.05));
+    const Transformed<FiniteCone<T>> cone(finite_cone<T>(), place);
+    test::Rng rng(143);
+    int hits = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3<T> aim = place.point_to_world(Vec3<T>{T(rng.uniform(-0.5, 0.5)), T(rng.uniform(-0.5, 0.5)), T(rng.uniform(0.2, 1))});
+        const Vec3<T> origin = rng.unit_vector<T>() * T(1e7);
+        const Ray<T> ray{origin, aim - origin};
+        const ShapeHit<T> h = cone.intersect(ray, infinity<T>());
+        if (!h.hit()) continue;
+        ++hits;
+        const Vec3<T> local = place.point_to_local(ray.at(h.t));
+        // Distance to the cone's surface or its base, in world units (scale 0.05).
+        const T side = std::fabs(std::sqrt(local.x * local.x + local.y * local.y) - local.z) / std::sqrt(T(2));
+        const T base = std::fabs(local.z - T(1));
+        // The ray's own float position at 1e7 is known to ~1 unit; in double to ~1e-9.
+        const T tolerance = std::is_same_v<T, float> ? T(4) : T(1e-6);
+        CHECK(std::fmin(side, base) * T(0.05) <= tolerance);
+    }
+    CHECK(hits > (std::is_same_v<T, float> ? 100 : 500));  // a float ray aimed from 1e7 strays by ~1
+}

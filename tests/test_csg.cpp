@@ -199,3 +199,53 @@ TEMPLATE_TEST_CASE("a union of disjoint spheres has two spans and bounds around 
     const Union<Sphere<T>, Sphere<T>> touching(Sphere<T>({0, 0, 0}, 1), Sphere<T>({2, 0, 0}, 1));
     CHECK(touching.spans({{-3, 0, 0}, {1, 0, 0}}).count == 1);
 }
+
+TEMPLATE_TEST_CASE("A minus a copy of A computed another way never hits, and A ∩ A′ is still A", "[csg]", float, double) {
+    // A′ is A rotated about its own centre: the same solid, whose spans differ from A's by
+    // rounding only. The slivers between them are no thicker than the error bounds of their ends.
+    using T = TestType;
+    test::Rng rng(141);
+    for (double scale : {1e-3, 1.0, 1e3}) {
+        const Vec3<T> c(rng.in_box<T>(scale));
+        const Sphere<T> a(c, T(scale));
+        const Transform<T> about_centre = Transform<T>::translation(c) * Transform<T>::rotation({T(0.3), T(0.5), T(0.8)}, T(0.7)) *
+                                          Transform<T>::translation(-c);
+        const Transformed<Sphere<T>> a_rotated(a, about_centre);
+        const Difference<Sphere<T>, Transformed<Sphere<T>>> nothing(a, a_rotated);
+        const Intersection<Sphere<T>, Transformed<Sphere<T>>> same(a, a_rotated);
+        int hits = 0, kept = 0;
+        for (int i = 0; i < 4000; ++i) {
+            const Vec3<T> origin = c + rng.in_box<T>(3 * scale);
+            const Vec3<T> aim = c + rng.unit_vector<T>() * T(scale * rng.uniform(0, 1.05));
+            const Ray<T> ray{origin, aim - origin};
+            hits += nothing.intersect(ray, infinity<T>()).hit();
+            const ShapeHit<T> alone = a.intersect(ray, infinity<T>());
+            const ShapeHit<T> both = same.intersect(ray, infinity<T>());
+            // Only grazing rays (tangent within rounding) may lose their hit.
+            if (alone.hit() && !both.hit()) {
+                const Vec3<T> p = ray.at(alone.t);
+                const T cosine = std::fabs(dot(normalize(p - c), normalize(ray.direction)));
+                CHECK(cosine < T(1e-2));
+            }
+            kept += both.hit();
+        }
+        INFO("scale " << scale);
+        CHECK(hits == 0);
+        CHECK(kept > 1000);
+    }
+}
+
+TEMPLATE_TEST_CASE("a thin but real shell is not taken for a sliver", "[csg]", float, double) {
+    using T = TestType;
+    // A shell of thickness 1e-3 (far above rounding) between two concentric spheres.
+    const T thickness = T(1e-3);
+    const Difference<Sphere<T>, Sphere<T>> shell(Sphere<T>({0, 0, 0}, 1), Sphere<T>({0, 0, 0}, T(1) - thickness));
+    test::Rng rng(142);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3<T> aim = rng.unit_vector<T>() * T(rng.uniform(0, 0.99));
+        const Vec3<T> origin = rng.unit_vector<T>() * T(4);
+        const ShapeHit<T> h = shell.intersect({origin, aim - origin}, infinity<T>());
+        REQUIRE(h.hit());
+        CHECK(length(Ray<T>{origin, aim - origin}.at(h.t)) == Approx(1.0).margin(1e-4));
+    }
+}

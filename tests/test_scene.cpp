@@ -69,3 +69,54 @@ TEST_CASE("a light with a non-finite position is rejected", "[scene]") {
     Scene<double, Ball<double>> scene;
     CHECK_THROWS_WITH(scene.add(PointLight<double>{{0, 0, std::numeric_limits<double>::infinity()}}), Catch::Contains("light"));
 }
+
+TEST_CASE("a light with a negative colour is rejected", "[scene]") {
+    Scene<double, Ball<double>> scene;
+    CHECK_THROWS_WITH(scene.add(PointLight<double>{{0, 0, 5}, Rgb<double>(1, -0.1, 1)}), Catch::Contains("negative"));
+    CHECK_NOTHROW(scene.add(PointLight<double>{{0, 0, 5}, Rgb<double>(0, 0, 0)}));
+}
+
+TEMPLATE_TEST_CASE("spheres whose squared size overflows are rejected", "[scene][sphere]", float, double) {
+    using T = TestType;
+    const T huge = std::sqrt(std::numeric_limits<T>::max()) * T(2);
+    CHECK_THROWS_WITH(Sphere<T>({0, 0, 0}, huge), Catch::Contains("overflow"));
+    CHECK_THROWS_WITH(Sphere<T>({huge, 0, 0}, T(1)), Catch::Contains("overflow"));
+    // The largest accepted sphere can be hit and does not contain everything.
+    const T big = std::sqrt(std::numeric_limits<T>::max()) / T(8);
+    const Sphere<T> s({0, 0, 0}, big);
+    CHECK(s.intersect({{T(2) * big, 0, 0}, {-1, 0, 0}}, infinity<T>()).hit());
+    CHECK_FALSE(s.contains({T(2) * big, 0, 0}));
+}
+
+TEST_CASE("a material whose reflectivity and transparency add up to more than 1 is rejected", "[scene][refraction]") {
+    LightingProperties<double> p;
+    p.reflectivity = 0.5;
+    p.transparency = Rgb<double>(0.2, 0.6, 0.2);
+    CHECK_THROWS_WITH(GlassMaterial<double>(p), Catch::Contains("reflectivity + transparency"));
+    p.transparency = Rgb<double>(0.2, 0.5, 0.2);
+    CHECK_NOTHROW(GlassMaterial<double>(p));
+}
+
+TEMPLATE_TEST_CASE("a ray trapped by total internal reflection gains no energy", "[scene][refraction]", float, double) {
+    // A glass ball of index 3, the ray starting inside it at a grazing angle: every bounce is
+    // totally reflected, so with reflectivity + transparency <= 1 the colour stays within the
+    // brightest thing it can see (the background) — not the 3.7e18 of an unchecked material.
+    using T = TestType;
+    using Glass = Object<Sphere<T>, GlassMaterial<T>>;
+    LightingProperties<T> p;
+    p.ambient = Rgb<T>(T(0));
+    p.diffuse = Rgb<T>(T(0));
+    p.specular = Rgb<T>(T(0));
+    p.reflectivity = T(0.05);
+    p.transparency = Rgb<T>(T(0.95));
+    p.index_of_refraction = T(3);
+    Scene<T, Glass> scene;
+    scene.background = Rgb<T>(T(1));
+    scene.add(Glass{Sphere<T>({0, 0, 0}, 1), GlassMaterial<T>(p), "glass"});
+    Settings settings;
+    settings.max_depth = 64;
+    settings.min_contribution = 0;
+    const Rgb<T> c = trace(scene, Ray<T>{{T(0.99), 0, 0}, {0, 1, T(0.05)}}, settings);
+    CHECK(is_finite(c));
+    CHECK(max_channel(c) <= T(1) + T(1e-4));
+}

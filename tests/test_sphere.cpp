@@ -99,8 +99,32 @@ TEMPLATE_TEST_CASE("the inside test agrees with the distance to the centre", "[s
     CHECK(s.contains({1, 1, T(1.99)}));
     CHECK_FALSE(s.contains({1, 1, T(2.01)}));
     REQUIRE(s.bounds());
-    CHECK(s.bounds()->lower == Vec3<T>{0, 0, 0});
-    CHECK(s.bounds()->upper == Vec3<T>{2, 2, 2});
+    // c ± r rounded outward: the exact box and at most an ulp more.
+    const T below_zero = -std::numeric_limits<T>::denorm_min(), above_two = std::nextafter(T(2), T(3));
+    for (int axis = 0; axis < 3; ++axis) {
+        CHECK(s.bounds()->lower[axis] <= T(0));
+        CHECK(s.bounds()->lower[axis] >= below_zero);
+        CHECK(s.bounds()->upper[axis] >= T(2));
+        CHECK(s.bounds()->upper[axis] <= above_two);
+    }
+}
+
+TEMPLATE_TEST_CASE("sphere bounds hold the exact sphere at every magnitude", "[sphere]", float, double) {
+    // c ± r rounded to nearest can cut a sliver off the sphere (issue 14: a float sphere of
+    // radius 0.33 at 1e6 lost its cap); the box is checked against long double arithmetic.
+    using T = TestType;
+    test::Rng rng(140);
+    for (int i = 0; i < 20000; ++i) {
+        const long double magnitude = std::pow(10.0L, rng.uniform(-4, 7));
+        const Vec3<T> c = rng.in_box<T>(double(magnitude));
+        const T r = T(double(magnitude) * std::pow(10.0, rng.uniform(-9, 0)));
+        const Sphere<T> s(c, r);
+        const Bounds3<T> b = *s.bounds();
+        for (int axis = 0; axis < 3; ++axis) {
+            CHECK((long double)b.lower[axis] <= (long double)c[axis] - (long double)r);
+            CHECK((long double)b.upper[axis] >= (long double)c[axis] + (long double)r);
+        }
+    }
 }
 
 TEMPLATE_TEST_CASE("invalid spheres are rejected and invalid rays miss", "[sphere]", float, double) {

@@ -229,7 +229,7 @@ LightingProperties<T> clear_glass(T ior = T(1.5)) {
     p.diffuse = Rgb<T>(T(0.02));
     p.specular = Rgb<T>(T(0.9));
     p.shininess = T(300);
-    p.reflectivity = T(0.08);
+    p.reflectivity = T(0.06);  // with the greenest channel's 0.94: all the light, none made
     p.transparency = Rgb<T>(T(0.88), T(0.94), T(0.9));
     p.index_of_refraction = ior;
     return p;

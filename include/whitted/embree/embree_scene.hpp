@@ -8,12 +8,20 @@
 // infinite cones, CSG trees without bounds) are tested directly, next to Embree's traversal, and
 // the nearest of both wins.
 //
-// Precision. Embree traverses in float. The callbacks intersect the query's own Ray<T>, kept in
-// the query context, so with T = double the hit is computed in double from the double ray; only
-// the culling of boxes uses the float copy. To keep that culling conservative, bounds are rounded
-// outward to float and, for T = double, padded by 2⁻²⁰ of their magnitude (the float rounding of
-// the ray moves its box entry by about 2⁻²⁴ relative), and the float tfar Embree prunes with is
-// rounded up from the double distance.
+// Exactness. Embree only culls: every hit is decided by the shape code on the query's own Ray<T>,
+// so EmbreeScene returns Scene's hits as long as no box that Scene's answer lies in is culled.
+// Three things could cull one (docs/embree.md gives the argument in full):
+// - the box itself: object bounds are rounded outward in T and again to float, and every box is
+//   padded by g = 2⁻¹⁹·S (S the largest coordinate magnitude of the bounded objects), which
+//   covers where a computed hit may lie off its exact surface and where Embree's float ray
+//   (rounded from a double one) may lie off the query ray;
+// - the ray's own rounding: a double ray is first moved along itself to where it enters the
+//   scene's box (in double), so its float copy is rounded at the scene's magnitude, not at the
+//   origin's; rays whose origin is too far for even that (S·2⁺²⁸ in double, 2·S in float, where
+//   Scene's own arithmetic makes errors beyond g) are answered by Scene's loop over the objects;
+// - the prune distance: rounded up, plus 2⁻²⁰ relative and the time the ray takes to cross g.
+// Directions are rescaled as Scene rescales them (QueryRay), so no finite non-zero direction
+// trips Embree's ray checks.
 //
 // Threads that trace should run with flush-to-zero and denormals-are-zero set, as Embree asks;
 // `render` calls `render_thread_guard()` on each worker, which sets both and restores the
@@ -74,6 +82,7 @@ public:
         device_->check("rtcNewScene");
         // Robust: watertight box tests. Compact: a smaller BVH (measured: docs/embree.md).
         rtcSetSceneFlags(rtc_scene_, RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT));
+        measure_bounded_objects();
         [&]<std::size_t... I>(std::index_sequence<I...>) { (add_type<I>(), ...); }(std::index_sequence_for<Objects...>{});
         rtcCommitScene(rtc_scene_);
         device_->check("rtcCommitScene");
@@ -111,22 +120,31 @@ public:
 
     FlushDenormalsGuard render_thread_guard() const { return {}; }
 
+    /// The padding of every box handed to Embree (g above), in the scene's units.
+    T box_padding() const { return padding_; }
+
     /// Nearest hit with 0 < t <= tmax.
     SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
-        Query query(ray, Mode::nearest, tmax);
+        const QueryRay<T> query_ray(ray);
+        if (!query_ray.valid()) return {};
+        Query query(query_ray, Mode::nearest, tmax);
         for (const Unbounded& u : unbounded_) test_unbounded(u, query);
-        trace(query, tmax);
-        return query.found ? query.best : SceneHit<T>{};
+        trace(query);
+        if (!query.found) return {};
+        query.best.t = query_ray.to_caller(query.best.t, tmax);
+        return query.best.hit() ? query.best : SceneHit<T>{};
     }
 
     /// Whether anything lies on the ray with 0 < t <= tmax.
     bool occluded(const Ray<T>& ray, T tmax) const {
-        Query query(ray, Mode::any, tmax);
+        const QueryRay<T> query_ray(ray);
+        if (!query_ray.valid()) return false;
+        Query query(query_ray, Mode::any, tmax);
         for (const Unbounded& u : unbounded_) {
             test_unbounded(u, query);
             if (query.stop) return true;
         }
-        trace(query, tmax);
+        trace(query);
         return query.stop;
     }
 
@@ -134,13 +152,15 @@ public:
     /// counted once (a user primitive sits in exactly one BVH leaf, so its callback runs at most
     /// once per query).
     Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
-        Query query(ray, Mode::transmit, tmax);
+        const QueryRay<T> query_ray(ray);
+        if (!query_ray.valid()) return Rgb<T>{T(1)};
+        Query query(query_ray, Mode::transmit, tmax);
         query.options = &options;
         for (const Unbounded& u : unbounded_) {
             test_unbounded(u, query);
             if (query.stop) return Rgb<T>{T(0)};
         }
-        trace(query, tmax);
+        trace(query);
         return query.stop ? Rgb<T>{T(0)} : query.through;
     }
 
@@ -154,24 +174,39 @@ private:
 #else
         RTCIntersectContext context;
 #endif
-        const Ray<T>* ray;
+        const QueryRay<T>* query_ray;
+        const Ray<T>* ray;  ///< the query ray (direction in range), whose parameter t is
         Mode mode;
-        T tmax;
+        T caller_tmax;      ///< tmax in the caller's parameter
+        T tmax;             ///< and in the query ray's
         SceneHit<T> best{};
         bool found = false;
         bool stop = false;  ///< any: something blocks; transmit: something opaque blocks
         Rgb<T> through{T(1)};
         const MaterialOptions* options = nullptr;
+        T shift = 0;        ///< where along the query ray Embree's float ray starts
+        float slack = 0;    ///< the time Embree's ray takes to cross the box padding
 
-        Query(const Ray<T>& r, Mode m, T t) : ray(&r), mode(m), tmax(t) {
+        Query(const QueryRay<T>& r, Mode m, T caller_t)
+            : query_ray(&r), ray(&r.ray()), mode(m), caller_tmax(caller_t), tmax(r.to_query(caller_t)) {
 #if defined(WHITTED_EMBREE4)
             rtcInitRayQueryContext(&context);
 #else
             rtcInitIntersectContext(&context);
 #endif
-            best.t = t;
+            best.t = tmax;
         }
         T limit() const { return mode == Mode::nearest ? best.t : tmax; }
+        /// Whether a hit at query distance t lies within the caller's (0, tmax] (the scaling to
+        /// the query ray may have widened tmax to +∞).
+        bool in_range(T t) const { return query_ray->to_caller(t, caller_tmax) < infinity<T>(); }
+        /// The distance Embree may prune beyond, in its ray's parameter: never less than the
+        /// query's, measured from the shifted start.
+        float prune_distance(T t) const {
+            if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
+            const float f = round_up(t - shift);
+            return f + std::fabs(f) * 0x1p-20f + slack;
+        }
     };
 
     /// Primitive i of a type's geometry is its i-th bounded object; when every object of the
@@ -188,7 +223,7 @@ private:
         std::uint32_t type_index, object_index;
     };
 
-    /// A float no smaller (larger) than x.
+    /// A float no larger (smaller) than x.
     static float round_down(T x) {
         float f = float(x);
         if (T(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
@@ -199,11 +234,41 @@ private:
         if (T(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
         return f;
     }
-    /// The distance Embree may prune beyond: never less than the T distance.
-    static float prune_distance(T t) {
-        if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
-        const float f = round_up(t);
-        return std::is_same_v<T, float> ? f : f + std::fabs(f) * 0x1p-20f;
+
+    /// The box of the bounded objects, and from its magnitude S: the padding g = 2⁻¹⁹·S, the box
+    /// a double ray is moved into (the objects' box padded by 2g), and how far from the origin a
+    /// ray may start and still be traced by Embree. Rays from farther away (in float already at
+    /// 2·S, where Scene's own float arithmetic errs by more than g) go through the object loop.
+    void measure_bounded_objects() {
+        Bounds3<T> box;
+        Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
+            for (const auto& object : objects_.template objects<I>()) {
+                const auto b = object.shape.bounds();
+                if (b && is_finite(b->lower) && is_finite(b->upper)) box = hull(box, *b);
+            }
+        });
+        if (box.empty()) return;
+        const T size = magnitude(box);
+        padding_ = size * T(0x1p-19);
+        entry_box_ = widened(box, T(2) * padding_);
+        far_limit_ = size * (std::is_same_v<T, float> ? T(2) : T(0x1p28));
+    }
+
+    /// Where the ray enters and leaves `box` (in its own parameter), or an empty interval.
+    static std::pair<T, T> clip(const Ray<T>& ray, const Bounds3<T>& box) {
+        T enter = -infinity<T>(), exit = infinity<T>();
+        for (int axis = 0; axis < 3; ++axis) {
+            const T o = ray.origin[axis], d = ray.direction[axis];
+            const T lo = box.lower[axis], hi = box.upper[axis];
+            if (d == T(0)) {
+                if (o < lo || o > hi) return {infinity<T>(), -infinity<T>()};
+                continue;
+            }
+            const T t0 = (lo - o) / d, t1 = (hi - o) / d;
+            enter = std::fmax(enter, std::fmin(t0, t1));
+            exit = std::fmin(exit, std::fmax(t0, t1));
+        }
+        return {enter, exit};
     }
 
     template <std::size_t I>
@@ -236,15 +301,14 @@ private:
     static void bounds_callback(const RTCBoundsFunctionArguments* args) {
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
         const auto& object = data.self->objects_.template objects<I>()[data.object(args->primID)];
-        const Bounds3<T> b = *object.shape.bounds();
+        const Bounds3<T> b = widened(*object.shape.bounds(), data.self->padding_);
         RTCBounds* out = args->bounds_o;
-        const T pad = std::is_same_v<T, float> ? T(0) : std::fmax(max_component(abs(b.lower)), max_component(abs(b.upper))) * T(0x1p-20);
-        out->lower_x = round_down(b.lower.x - pad);
-        out->lower_y = round_down(b.lower.y - pad);
-        out->lower_z = round_down(b.lower.z - pad);
-        out->upper_x = round_up(b.upper.x + pad);
-        out->upper_y = round_up(b.upper.y + pad);
-        out->upper_z = round_up(b.upper.z + pad);
+        out->lower_x = round_down(b.lower.x);
+        out->lower_y = round_down(b.lower.y);
+        out->lower_z = round_down(b.lower.z);
+        out->upper_x = round_up(b.upper.x);
+        out->upper_y = round_up(b.upper.y);
+        out->upper_z = round_up(b.upper.z);
     }
 
     /// The analytic test of one object against the query, shared by callbacks and the direct
@@ -253,10 +317,13 @@ private:
     bool test_object(std::uint32_t object_index, Query& q) const {
         const auto& object = objects_.template objects<I>()[object_index];
         const ShapeHit<T> h = object.shape.intersect(*q.ray, q.limit());
-        if (!h.hit()) return false;
+        if (!h.hit() || !q.in_range(h.t)) return false;
         switch (q.mode) {
             case Mode::nearest:
-                if (h.t > q.best.t) return false;
+                // Ties go to the object last in the scene's order, as in Scene.
+                if (q.found && (h.t > q.best.t ||
+                                (h.t == q.best.t && Objects_::object_id(q.best) > Objects_::object_id({h.t, std::uint32_t(I), object_index}))))
+                    return false;
                 q.best = {h.t, std::uint32_t(I), object_index, h.surface};
                 q.found = true;
                 return true;
@@ -287,7 +354,7 @@ private:
         Query& q = *reinterpret_cast<Query*>(args->context);
         if (data.self->template test_object<I>(data.object(args->primID), q)) {
             RTCRayHit* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N = 1: rtcIntersect1 only
-            rayhit->ray.tfar = prune_distance(q.best.t);
+            rayhit->ray.tfar = q.prune_distance(q.best.t);
             rayhit->hit.geomID = args->geomID;
             rayhit->hit.primID = args->primID;
         }
@@ -302,20 +369,41 @@ private:
             reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
     }
 
+    /// Every bounded object tested in turn, as Scene does: for rays from too far away.
+    void test_all_bounded(Query& q) const {
+        Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
+            const TypeData& data = std::get<I>(types_);
+            for (std::uint32_t p = 0; p < data.primitive_count && !q.stop; ++p) test_object<I>(data.object(p), q);
+        });
+    }
+
     /// Runs Embree's traversal for the query (nearest: rtcIntersect1; any, transmit: rtcOccluded1).
-    void trace(Query& q, T tmax) const {
-        if (!is_valid(*q.ray) || q.stop) return;
+    void trace(Query& q) const {
+        if (q.stop || entry_box_.empty()) return;
         const Ray<T>& r = *q.ray;
+        if (!(max_abs(r.origin) <= far_limit_)) {
+            test_all_bounded(q);
+            return;
+        }
+        if constexpr (!std::is_same_v<T, float>) {
+            // Start Embree's float ray where the query ray enters the scene, so that rounding it
+            // to float moves it by the scene's magnitude times 2⁻²⁴, not the origin's.
+            const auto [enter, exit] = clip(r, entry_box_);
+            if (!(enter <= exit) || exit < T(0) || enter > q.limit()) return;  // no box can be met
+            if (enter > T(0)) q.shift = enter;
+        }
+        const Vec3<T> start = q.shift > T(0) ? r.at(q.shift) : r.origin;
         RTCRayHit rayhit{};
         RTCRay& ray = rayhit.ray;
-        ray.org_x = float(r.origin.x);
-        ray.org_y = float(r.origin.y);
-        ray.org_z = float(r.origin.z);
+        ray.org_x = float(start.x);
+        ray.org_y = float(start.y);
+        ray.org_z = float(start.z);
         ray.dir_x = float(r.direction.x);
         ray.dir_y = float(r.direction.y);
         ray.dir_z = float(r.direction.z);
+        q.slack = round_up(T(2) * padding_ / max_abs(r.direction));
         ray.tnear = 0.0f;
-        ray.tfar = prune_distance(q.mode == Mode::nearest ? q.best.t : tmax);
+        ray.tfar = q.prune_distance(q.limit());
         ray.mask = 0xffffffffu;
         rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
 #if defined(WHITTED_EMBREE4)
@@ -341,6 +429,9 @@ private:
     RTCScene rtc_scene_ = nullptr;
     std::tuple<std::conditional_t<true, TypeData, Objects>...> types_;
     std::vector<Unbounded> unbounded_;
+    T padding_ = 0;
+    Bounds3<T> entry_box_{};  ///< empty: no bounded object
+    T far_limit_ = 0;
 };
 
 template <class T, class... Objects>

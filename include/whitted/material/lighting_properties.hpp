@@ -61,6 +61,11 @@ void validate(const LightingProperties<T>& p, const char* who, bool may_transmit
     auto unit = [](T x) { return x >= T(0) && x <= T(1); };
     if (!(unit(p.transparency.r) && unit(p.transparency.g) && unit(p.transparency.b)))
         fail("transparency must lie in [0, 1] per channel");
+    // The reflected and transmitted weights split reflectivity + transparency (the Fresnel
+    // models move weight between them, never add any); above 1 a ray trapped by total internal
+    // reflection would gain energy at every bounce.
+    if (!(p.reflectivity + max_channel(p.transparency) <= T(1)))
+        fail("reflectivity + transparency must not exceed 1 in any channel");
     if (!may_transmit && max_channel(p.transparency) > T(0))
         fail("transparency is non-zero but this material type is opaque (use a transmissive type, e.g. GlassMaterial)");
     if (!(p.index_of_refraction >= T(1e-3)) || !isfinite(p.index_of_refraction))

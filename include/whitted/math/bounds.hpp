@@ -1,6 +1,7 @@
 #pragma once
 // Axis-aligned bounding box.
 
+#include <cmath>
 #include <initializer_list>
 
 #include "vec3.hpp"
@@ -28,6 +29,22 @@ struct Bounds3 {
         return b;
     }
 };
+
+/// The box grown by `margin` on every side and then by one more ulp, so that it contains every
+/// point within `margin` of the exact box however `lower − margin` and `upper + margin` round:
+/// what a computed box (c ± r, transformed corners) needs to be conservative.
+template <class T>
+Bounds3<T> widened(const Bounds3<T>& b, T margin = T(0)) {
+    auto down = [&](T x) { return std::nextafter(x - margin, -infinity<T>()); };
+    auto up = [&](T x) { return std::nextafter(x + margin, infinity<T>()); };
+    return {{down(b.lower.x), down(b.lower.y), down(b.lower.z)}, {up(b.upper.x), up(b.upper.y), up(b.upper.z)}};
+}
+
+/// The largest coordinate magnitude of the box.
+template <class T>
+T magnitude(const Bounds3<T>& b) {
+    return std::fmax(max_abs(b.lower), max_abs(b.upper));
+}
 
 template <class T>
 constexpr Bounds3<T> intersection(const Bounds3<T>& a, const Bounds3<T>& b) {

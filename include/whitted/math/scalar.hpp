@@ -46,15 +46,12 @@ struct ScalarTraits<float> {
     static constexpr float relative_ray_offset = 1e-4f;
     /// Absolute floor of that offset for hit points near the origin.
     static constexpr float absolute_ray_offset = 1e-5f;
-    /// Shortest direction length a query accepts; shorter rays answer "no hit".
-    static constexpr float min_direction_length = 1e-18f;
 };
 
 template <>
 struct ScalarTraits<double> {
     static constexpr double relative_ray_offset = 1e-9;
     static constexpr double absolute_ray_offset = 1e-10;
-    static constexpr double min_direction_length = 1e-150;
 };
 
 }  // namespace whitted

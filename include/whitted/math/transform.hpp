@@ -4,6 +4,7 @@
 // often than transforms are built.
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "bounds.hpp"
@@ -113,10 +114,14 @@ public:
         return {point_to_local(r.origin), vector_to_local(r.direction)};
     }
 
+    /// A box holding the image of `local`: its corners carried over, then widened by the
+    /// rounding of M·c + t (three products and three sums per component), so the box stays
+    /// conservative.
     Bounds3<T> bounds_to_world(const Bounds3<T>& local) const {
         Bounds3<T> world;
         for (int i = 0; i < 8; ++i) world.extend(point_to_world(local.corner(i)));
-        return world;
+        const T rounding = T(4) * std::numeric_limits<T>::epsilon() * (linear_norm() * magnitude(local) + max_abs(translation_));
+        return widened(world, rounding);
     }
 
     const Mat3<T>& linear() const { return linear_; }

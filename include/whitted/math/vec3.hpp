@@ -82,6 +82,11 @@ Vec3<T> abs(const Vec3<T>& v) {
 }
 
 template <class T>
+T max_abs(const Vec3<T>& v) {
+    return max_component(abs(v));
+}
+
+template <class T>
 constexpr Vec3<T> min(const Vec3<T>& a, const Vec3<T>& b) {
     return {a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.z < b.z ? a.z : b.z};
 }

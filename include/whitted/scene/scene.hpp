@@ -60,6 +60,8 @@ public:
     void add(const PointLight<T>& light) {
         if (!is_finite(light.position) || !is_finite(light.color))
             throw std::invalid_argument("whitted::Scene: light with non-finite position or colour");
+        if (!(light.color.r >= T(0) && light.color.g >= T(0) && light.color.b >= T(0)))
+            throw std::invalid_argument("whitted::Scene: light with a negative colour");
         lights_.push_back(light);
     }
 
@@ -74,8 +76,44 @@ public:
     const std::vector<PointLight<T>>& lights() const { return lights_; }
     std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
 
+    // Every query takes the caller's ray through QueryRay: one validity rule (finite, non-zero
+    // direction) and one rescaling of extreme directions, shared with EmbreeScene.
+
     /// Nearest hit with 0 < t <= tmax.
-    SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
+    SceneHit<T> intersect(const Ray<T>& caller_ray, T tmax = infinity<T>()) const {
+        const QueryRay<T> query(caller_ray);
+        if (!query.valid()) return {};
+        SceneHit<T> best = intersect_query(query.ray(), query.to_query(tmax));
+        best.t = query.to_caller(best.t, tmax);
+        return best.hit() ? best : SceneHit<T>{};
+    }
+
+    /// Whether anything lies on the ray with 0 < t <= tmax (shadow rays).
+    bool occluded(const Ray<T>& caller_ray, T tmax) const {
+        const QueryRay<T> query(caller_ray);
+        if (!query.valid()) return false;
+        const Ray<T>& ray = query.ray();
+        const T limit = query.to_query(tmax);
+        bool blocked = false;
+        for_each_type([&]<std::size_t I>() {
+            if (blocked) return;
+            for (const auto& object : std::get<I>(objects_)) {
+                const ShapeHit<T> h = object.shape.intersect(ray, limit);
+                if (h.hit() && query.to_caller(h.t, tmax) < infinity<T>()) {
+                    blocked = true;
+                    return;
+                }
+            }
+        });
+        return blocked;
+    }
+
+    /// The nearest hit on a ray already in query form (valid, direction in range), in its own
+    /// parameter. Of hits at the same distance the object last in the scene's order wins (type,
+    /// then index), whatever order they are found in: EmbreeScene breaks ties the same way. (Last,
+    /// not first: where two touching media share a face, the one the ray enters is usually the
+    /// one added after the one it leaves.)
+    SceneHit<T> intersect_query(const Ray<T>& ray, T tmax) const {
         SceneHit<T> best;
         best.t = tmax;
         bool found = false;
@@ -92,26 +130,15 @@ public:
         return found ? best : SceneHit<T>{};
     }
 
-    /// Whether anything lies on the ray with 0 < t <= tmax (shadow rays).
-    bool occluded(const Ray<T>& ray, T tmax) const {
-        bool blocked = false;
-        for_each_type([&]<std::size_t I>() {
-            if (blocked) return;
-            for (const auto& object : std::get<I>(objects_)) {
-                if (object.shape.intersect(ray, tmax).hit()) {
-                    blocked = true;
-                    return;
-                }
-            }
-        });
-        return blocked;
-    }
-
     /// Light let through along the ray for 0 < t <= tmax: the product of the transparencies of
     /// the objects on it, each counted once however often the line crosses it, evaluated where
     /// the ray first meets it (shadows are not refracted). Zero as soon as an opaque object is on
     /// the way.
-    Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
+    Rgb<T> transmittance(const Ray<T>& caller_ray, T caller_tmax, const MaterialOptions& options) const {
+        const QueryRay<T> query(caller_ray);
+        if (!query.valid()) return Rgb<T>{T(1)};
+        const Ray<T>& ray = query.ray();
+        const T tmax = query.to_query(caller_tmax);
         Rgb<T> through{T(1)};
         bool opaque = false;
         for_each_type([&]<std::size_t I>() {
@@ -119,7 +146,7 @@ public:
             if (opaque) return;
             for (const O& object : std::get<I>(objects_)) {
                 const ShapeHit<T> h = object.shape.intersect(ray, tmax);
-                if (!h.hit()) continue;
+                if (!h.hit() || !(query.to_caller(h.t, caller_tmax) < infinity<T>())) continue;
                 if constexpr (material_may_transmit<typename O::MaterialType>()) {
                     const Vec3<T> p = ray.at(h.t);
                     const SurfacePoint<T> sp{p, object.shape.local_point(p), object.shape.normal(p, h.surface)};

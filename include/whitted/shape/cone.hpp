@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "../math/quadratic.hpp"
@@ -37,6 +38,9 @@ public:
     static std::string type_name() { return "cone"; }
 
     SpanList<T, 1> spans(const Ray<T>& ray) const {
+        // A NaN would fail every comparison below and leave the whole line "inside" (the pieces
+        // start as ±∞): a ray that is not valid meets nothing.
+        if (!is_valid(ray)) return {};
         const Vec3<T>& o = ray.origin;
         const Vec3<T>& d = ray.direction;
         const T a = d.x * d.x + d.y * d.y - d.z * d.z;
@@ -150,6 +154,9 @@ using FiniteCone = Intersection<Cone<T>, HalfSpace<T>>;
 
 template <class T>
 FiniteCone<T> finite_cone(T height = T(1)) {
+    using std::isfinite;
+    if (!(height > T(0)) || !isfinite(height))
+        throw std::invalid_argument("whitted::finite_cone: height must be positive and finite");
     return FiniteCone<T>(Cone<T>{}, HalfSpace<T>({T(0), T(0), T(1)}, {T(0), T(0), height}));
 }
 

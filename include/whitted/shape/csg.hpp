@@ -4,11 +4,14 @@
 // epsilon and no stepping from hit to hit. The result is again a Shape, so trees nest.
 //
 // Results are regularised: spans of zero length that an operation produces (two solids that
-// touch, A − A) are dropped, so A − A is empty and touching solids do not sprout surfaces.
+// touch, A − A) are dropped, so A − A is empty and touching solids do not sprout surfaces; and
+// a hit never comes from a span no thicker than the error bounds of its ends (A − A′ for a copy
+// A′ of A computed another way, see `first_solid_hit`).
 // Surfaces are numbered left operand first; the normal at a boundary is its operand's outward
 // normal, negated for the subtracted operand of a difference.
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -126,6 +129,46 @@ public:
     Vec3<T> local_point(const Vec3<T>& p) const { return a_.local_point(p); }
 
 protected:
+    /// The first boundary in (0, tmax] of a span that is more than rounding. Two operands whose
+    /// surfaces coincide (A − A′, A′ the same sphere rotated about its centre) leave slivers as
+    /// thin as the error of their ends; such a span carries no information, and keeping it would
+    /// hit on 40 % of rays. A span whose ends lie on two different surfaces is a sliver when
+    /// points inside it lie within both surfaces' error bounds (`refine`'s bound, plus the
+    /// rounding of the ray's own point at that distance): then neither end can be told from the
+    /// other.
+    template <std::size_t N>
+    ShapeHit<T> first_solid_hit(const SpanList<T, N>& list, const Ray<T>& ray, T tmax) const {
+        for (const Span<T>& s : list) {
+            if (!(s.exit.t > T(0))) continue;
+            if (s.enter.t > tmax) break;
+            if (is_sliver(s, ray)) continue;
+            if (s.enter.t > T(0) && s.enter.t <= tmax) return {s.enter.t, s.enter.surface};
+            if (s.exit.t <= tmax) return {s.exit.t, s.exit.surface};
+            break;
+        }
+        return {};
+    }
+
+    bool is_sliver(const Span<T>& s, const Ray<T>& ray) const {
+        if (s.enter.surface == no_surface || s.exit.surface == no_surface) return false;  // reaches ±∞
+        // Both ends on one surface: that surface's own test decided the span (a grazing chord
+        // of a sphere), as it would for the bare shape.
+        if (s.enter.surface == s.exit.surface) return false;
+        // Two points inside the span, each tested against both surfaces. (Two, because refine
+        // cannot project a point where the surface's direction is undefined, a sphere's centre,
+        // and returns it unmoved; both points cannot be such a point.)
+        for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
+            const T t = s.enter.t + (s.exit.t - s.enter.t) * fraction;
+            const Vec3<T> m = ray.at(t);
+            const T ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + std::fabs(t) * max_abs(ray.direction));
+            for (const SurfaceId surface : {s.enter.surface, s.exit.surface}) {
+                const SurfacePosition<T> q = refine(m, surface);
+                if (!(max_abs(m - q.point) <= T(2) * q.error + ray_rounding)) return false;
+            }
+        }
+        return true;
+    }
+
     auto right_spans(const Ray<T>& ray) const {
         return csg_detail::renumbered(b_.spans(ray), SurfaceId(A::surface_count));
     }
@@ -151,7 +194,7 @@ public:
         if (a.empty()) return {};
         return csg_detail::intersect_spans<max_spans>(a, this->right_spans(ray));
     }
-    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return this->first_solid_hit(spans(ray), ray, tmax); }
     bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && this->b_.contains(p); }
     std::optional<Bounds3<T>> bounds() const { return csg_detail::intersection_bounds(this->a_, this->b_); }
 };
@@ -170,7 +213,7 @@ public:
     SpanList<T, max_spans> spans(const Ray<T>& ray) const {
         return csg_detail::unite_spans<max_spans>(this->a_.spans(ray), this->right_spans(ray));
     }
-    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return this->first_solid_hit(spans(ray), ray, tmax); }
     bool contains(const Vec3<T>& p) const { return this->a_.contains(p) || this->b_.contains(p); }
     std::optional<Bounds3<T>> bounds() const {
         const auto ba = this->a_.bounds();
@@ -198,7 +241,7 @@ public:
         if (a.empty()) return {};
         return csg_detail::intersect_spans<max_spans>(a, csg_detail::complement_spans(this->right_spans(ray)));
     }
-    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return this->first_solid_hit(spans(ray), ray, tmax); }
     bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && !this->b_.contains(p); }
     std::optional<Bounds3<T>> bounds() const { return this->a_.bounds(); }
 };

@@ -45,6 +45,7 @@ public:
     T signed_distance(const Vec3<T>& p) const { return dot(normal_, p) - offset_; }
 
     SpanList<T, 1> spans(const Ray<T>& ray) const {
+        if (!is_valid(ray)) return {};  // a NaN must not read as "parallel and inside"
         // n·(o + t·d) <= d  ⇔  t·(n·d) <= d − n·o.
         const T along = dot(normal_, ray.direction);
         const T gap = offset_ - dot(normal_, ray.origin);

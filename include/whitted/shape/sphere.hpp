@@ -29,6 +29,10 @@ public:
         if (!is_finite(center)) throw std::invalid_argument("whitted::Sphere: non-finite centre");
         if (!(radius > T(0)) || !isfinite(radius))
             throw std::invalid_argument("whitted::Sphere: radius must be positive and finite");
+        // The ray test squares distances: a sphere whose r², or whose distance to the origin
+        // squared, overflows could never be hit and would contain everything.
+        if (!isfinite(radius * radius) || !isfinite(T(3) * (max_abs(center) + radius) * (max_abs(center) + radius)))
+            throw std::invalid_argument("whitted::Sphere: radius or centre too large for the scalar type (its square overflows)");
     }
 
     const Vec3<T>& center() const { return center_; }
@@ -102,8 +106,9 @@ public:
     bool contains(const Vec3<T>& p) const { return length_squared(p - center_) <= radius_ * radius_; }
     template <class U = T>
     Vec3<U> local_point(const Vec3<U>& p) const { return p - Vec3<U>(center_); }
+    /// c ± r, rounded outward.
     std::optional<Bounds3<T>> bounds() const {
-        return Bounds3<T>{center_ - Vec3<T>(radius_), center_ + Vec3<T>(radius_)};
+        return widened(Bounds3<T>{center_ - Vec3<T>(radius_), center_ + Vec3<T>(radius_)});
     }
 
 private:

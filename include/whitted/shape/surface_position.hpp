@@ -31,9 +31,4 @@ constexpr T gamma(int n) {
     return T(n) * unit_roundoff<T>() / (T(1) - T(n) * unit_roundoff<T>());
 }
 
-template <class T>
-T max_abs(const Vec3<T>& v) {
-    return max_component(abs(v));
-}
-
 }  // namespace whitted
