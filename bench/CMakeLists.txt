@@ -4,6 +4,12 @@ if(TARGET whitted::image_io)
     target_link_libraries(whitted-tradeoff PRIVATE whitted::image_io whitted_scenes whitted_project_options)
 endif()
 
+if(TARGET whitted::embree)
+    # Mismatch counts of EmbreeScene against Scene (issue 14's sweeps), for before/after notes.
+    add_executable(whitted-embree-exactness embree_exactness.cpp)
+    target_link_libraries(whitted-embree-exactness PRIVATE whitted::embree whitted_project_options)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
     message(STATUS "whitted: Google Benchmark not found; bench/ is not built (install libbenchmark-dev)")

@@ -235,7 +235,52 @@ TEST_CASE("presets are valid settings ordered from fast to accurate", "[render][
     CHECK_NOTHROW(reference.validate());
     CHECK(realtime.samples_per_pixel < balanced.samples_per_pixel);
     CHECK(balanced.samples_per_pixel < reference.samples_per_pixel);
-    CHECK(reference.min_contribution == 0.0);
+    CHECK(reference.min_contribution < balanced.min_contribution);
+    CHECK(reference.max_depth > balanced.max_depth);
     CHECK(reference.fresnel == FresnelModel::exact);
     CHECK_THROWS_WITH(preset("fast"), Catch::Contains("unknown preset 'fast'"));
+}
+
+namespace {
+/// The largest ray tree (camera, reflected, transmitted and shadow rays) of any pixel centre of
+/// a lab scene, and the largest difference of a pixel from a much deeper trace.
+template <class Lab>
+std::pair<std::uint64_t, double> worst_pixel(const Lab& lab, const Settings& settings, const Settings& deeper) {
+    using T = typename decltype(lab.scene)::Scalar;
+    const int w = 80, h = 60;
+    const Camera<T> cam = lab.rig.camera(T(w) / T(h));
+    std::uint64_t most = 0;
+    double worst = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const Ray<T> ray = cam.ray((T(x) + T(0.5)) / T(w), (T(y) + T(0.5)) / T(h));
+            RayCounter counter;
+            const Rgb<T> c = trace(lab.scene, ray, settings, counter);
+            const Rgb<T> d = trace(lab.scene, ray, deeper);
+            most = std::max(most, counter.total());
+            worst = std::max({worst, double(std::fabs(c.r - d.r)), double(std::fabs(c.g - d.g)), double(std::fabs(c.b - d.b))});
+        }
+    }
+    return {most, worst};
+}
+}  // namespace
+
+TEST_CASE("the reference preset finishes: bounded ray trees, converged within half an 8-bit step", "[render][presets]") {
+    // Nested glass without a cut-off grew the tree 1.62× per level (~1e7 rays per camera ray at
+    // depth 32). With one, the weights of the rays at one depth add up to at most 1 per channel
+    // (reflectivity + transparency <= 1), so at most 3/min_contribution rays per depth are cast.
+    Settings reference = preset("reference");
+    reference.material.noise_octaves = 4;  // the tree, not the noise, is under test
+    Settings deeper = reference;
+    deeper.max_depth = 40;
+    deeper.min_contribution = 1e-8;
+    const double per_depth = 3.0 / reference.min_contribution;
+    for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::make_lab_full<double>(0.3), reference, deeper)},
+                                        std::pair{"lab-glass", worst_pixel(scenes::make_lab_glass<double>(0.3), reference, deeper)}}) {
+        INFO(name << ": worst pixel " << result.first << " rays, largest difference from depth 40 / 1e-8 " << result.second);
+        CHECK(double(result.first) <= (1.0 + reference.max_depth * per_depth) * 2.0);  // each traced ray: one shadow ray per light (one light)
+        CHECK(result.first < 1000);  // measured 80 here, 204 at 160×120; without a cut-off 1207 at depth 20
+        CHECK(result.second < 0.5 / 255.0);
+        WARN(name << ": worst pixel " << result.first << " rays, largest difference " << result.second);
+    }
 }

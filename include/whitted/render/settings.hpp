@@ -50,8 +50,12 @@ struct Settings {
 ///   robustness at other scales). The viewer's setting and the performance bar's.
 /// - balanced: 4 stratified samples and exact Fresnel: the most accurate setting within a budget
 ///   of 5× realtime's frame time on every lab scene (FLIP 0.039–0.046); the renderer's default.
-/// - reference: what the study compares against: 64 samples, 8 octaves, depth 32, no cut-off,
-///   exact Fresnel. (With --precision double it is the study's reference exactly.)
+/// - reference: what the study compares against: 64 samples, 8 octaves, exact Fresnel, depth 24
+///   and min contribution 1e-5. Without a cut-off (the first reference: depth 32, 0) nested glass
+///   grows the ray tree 1.62× per level and lab-full at 640×480 took over 120 s; with it a ray
+///   tree holds at most 1 + 3·depth/min_contribution rays (the weights of the rays at one depth
+///   add up to at most 1 per channel), and measured against depth 40 / 1e-8 no pixel of
+///   lab-full or lab-glass moves by more than 0.002 (half an 8-bit step) — tests/test_integrator.cpp.
 inline Settings preset(std::string_view name) {
     Settings s;
     if (name == "realtime") return s;
@@ -62,8 +66,8 @@ inline Settings preset(std::string_view name) {
     }
     if (name == "reference") {
         s.samples_per_pixel = 64;
-        s.max_depth = 32;
-        s.min_contribution = 0;
+        s.max_depth = 24;
+        s.min_contribution = 1e-5;
         s.material.noise_octaves = 8;
         s.fresnel = FresnelModel::exact;
         return s;
