@@ -151,31 +151,49 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
     check_shape(standing_cone<T>({}, T(1)));  // lane by lane through the scalar code
 }
 
-TEMPLATE_TEST_CASE("packets render the scalar path's image of every opaque lab scene", "[packet][render]", float, double) {
+TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, glass included", "[packet][render]", float, double) {
     using T = TestType;
     // Otherwise render() would quietly take the scalar path twice and this test could not fail.
     static_assert(PacketTraceable<scenes::DemoScene<T>> && PacketTraceable<scenes::ConeScene<T>> &&
-                  PacketTraceable<scenes::CsgScene<T>> && !PacketTraceable<scenes::GlassScene<T>>);
-    for (const char* name : {"lab-demo", "lab-cone", "csg", "spheres:40"}) {
+                  PacketTraceable<scenes::CsgScene<T>> && PacketTraceable<scenes::GlassScene<T>> &&
+                  PacketTraceable<scenes::FullScene<T>>);
+    auto check = [&](const char* name, const auto& lab, const Settings& settings, const char* what) {
+        const Camera<T> camera = lab.rig.camera(T(160) / T(120));
+        Image scalar(160, 120), packets(160, 120);
+        RenderOptions options;
+        options.packets = false;
+        render(lab.scene, camera, settings, scalar, options);
+        options.packets = true;
+        render(lab.scene, camera, settings, packets, options);
+        const ImageDifference d = compare(scalar, packets, 1e-3);
+        INFO(name << " " << what << ": max difference " << d.max << ", mean " << d.mean << ", " << d.above << " pixels above 1e-3");
+        // Same arithmetic, but the packet's sin and pow are polynomials and the tree's colours
+        // are summed in another order: colours agree to ~1e-6, and a ray grazing a silhouette
+        // may land on the other side of it in a pixel or two.
+        CHECK(d.mean < 2e-5);
+        CHECK(d.above <= scalar.pixels().size() / 2000);
+    };
+    for (const char* name : {"lab-demo", "lab-cone", "csg", "spheres:40", "lab-glass", "lab-full"}) {
         with_lab_scene<T>(name, 0.35, [&](const auto& lab) {
-            const Camera<T> camera = lab.rig.camera(T(160) / T(120));
             for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
                 Settings settings = preset("realtime");
                 settings.ray_offset = offset;
-                Image scalar(160, 120), packets(160, 120);
-                RenderOptions options;
-                options.packets = false;
-                render(lab.scene, camera, settings, scalar, options);
-                options.packets = true;
-                render(lab.scene, camera, settings, packets, options);
-                const ImageDifference d = compare(scalar, packets, 1e-3);
-                INFO(name << " offset " << to_string(offset) << ": max difference " << d.max << ", mean " << d.mean
-                          << ", " << d.above << " pixels above 1e-3");
-                // Same arithmetic, but the compiler may fuse different products into FMAs and
-                // the packet's sin and pow are polynomials: colours agree to ~1e-6, and a ray
-                // grazing a silhouette may land on the other side of it in a pixel or two.
-                CHECK(d.mean < 2e-5);
-                CHECK(d.above <= scalar.pixels().size() / 2000);
+                check(name, lab, settings, offset == RayOffset::error_bound ? "error-bound offsets" : "fixed offsets");
+            }
+            if constexpr (std::remove_cvref_t<decltype(lab.scene)>::may_transmit) {
+                // Every Fresnel model, opaque shadows, and the reference's deep, barely cut tree.
+                for (FresnelModel model : {FresnelModel::schlick, FresnelModel::exact}) {
+                    Settings settings = preset("realtime");
+                    settings.fresnel = model;
+                    check(name, lab, settings, to_string(model).data());
+                }
+                Settings opaque = preset("realtime");
+                opaque.tinted_shadows = false;
+                check(name, lab, opaque, "opaque shadows");
+                Settings deep = preset("realtime");
+                deep.max_depth = 24;
+                deep.min_contribution = 1e-5;
+                check(name, lab, deep, "depth 24, min 1e-5");
             }
         });
     }

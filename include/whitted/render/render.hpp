@@ -103,10 +103,11 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            // A scene may ask for a floating-point mode while it is traced
                            // (Embree: flush-to-zero); the guard restores the thread's mode.
                            [[maybe_unused]] const auto mode = thread_guard(scene);
-                           if constexpr (PacketTraceable<SceneT> && PacketRecorder<Recorder> && !Transmission) {
+                           if constexpr (PacketTraceable<SceneT> && PacketRecorder<Recorder>) {
                                if (options.packets) {
-                                   render_tile_packets(scene, camera, settings, image, x0, y0, x1, y1, recorder,
-                                                       [&](unsigned s) { return options.sample_position(s, spp); });
+                                   render_tile_packets<SceneT, Recorder, Transmission>(
+                                       scene, camera, settings, image, x0, y0, x1, y1, recorder,
+                                       [&](unsigned s) { return options.sample_position(s, spp); });
                                    if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                                    return;
                                }
