@@ -106,6 +106,41 @@ void BM_LabGlassFrame(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_LabGlassFrame, float)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// One 640×480 realtime frame of each lab scene (0 lab-demo, 1 lab-cone, 2 csg, 3 lab-glass,
+/// 4 lab-full), packets (1) or one ray at a time (0), all cores: the table of docs/performance.md.
+/// Rays are counted in one frame before the timed ones.
+void BM_SceneFrame(benchmark::State& state) {
+    static constexpr const char* names[] = {"lab-demo", "lab-cone", "csg", "lab-glass", "lab-full"};
+    const char* name = names[state.range(0)];
+    state.SetLabel(name);
+    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
+        Image image(640, 480);
+        RenderOptions options;
+        options.packets = state.range(1) != 0;
+        std::vector<RayCounter> counters;
+        render(lab.scene, camera, Settings{}, image, options, &counters);
+        RayCounter rays;
+        for (const auto& c : counters) rays += c;
+        for (auto _ : state) {
+            render(lab.scene, camera, Settings{}, image, options);
+            benchmark::ClobberMemory();
+        }
+        state.counters["rays/frame"] = double(rays.total());
+        state.counters["transmission/frame"] = double(rays.transmission);
+        // Lane occupancy by kind: rays per packet over the packet width.
+        const double w = double(Lanes<Packet<float>>::size);
+        auto occupancy = [&](std::uint64_t n, std::uint64_t packets) { return packets ? double(n) / (double(packets) * w) : 0.0; };
+        if (options.packets) {
+            state.counters["occ.primary"] = occupancy(rays.primary, rays.primary_packets);
+            state.counters["occ.reflection"] = occupancy(rays.reflection, rays.reflection_packets);
+            state.counters["occ.transmission"] = occupancy(rays.transmission, rays.transmission_packets);
+            state.counters["occ.shadow"] = occupancy(rays.shadow, rays.shadow_packets);
+        }
+    });
+}
+BENCHMARK(BM_SceneFrame)->ArgNames({"scene", "packets"})->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)
     ->ArgNames({"w", "h", "packets", "threads"})
     ->Args({640, 480, 1, 0})

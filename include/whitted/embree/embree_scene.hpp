@@ -17,7 +17,7 @@
 //   (rounded from a double one) may lie off the query ray;
 // - the ray's own rounding: a double ray is first moved along itself to where it enters the
 //   scene's box (in double), so its float copy is rounded at the scene's magnitude, not at the
-//   origin's; rays whose origin is too far for even that (S·2⁺²⁸ in double, 2·S in float, where
+//   origin's; rays whose origin is too far for even that (2²⁸·S in double, 2¹⁰·S in float, where
 //   Scene's own arithmetic makes errors beyond g) are answered by Scene's loop over the objects;
 // - the prune distance: rounded up, plus 2⁻²⁰ relative and the time the ray takes to cross g.
 // Directions are rescaled as Scene rescales them (QueryRay), so no finite non-zero direction
@@ -237,8 +237,9 @@ private:
 
     /// The box of the bounded objects, and from its magnitude S: the padding g = 2⁻¹⁹·S, the box
     /// a double ray is moved into (the objects' box padded by 2g), and how far from the origin a
-    /// ray may start and still be traced by Embree. Rays from farther away (in float already at
-    /// 2·S, where Scene's own float arithmetic errs by more than g) go through the object loop.
+    /// ray may start and still be traced by Embree. Rays from farther away (2¹⁰·S in float,
+    /// 2²⁸·S in double, where Scene's own arithmetic — rounding the origin — errs by more than g)
+    /// go through the object loop.
     void measure_bounded_objects() {
         Bounds3<T> box;
         Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
@@ -251,7 +252,7 @@ private:
         const T size = magnitude(box);
         padding_ = size * T(0x1p-19);
         entry_box_ = widened(box, T(2) * padding_);
-        far_limit_ = size * (std::is_same_v<T, float> ? T(2) : T(0x1p28));
+        far_limit_ = size * (std::is_same_v<T, float> ? T(0x1p10) : T(0x1p28));
     }
 
     /// Where the ray enters and leaves `box` (in its own parameter), or an empty interval.

@@ -47,6 +47,9 @@ struct NoRecorder {
 /// Counts rays by kind; cheap enough to leave on in benchmarks.
 struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
     std::uint64_t primary = 0, reflection = 0, transmission = 0, shadow = 0;
+    /// Packets traced by kind (the packet path only): rays / (packets · width) is the lane
+    /// occupancy of that kind.
+    std::uint64_t primary_packets = 0, reflection_packets = 0, transmission_packets = 0, shadow_packets = 0;
 
     template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, const Rgb<T>&) {
         if (kind == RayKind::primary) ++primary;
@@ -60,15 +63,17 @@ struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
     template <class T> void end_ray(const Rgb<T>&) {}
     /// `n` rays of one kind at once (the packet path counts a packet's live lanes).
     void count(RayKind kind, std::uint64_t n) {
-        if (kind == RayKind::primary) primary += n;
-        else if (kind == RayKind::reflection) reflection += n;
-        else if (kind == RayKind::shadow) shadow += n;
-        else transmission += n;
+        if (kind == RayKind::primary) { primary += n; ++primary_packets; }
+        else if (kind == RayKind::reflection) { reflection += n; ++reflection_packets; }
+        else if (kind == RayKind::shadow) { shadow += n; ++shadow_packets; }
+        else { transmission += n; ++transmission_packets; }
     }
 
     std::uint64_t total() const { return primary + reflection + transmission + shadow; }
     RayCounter& operator+=(const RayCounter& o) {
         primary += o.primary; reflection += o.reflection; transmission += o.transmission; shadow += o.shadow;
+        primary_packets += o.primary_packets; reflection_packets += o.reflection_packets;
+        transmission_packets += o.transmission_packets; shadow_packets += o.shadow_packets;
         return *this;
     }
 };

@@ -41,6 +41,33 @@ public:
     /// Roots of |o + t·d − c|² = r², for a ray of this scalar type or a packet of rays (U).
     template <class U = T>
     WHITTED_LANE_INLINE QuadraticRoots<U> roots(const Ray<U>& ray) const {
+        if constexpr (!is_packet_v<U>) {
+            // From far away (more than 16 radii) the rounding of f = o − c alone moves the line
+            // by ε·|f|, which can exceed the radius: solve from the line's point closest to the
+            // centre instead, o' = o + s·d with one rounding per component (fma), so the answer
+            // errs by the magnitudes near the sphere, not by the distance travelled (Mitsuba's
+            // and Ray Tracing Gems' remedy). s only moves the origin along the line; t = s + t'.
+            // Packets (camera rays from nearby) keep the direct solution.
+            using std::fma;
+            const Vec3<T> f = ray.origin - center_;
+            if (max_abs(f) > T(16) * radius_) {
+                const Vec3<T>& d = ray.direction;
+                const T s = -dot(f, d) / dot(d, d);
+                if (s < infinity<T>() && s > -infinity<T>()) {
+                    const Ray<T> near_ray{{fma(s, d.x, ray.origin.x), fma(s, d.y, ray.origin.y), fma(s, d.z, ray.origin.z)}, d};
+                    QuadraticRoots<T> r = direct_roots(near_ray);
+                    r.near += s;  // +∞ (no root) stays +∞
+                    r.far += s;
+                    return r;
+                }
+            }
+        }
+        return direct_roots(ray);
+    }
+
+private:
+    template <class U>
+    WHITTED_LANE_INLINE QuadraticRoots<U> direct_roots(const Ray<U>& ray) const {
         using std::copysign;
         using std::sqrt;
         // With f = o − c: a = d·d, h = f·d, c = f·f − r². The discriminant h² − a·c is computed
@@ -77,6 +104,7 @@ public:
         return r;
     }
 
+public:
     SpanList<T, 1> spans(const Ray<T>& ray) const {
         SpanList<T, 1> list;
         const QuadraticRoots<T> r = roots(ray);

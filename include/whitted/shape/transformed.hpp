@@ -22,9 +22,9 @@ public:
     static std::string type_name() { return "transformed " + S::type_name(); }
 
     Transformed(S shape, const Transform<T>& to_world) : shape_(std::move(shape)), to_world_(to_world) {
-        if (const auto b = shape_.bounds(); b && is_finite(b->lower) && is_finite(b->upper)) {
-            local_centre_ = (b->lower + b->upper) * T(0.5);
-            local_radius_ = length(b->upper - b->lower) * T(0.5);
+        if (const auto b = bounds(); b && is_finite(b->lower) && is_finite(b->upper)) {
+            centre_ = (b->lower + b->upper) * T(0.5);
+            radius_ = length(b->upper - b->lower) * T(0.5);
         }
     }
 
@@ -32,8 +32,8 @@ public:
     const Transform<T>& to_world() const { return to_world_; }
 
     auto spans(const Ray<T>& ray) const {
-        const Approach a = approach(to_world_.ray_to_local(ray));
-        auto list = shape_.spans(a.ray);
+        const Approach a = approach(ray);
+        auto list = shape_.spans(to_world_.ray_to_local(a.ray));
         if (a.shift > T(0)) {
             for (std::size_t i = 0; i < list.count; ++i) {
                 list.spans[i].enter.t += a.shift;  // ±∞ stay what they are
@@ -43,11 +43,12 @@ public:
         return list;
     }
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
-        const Approach a = approach(to_world_.ray_to_local(ray));
-        if (!(a.shift > T(0))) return shape_.intersect(a.ray, tmax);
+        const Approach a = approach(ray);
+        if (a.misses) return {};
+        if (!(a.shift > T(0))) return shape_.intersect(to_world_.ray_to_local(ray), tmax);
         // The bound is checked on the distance returned, not on tmax − shift, whose rounding
         // could exclude the very hit an earlier query returned.
-        ShapeHit<T> h = shape_.intersect(a.ray, infinity<T>());
+        ShapeHit<T> h = shape_.intersect(to_world_.ray_to_local(a.ray), infinity<T>());
         h.t += a.shift;
         return h.t <= tmax ? h : ShapeHit<T>{};
     }
@@ -85,24 +86,32 @@ public:
     }
 
 private:
-    /// The local ray, moved along itself to just before the shape's bounds when it starts far
-    /// from them (more than 8 bounding radii). A far origin makes every product of the shape's
-    /// test large: the cone's quadratic, solved from 1e7 away in double, puts its hits 0.6 units
-    /// off. Every point of the bounds lies at t >= t_c − R/|d| (t_c: the ray's closest approach
-    /// to their centre), so starting at t_c − 2R/|d| loses nothing, and the shape is solved at
-    /// its own scale. The distances returned are the caller's: shift + local t.
+    /// The ray, moved along itself to just before the shape's bounds when it starts far from
+    /// them (more than 8 bounding radii). A far origin makes every product of the shape's test
+    /// large — the cone's quadratic, solved from 1e7 away in double, put its hits 0.6 units off —
+    /// and carrying it into the local frame rounds it by ε·|o|. Every point of the bounds lies at
+    /// t >= t_c − R/|d| (t_c: the ray's closest approach to their centre), so starting at
+    /// t_c − 2R/|d| (one rounding per component: fma) loses nothing, and the shape is solved at
+    /// its own scale. The distances returned are the caller's: shift + t.
     struct Approach {
         Ray<T> ray;
         T shift = 0;
+        bool misses = false;
     };
-    Approach approach(const Ray<T>& local) const {
-        if (!(local_radius_ > T(0))) return {local};
-        const Vec3<T> to_centre = local_centre_ - local.origin;
-        if (!(max_abs(to_centre) > T(8) * local_radius_)) return {local};
-        const T dd = dot(local.direction, local.direction);
-        const T shift = dot(to_centre, local.direction) / dd - T(2) * local_radius_ / std::sqrt(dd);
-        if (!(shift > T(0)) || !(shift < infinity<T>())) return {local};
-        return {{local.at(shift), local.direction}, shift};
+    Approach approach(const Ray<T>& ray) const {
+        using std::fma;
+        if (!(radius_ > T(0))) return {ray};
+        const Vec3<T> to_centre = centre_ - ray.origin;
+        if (!(max_abs(to_centre) > T(8) * radius_)) return {ray};
+        const Vec3<T>& d = ray.direction;
+        const T dd = dot(d, d);
+        const T closest = dot(to_centre, d) / dd;
+        const T shift = closest - T(2) * radius_ / std::sqrt(dd);
+        if (!(shift > -infinity<T>() && shift < infinity<T>())) return {ray};  // leave a bad ray to the shape
+        // shift <= 0 from 8R away: the line's closest approach is behind the origin, or within
+        // 2R ahead and so (by Pythagoras) more than √60·R to the side — it never meets the ball.
+        if (!(shift > T(0))) return {ray, T(0), true};
+        return {{{fma(shift, d.x, ray.origin.x), fma(shift, d.y, ray.origin.y), fma(shift, d.z, ray.origin.z)}, d}, shift};
     }
 
     template <class U>
@@ -118,8 +127,8 @@ private:
 
     S shape_;
     Transform<T> to_world_;
-    Vec3<T> local_centre_{};  ///< of the shape's own bounds; radius 0: unbounded
-    T local_radius_ = 0;
+    Vec3<T> centre_{};  ///< of the placed shape's bounds; radius 0: unbounded
+    T radius_ = 0;
 };
 
 }  // namespace whitted
