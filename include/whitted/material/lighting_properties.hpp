@@ -43,6 +43,32 @@ WHITTED_LANE_INLINE LightingProperties<V> splat(const LightingProperties<T>& p) 
             V(p.reflectivity), Rgb<V>(p.transparency), V(p.index_of_refraction)};
 }
 
+/// One lane of packet properties set from scalar ones (materials without a packet version).
+template <class P>
+void set_lane(LightingProperties<P>& p, int i, const LightingProperties<ScalarOf<P>>& s) {
+    set_lane(p.ambient, i, s.ambient);
+    set_lane(p.diffuse, i, s.diffuse);
+    set_lane(p.specular, i, s.specular);
+    p.shininess[i] = s.shininess;
+    p.reflectivity[i] = s.reflectivity;
+    set_lane(p.transparency, i, s.transparency);
+    p.index_of_refraction[i] = s.index_of_refraction;
+}
+
+/// Lane-wise m ? a : b.
+template <class P>
+WHITTED_LANE_INLINE LightingProperties<P> select(const MaskOf<P>& m, const LightingProperties<P>& a, const LightingProperties<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.ambient, b.ambient),
+            select(m, a.diffuse, b.diffuse),
+            select(m, a.specular, b.specular),
+            select(m, a.shininess, b.shininess),
+            select(m, a.reflectivity, b.reflectivity),
+            select(m, a.transparency, b.transparency),
+            select(m, a.index_of_refraction, b.index_of_refraction)};
+}
+
 /// Throws std::invalid_argument naming the first bad coefficient; `who` names the material.
 /// A material type that cannot transmit light must not be given a non-zero transparency: the
 /// integrator compiles its transmission path out for such types.

@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "../simd/packet.hpp"
 #include "material.hpp"
 #include "noise.hpp"
 

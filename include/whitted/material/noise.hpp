@@ -127,13 +127,16 @@ private:
 
     template <class V>
     WHITTED_LANE_INLINE static V fade(const V& t) {
-        return t * t * t * (t * (t * T(6) - T(15)) + T(10));
+        return t * t * t * lane_fma(t, lane_fma(t, V(T(6)), V(T(-15))), V(T(10)));
     }
+    /// a + (b − a)·w, fused: the noise's seven interpolations per lookup.
+    template <class V>
+    WHITTED_LANE_INLINE static V mix_lerp(const V& a, const V& b, const V& w) { return lane_fma(b - a, w, a); }
 
     template <class V>
     V lattice1(const V& x) const {
         const Cell<V> cx = cell(x, step_x);
-        return lerp(grad1(mix(cx.lo + seed_), cx.frac), grad1(mix(cx.hi + seed_), cx.frac - T(1)), fade(cx.frac));
+        return mix_lerp(grad1(mix(cx.lo + seed_), cx.frac), grad1(mix(cx.hi + seed_), cx.frac - T(1)), fade(cx.frac));
     }
 
     template <class V>
@@ -144,8 +147,8 @@ private:
         auto corner = [&](const auto& hx, const auto& hy, const V& dx, const V& dy) {
             return grad2(mix(hx + hy + seed_), dx, dy);
         };
-        return lerp(lerp(corner(cx.lo, cy.lo, fx, fy), corner(cx.hi, cy.lo, fx - T(1), fy), u),
-                    lerp(corner(cx.lo, cy.hi, fx, fy - T(1)), corner(cx.hi, cy.hi, fx - T(1), fy - T(1)), u), v);
+        return mix_lerp(mix_lerp(corner(cx.lo, cy.lo, fx, fy), corner(cx.hi, cy.lo, fx - T(1), fy), u),
+                    mix_lerp(corner(cx.lo, cy.hi, fx, fy - T(1)), corner(cx.hi, cy.hi, fx - T(1), fy - T(1)), u), v);
     }
 
     template <class V>
@@ -157,10 +160,10 @@ private:
         // The y and z parts of the corner hashes, shared by the x pairs.
         const auto yz00 = cy.lo + cz.lo + seed_, yz10 = cy.hi + cz.lo + seed_;
         const auto yz01 = cy.lo + cz.hi + seed_, yz11 = cy.hi + cz.hi + seed_;
-        return lerp(lerp(lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
-                         lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v),
-                    lerp(lerp(corner3(cx.lo, yz01, x0, y0, z1), corner3(cx.hi, yz01, x1, y0, z1), u),
-                         lerp(corner3(cx.lo, yz11, x0, y1, z1), corner3(cx.hi, yz11, x1, y1, z1), u), v),
+        return mix_lerp(mix_lerp(mix_lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
+                         mix_lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v),
+                    mix_lerp(mix_lerp(corner3(cx.lo, yz01, x0, y0, z1), corner3(cx.hi, yz01, x1, y0, z1), u),
+                         mix_lerp(corner3(cx.lo, yz11, x0, y1, z1), corner3(cx.hi, yz11, x1, y1, z1), u), v),
                     w);
     }
 
@@ -258,7 +261,7 @@ V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        sum += amplitude * noise(p * frequency);
+        sum = lane_fma(V(amplitude), noise(p * frequency), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }
@@ -272,7 +275,7 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f)
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        sum += amplitude * fabs(noise(p * frequency));
+        sum = lane_fma(V(amplitude), V(fabs(noise(p * frequency))), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../math/lanes.hpp"
 #include "../math/scalar.hpp"
 
 namespace whitted {
@@ -44,6 +45,32 @@ template <class T>
 bool is_finite(const Rgb<T>& c) {
     using std::isfinite;
     return isfinite(c.r) && isfinite(c.g) && isfinite(c.b);
+}
+
+// --- colours of packets: one lane in and out, lane-wise selection, the largest channel ----
+
+template <class P>
+Rgb<ScalarOf<P>> lane(const Rgb<P>& c, int i) {
+    return {c.r[i], c.g[i], c.b[i]};
+}
+template <class P>
+void set_lane(Rgb<P>& c, int i, const Rgb<ScalarOf<P>>& s) {
+    c.r[i] = s.r;
+    c.g[i] = s.g;
+    c.b[i] = s.b;
+}
+template <class P>
+WHITTED_LANE_INLINE Rgb<P> select(const MaskOf<P>& m, const Rgb<P>& a, const Rgb<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.r, b.r), select(m, a.g, b.g), select(m, a.b, b.b)};
+}
+/// Largest channel of each lane.
+template <class P>
+P max_channel(const Rgb<P>& c)
+    requires is_packet_v<P>
+{
+    return stdx::max(c.r, stdx::max(c.g, c.b));
 }
 
 }  // namespace whitted

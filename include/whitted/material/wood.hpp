@@ -14,7 +14,7 @@
 #include <string>
 
 #include "material.hpp"
-#include "../simd/packet.hpp"
+#include "../math/lane_pow.hpp"
 #include "noise.hpp"
 
 namespace whitted {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <experimental/simd>
+#include <immintrin.h>
 #include <type_traits>
 
 #include "scalar.hpp"
@@ -60,6 +61,9 @@ inline constexpr bool is_packet_v = stdx::is_simd_v<V>;
 template <class V>
 using MaskOf = typename Lanes<V>::Mask;
 
+template <class P>
+using ScalarOf = typename Lanes<P>::Scalar;
+
 // --- masks --------------------------------------------------------------------------------
 
 constexpr bool any(bool m) { return m; }
@@ -86,6 +90,52 @@ WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, 
     stdx::simd<T, Abi> r = b;
     where(m, r) = a;
     return r;
+}
+
+// --- fused multiply-add ---------------------------------------------------------------------
+//
+// whitted::whitted compiles with -ffp-contract=off (the same code must round the same way
+// wherever it is inlined), so the compiler fuses nothing by itself; the hot sums (the noise's
+// interpolations, the octave sums) ask for it. std::experimental's fma runs lane by lane, hence
+// the intrinsics. Where the target has no FMA unit (no FP_FAST_FMAF), both the scalar and the
+// packet form are a·b + c, so they still agree with each other.
+
+#if defined(__FMA__) || defined(__AVX512F__)
+#define WHITTED_HAVE_FMA 1
+#else
+#define WHITTED_HAVE_FMA 0
+#endif
+
+/// a·b + c rounded once where the target fuses it cheaply, for scalars and packets alike.
+template <class V>
+WHITTED_LANE_INLINE V lane_fma(const V& a, const V& b, const V& c) {
+#if WHITTED_HAVE_FMA
+    if constexpr (!is_packet_v<V>) {
+        return std::fma(a, b, c);
+    } else {
+        using T = typename Lanes<V>::Scalar;
+        constexpr std::size_t bytes = sizeof(T) * std::size_t(Lanes<V>::size);
+#if defined(__AVX512F__)
+        if constexpr (bytes == 64 && std::is_same_v<T, float>)
+            return V(_mm512_fmadd_ps(static_cast<__m512>(a), static_cast<__m512>(b), static_cast<__m512>(c)));
+        else if constexpr (bytes == 64 && std::is_same_v<T, double>)
+            return V(_mm512_fmadd_pd(static_cast<__m512d>(a), static_cast<__m512d>(b), static_cast<__m512d>(c)));
+        else
+#endif
+        if constexpr (bytes == 32 && std::is_same_v<T, float>)
+            return V(_mm256_fmadd_ps(static_cast<__m256>(a), static_cast<__m256>(b), static_cast<__m256>(c)));
+        else if constexpr (bytes == 32 && std::is_same_v<T, double>)
+            return V(_mm256_fmadd_pd(static_cast<__m256d>(a), static_cast<__m256d>(b), static_cast<__m256d>(c)));
+        else if constexpr (bytes == 16 && std::is_same_v<T, float>)
+            return V(_mm_fmadd_ps(static_cast<__m128>(a), static_cast<__m128>(b), static_cast<__m128>(c)));
+        else if constexpr (bytes == 16 && std::is_same_v<T, double>)
+            return V(_mm_fmadd_pd(static_cast<__m128d>(a), static_cast<__m128d>(b), static_cast<__m128d>(c)));
+        else
+            return V([&](auto i) { return std::fma(T(a[i]), T(b[i]), T(c[i])); });
+    }
+#else
+    return a * b + c;
+#endif
 }
 
 // --- conversions between real and integer lanes ---------------------------------------------

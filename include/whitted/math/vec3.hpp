@@ -70,8 +70,10 @@ constexpr T max_component(const Vec3<T>& v) {
     if constexpr (is_packet_v<T>) {
         return stdx::max(v.x, stdx::max(v.y, v.z));  // stdx::fmax runs lane by lane through libm
     } else {
-        using std::fmax;
-        return fmax(v.x, fmax(v.y, v.z));
+        // fmax's rule (a NaN operand yields the other), inline: std::fmax is a libm call here,
+        // 4 % of a scalar frame.
+        auto larger = [](T a, T b) { return (b > a || a != a) ? b : a; };
+        return larger(v.x, larger(v.y, v.z));
     }
 }
 

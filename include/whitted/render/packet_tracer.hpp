@@ -5,7 +5,7 @@
 // It computes what `trace` (integrator.hpp) computes, lane by lane — the same shape, material
 // and offset code instantiated for packets — and differs only in the order of the sums (the
 // reflection chain is a loop: pixel = Σ weight_k · local_k instead of nested products) and in
-// `pow`, evaluated by polynomials (simd/packet.hpp). tests/test_packet.cpp holds the two paths
+// `pow`, evaluated by polynomials (math/lane_pow.hpp). tests/test_packet.cpp holds the two paths
 // to the same image.
 //
 // Lanes drop out as their rays miss, as their weight falls below `min_contribution`, or at

@@ -50,7 +50,7 @@ public:
             // Packets (camera rays from nearby) keep the direct solution.
             using std::fma;
             const Vec3<T> f = ray.origin - center_;
-            if (max_abs(f) > T(16) * radius_) {
+            if (dot(f, f) > T(256) * radius_ * radius_) {
                 const Vec3<T>& d = ray.direction;
                 const T s = -dot(f, d) / dot(d, d);
                 if (s < infinity<T>() && s > -infinity<T>()) {

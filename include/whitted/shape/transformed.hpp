@@ -102,7 +102,7 @@ private:
         using std::fma;
         if (!(radius_ > T(0))) return {ray};
         const Vec3<T> to_centre = centre_ - ray.origin;
-        if (!(max_abs(to_centre) > T(8) * radius_)) return {ray};
+        if (!(dot(to_centre, to_centre) > T(64) * radius_ * radius_)) return {ray};
         const Vec3<T>& d = ray.direction;
         const T dd = dot(d, d);
         const T closest = dot(to_centre, d) / dd;

@@ -1,0 +1,34 @@
+#pragma once
+// Points, vectors and rays of packets (Vec3<Packet<T>>: W values, one per lane, as three
+// registers): one lane in and out as a scalar value, so code without a packet version can run
+// lane by lane and still feed the packet path, and lane-wise selection.
+
+#include "lanes.hpp"
+#include "ray.hpp"
+#include "vec3.hpp"
+
+namespace whitted {
+
+template <class P>
+Vec3<ScalarOf<P>> lane(const Vec3<P>& v, int i) {
+    return {v.x[i], v.y[i], v.z[i]};
+}
+template <class P>
+Ray<ScalarOf<P>> lane(const Ray<P>& r, int i) {
+    return {lane(r.origin, i), lane(r.direction, i)};
+}
+
+template <class P>
+void set_lane(Vec3<P>& v, int i, const Vec3<ScalarOf<P>>& s) {
+    v.x[i] = s.x;
+    v.y[i] = s.y;
+    v.z[i] = s.z;
+}
+/// Lane-wise m ? a : b for vectors and colours of packets.
+template <class P>
+WHITTED_LANE_INLINE Vec3<P> select(const MaskOf<P>& m, const Vec3<P>& a, const Vec3<P>& b)
+    requires is_packet_v<P>
+{
+    return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+}  // namespace whitted
