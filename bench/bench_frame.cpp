@@ -13,6 +13,22 @@
 namespace {
 using namespace whitted;
 
+/// Renders one frame with a ray counter per thread, then times frames without one (as the
+/// viewer renders): returns the rays of the counted frame.
+template <class SceneT>
+RayCounter time_frames(benchmark::State& state, const SceneT& scene, const Camera<typename SceneT::Scalar>& camera,
+                       Image& image, const RenderOptions& options) {
+    std::vector<RayCounter> counters;
+    render(scene, camera, Settings{}, image, options, &counters);
+    RayCounter rays;
+    for (const auto& c : counters) rays += c;
+    for (auto _ : state) {
+        render(scene, camera, Settings{}, image, options);
+        benchmark::ClobberMemory();
+    }
+    return rays;
+}
+
 /// Arguments: width, height, packets (1) or scalar (0), threads (0: all cores). Rays are
 /// counted in one frame before the timed ones, which render as the viewer does, with no recorder.
 template <class T>
@@ -24,14 +40,7 @@ void BM_LabDemoFrame(benchmark::State& state) {
     RenderOptions options;
     options.packets = state.range(2) != 0;
     options.threads = int(state.range(3));
-    std::vector<RayCounter> counters;
-    render(lab.scene, camera, Settings{}, image, options, &counters);
-    RayCounter rays;
-    for (const auto& c : counters) rays += c;
-    for (auto _ : state) {
-        render(lab.scene, camera, Settings{}, image, options);
-        benchmark::ClobberMemory();
-    }
+    const RayCounter rays = time_frames(state, lab.scene, camera, image, options);
     const double n = double(state.iterations());
     state.counters["rays/s"] = benchmark::Counter(double(rays.total()) * n, benchmark::Counter::kIsRate);
     state.counters["primary/frame"] = double(rays.primary);
@@ -118,14 +127,7 @@ void BM_SceneFrame(benchmark::State& state) {
         Image image(640, 480);
         RenderOptions options;
         options.packets = state.range(1) != 0;
-        std::vector<RayCounter> counters;
-        render(lab.scene, camera, Settings{}, image, options, &counters);
-        RayCounter rays;
-        for (const auto& c : counters) rays += c;
-        for (auto _ : state) {
-            render(lab.scene, camera, Settings{}, image, options);
-            benchmark::ClobberMemory();
-        }
+        const RayCounter rays = time_frames(state, lab.scene, camera, image, options);
         state.counters["rays/frame"] = double(rays.total());
         state.counters["transmission/frame"] = double(rays.transmission);
         // Lane occupancy by kind: rays per packet over the packet width.
