@@ -281,6 +281,5 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
         CHECK(double(result.first) <= (1.0 + reference.max_depth * per_depth) * 2.0);  // each traced ray: one shadow ray per light (one light)
         CHECK(result.first < 1000);  // measured 80 here, 204 at 160×120; without a cut-off 1207 at depth 20
         CHECK(result.second < 0.5 / 255.0);
-        WARN(name << ": worst pixel " << result.first << " rays, largest difference " << result.second);
     }
 }
