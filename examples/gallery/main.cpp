@@ -117,6 +117,7 @@ void refraction_pictures(const fs::path& dir) {
         RefractionScene s = room();
         LightingProperties<T> water = scenes::clear_glass<T>(T(1.33));
         water.transparency = Rgb<T>(T(0.85), T(0.92), T(0.97));
+        water.reflectivity = T(0.03);  // with the bluest channel's 0.97: all the light, none made
         s.add(GlassBall{Sphere<T>({0, 0, 1}, 1), GlassMaterial<T>(water), "water ball"});
         s.add(GlassBall{Sphere<T>({0, 0, 1}, T(0.45)), GlassMaterial<T>(scenes::clear_glass<T>(T(1.5))), "glass core"});
         shoot(s, rig, dir / "refraction-nested.png");
