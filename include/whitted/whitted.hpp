@@ -27,6 +27,7 @@
 
 #include "scene/light.hpp"
 #include "scene/object.hpp"
+#include "scene/lane_queries.hpp"
 #include "scene/scene.hpp"
 
 #include "render/camera.hpp"

@@ -8,6 +8,7 @@
 // `Lanes<V>` names what goes with a lane type: its scalar, its mask (bool for scalars), and the
 // integer lanes of the same width that hashing needs.
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -81,6 +82,49 @@ template <class M>
 WHITTED_LANE_INLINE M either(const M& a, const M& b) {
     if constexpr (std::is_same_v<M, bool>) return a || b;
     else return a | b;
+}
+
+/// Lane i of a lane type, a mask or an integer lane (a scalar is its own lane 0).
+template <class V>
+WHITTED_LANE_INLINE auto lane_value(const V& v, int i) {
+    if constexpr (requires { v[i]; }) return v[i];
+    else return v;
+}
+
+/// Sets lane i (a scalar's only lane).
+template <class V, class X>
+WHITTED_LANE_INLINE void set_lane_value(V& v, int i, const X& x) {
+    if constexpr (requires { v[i] = x; }) v[i] = x;
+    else v = V(x);
+}
+
+/// Every lane of a mask as a bool, stored at once: for loops over lanes that branch per lane.
+/// (Reading the lanes one by one in such a loop, GCC 12 at -O3 with AVX-512 gave lane 7 of a
+/// double mask the wrong value when it fed a function argument — tests/test_packet.cpp caught
+/// it in lab-glass's media; a store of the whole mask has no such trouble.)
+template <class M>
+WHITTED_LANE_INLINE auto lane_flags(const M& m) {
+    if constexpr (std::is_same_v<M, bool>) {
+        return std::array<bool, 1>{m};
+    } else {
+        std::array<bool, M::size()> flags;
+        m.copy_to(flags.data(), stdx::element_aligned);
+        return flags;
+    }
+}
+
+/// The first set lane of a mask that has one (0 for a scalar's true).
+template <class M>
+WHITTED_LANE_INLINE int first_lane(const M& m) {
+    if constexpr (std::is_same_v<M, bool>) return 0;
+    else return stdx::find_first_set(m);
+}
+
+/// How many lanes of a mask are set.
+template <class M>
+WHITTED_LANE_INLINE int lane_count(const M& m) {
+    if constexpr (std::is_same_v<M, bool>) return m ? 1 : 0;
+    else return stdx::popcount(m);
 }
 
 /// Lane-wise `m ? a : b` for packets (the scalar overload lives in scalar.hpp).

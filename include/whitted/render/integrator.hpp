@@ -1,5 +1,6 @@
 #pragma once
-// The Whitted integrator. At each hit:
+// The Whitted integrator, written once over the lane type V: one ray (V = float or double) or a
+// packet of W rays, one per SIMD lane (V = Packet<T>: W neighbouring pixels). At each hit:
 //   colour = ambient + Σ_lights (diffuse + specular)·(light let through to the point)
 //          + r·trace(reflected) + t·trace(transmitted)
 // with the reflected and transmitted weights r and t split from the material's reflectivity and
@@ -9,12 +10,27 @@
 // the pixel, per channel — is at least `min_contribution` in some channel and the depth is below
 // `max_depth`: rays that could change the pixel by less than that are not traced.
 //
+// `shade` is the body: one hit's local colour and the rays it spawns, for every active lane. Two
+// walks of the ray tree drive it:
+// - one ray: recursion, colour = local + r·colour(reflected) + t·colour(transmitted), each ray
+//   reported to the recorder as it begins and ends (the viewer's explained pixel, ray counters);
+// - packets: depth first from a fixed-size stack of pending packets. Lane i is the same pixel in
+//   every packet of the tree, so the pixel is the sum over the tree of path weight × local
+//   colour, whatever order the packets come in. Each level leaves at most one sibling waiting,
+//   so max_depth + 2 entries suffice and nothing is allocated.
+// The two differ only in the order of the sums and in `pow` over float lanes (polynomials,
+// math/lane_pow.hpp); tests/test_packet.cpp holds them to the same image.
+//
 // Transparency is decided at compile time: for a scene none of whose material types can
 // transmit (`SceneT::may_transmit`), the refraction path and tinted shadows are not compiled.
 
-#include <cmath>
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
 
-#include "../scene/scene.hpp"
+#include "../math/lane_pow.hpp"
+#include "../scene/lane_queries.hpp"
 #include "media.hpp"
 #include "ray_offset.hpp"
 #include "recorder.hpp"
@@ -23,158 +39,304 @@
 
 namespace whitted {
 
-namespace integrator_detail {
+/// Recorders the packet walk can feed: none, or one that counts rays by kind. Recorders that
+/// explain single rays (the ray tree) are driven one ray at a time.
+template <class Recorder>
+concept PacketRecorder = std::same_as<Recorder, NoRecorder> || requires(Recorder& r) {
+    r.count(RayKind::primary, std::uint64_t{1});
+};
 
-template <class T>
-bool any_weight_at_least(const Rgb<T>& weight, double threshold) {
-    return max_channel(weight) >= T(threshold);
-}
-
-template <class SceneT, class Recorder, bool Transmission>
-struct Tracer {
+template <class SceneT, class V, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
+class Integrator {
+public:
     using T = typename SceneT::Scalar;
-    using Media = MediumStack<T>;
+    using Mask = MaskOf<V>;
+    static constexpr int width = Lanes<V>::size;
+    static constexpr bool packets = is_packet_v<V>;
+    static_assert(std::is_same_v<ScalarOf<V>, T>, "the lane type must hold the scene's scalar");
+    static_assert(!packets || (PacketTraceable<SceneT> && PacketRecorder<Recorder>),
+                  "packets need a brute-force scene and a recorder that only counts");
 
-    const SceneT& scene;
-    const Settings& settings;
-    Recorder& recorder;
+    Integrator(const SceneT& scene, const Settings& settings, Recorder& recorder)
+        : scene_(scene), settings_(settings), recorder_(recorder) {}
+    Integrator(const Integrator&) = delete;
+    Integrator& operator=(const Integrator&) = delete;
 
-    /// Light reaching `point` from a light at `light_position`: white if unblocked, black if an
-    /// opaque object is in the way, tinted by transparent ones.
-    /// Origin of a secondary ray leaving the hit `at` in `direction`, by the chosen strategy.
-    Vec3<T> spawn(const SurfacePosition<T>& at, const Vec3<T>& normal, const Vec3<T>& direction) const {
-        if (settings.ray_offset == RayOffset::error_bound) return offset_ray_origin(at, normal, direction);
-        return offset_ray_origin(at.point, normal, direction);
-    }
-
-    Rgb<T> light_through(const SurfacePosition<T>& at, const Vec3<T>& normal, const Vec3<T>& light_position) {
-        if (!settings.shadows) return Rgb<T>{T(1)};
-        const Vec3<T> origin = spawn(at, normal, light_position - at.point);
-        // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
-        const Ray<T> shadow{origin, light_position - origin};
-        recorder.shadow_ray(shadow);
-        Rgb<T> through{T(1)};
-        if constexpr (Transmission) {
-            if (settings.tinted_shadows) through = scene.transmittance(shadow, T(1), settings.material);
-            else through = scene.occluded(shadow, T(1)) ? Rgb<T>{T(0)} : Rgb<T>{T(1)};
+    /// Colour seen along each active lane's camera ray.
+    Rgb<V> trace(const Ray<V>& camera_ray, const Mask& lanes = Mask(true)) {
+        if constexpr (packets) {
+            Stack& stack = stack_storage();
+            Rgb<V> color(V(T(0)));
+            std::size_t pending = 0;
+            start(stack[pending++], camera_ray, lanes);
+            while (pending > 0) {
+                // The top packet's children go where it was (the transmitted one, if any, waits
+                // below the reflected one, which is traced next).
+                const Branch branch = stack[--pending];
+                StackSink sink{stack, pending};
+                color += branch.weight * shade(branch, sink);
+            }
+            return color;
         } else {
-            through = scene.occluded(shadow, T(1)) ? Rgb<T>{T(0)} : Rgb<T>{T(1)};
+            Branch root;
+            start(root, camera_ray, lanes);
+            return trace_one(root);
         }
-        // Only a recorder that explains pixels asks what is in the way; others pay nothing.
-        if constexpr (requires { recorder.shadow_blocker(std::string_view{}); }) {
-            const SceneHit<T> blocker = scene.intersect(shadow, T(1));
-            if (blocker.hit())
-                recorder.shadow_blocker(scene.visit(blocker, [](const auto& o) { return std::string_view(o.name); }));
-        }
-        return through;
     }
 
-    Rgb<T> trace(const Ray<T>& ray, RayKind kind, int depth, const Rgb<T>& weight, const Media& media) {
-        recorder.begin_ray(kind, ray, depth, weight);
-        const SceneHit<T> hit = scene.intersect(ray);
-        if (!hit.hit()) {
-            recorder.end_ray(scene.background);
-            return scene.background;
+private:
+    struct Empty {};
+    using Media = std::conditional_t<Transmission, std::array<MediumStack<T>, width>, Empty>;
+
+    /// Rays of one kind at one depth, waiting to be traced, and what their lanes carry.
+    struct Branch {
+        Ray<V> ray;
+        Rgb<V> weight;  ///< per lane: the product of the weights along the path to the pixel
+        Rgb<V> factor;  ///< per lane: this ray's weight in its parent's colour
+        Mask active;
+        int depth;
+        RayKind kind;
+        [[no_unique_address]] Media media;
+    };
+
+    static void start(Branch& b, const Ray<V>& ray, const Mask& lanes) {
+        b.ray = ray;
+        b.weight = Rgb<V>(V(T(1)));
+        b.factor = b.weight;
+        b.active = lanes;
+        b.depth = 0;
+        b.kind = RayKind::primary;
+        if constexpr (Transmission) b.media = {};
+    }
+
+    /// Where `shade` puts the rays it spawns: filled in place, kept by `keep`.
+    struct StackSink;
+    struct LocalSink {
+        std::array<Branch, 2> children;
+        int count = 0;
+        Branch& next() { return children[std::size_t(count)]; }
+        void keep() { ++count; }
+    };
+
+    /// One ray: its local colour, then its children's colours weighted into it (transmitted
+    /// first, as they were spawned), each ray reported to the recorder.
+    Rgb<T> trace_one(const Branch& b) {
+        recorder_.begin_ray(b.kind, b.ray, b.depth, b.weight);
+        LocalSink sink;
+        Rgb<T> color = shade(b, sink);
+        for (int i = 0; i < sink.count; ++i) {
+            const Branch& child = sink.children[std::size_t(i)];
+            color += child.factor * trace_one(child);
         }
-        const Rgb<T> color = scene.visit(hit, [&](const auto& object) { return shade(ray, hit, object, depth, weight, media); });
-        recorder.end_ray(color);
+        recorder_.end_ray(color);
         return color;
     }
 
-    template <class O>
-    Rgb<T> shade(const Ray<T>& ray, const SceneHit<T>& hit, const O& object, int depth, const Rgb<T>& weight,
-                 const Media& media) {
-        // Geometry at the hit: the shading normal faces the incoming ray, so a surface seen
-        // from inside (or a plane seen from below) is lit on the side the ray arrives from.
-        const SurfacePosition<T> at = settings.ray_offset == RayOffset::error_bound
-                                          ? object.shape.refine(ray.at(hit.t), hit.surface)
-                                          : SurfacePosition<T>{ray.at(hit.t), T(0)};
-        const Vec3<T>& point = at.point;
-        const Vec3<T> outward = object.shape.normal(point, hit.surface);
-        const Vec3<T> view = normalize(ray.direction);
-        const bool entering = dot(outward, view) < T(0);
-        const Vec3<T> normal = select(entering, outward, -outward);
+    /// The active lanes' local colour at what `b`'s rays hit (the background where they miss),
+    /// not yet weighted by the path; the reflected and transmitted rays go to `sink`.
+    template <class Sink>
+    Rgb<V> shade(const Branch& b, Sink& sink) {
+        const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
+        const Ray<V>& ray = b.ray;
+        if constexpr (packets) count(b.kind, b.active);
+        const LaneHits<V> hit = nearest_hits(scene_, ray, b.active);
+        const Mask active = b.active && hit.t < infinity<T>();
+        const Rgb<V> zero(V(T(0)));
+        const Rgb<V> missed = select(b.active && !active, Rgb<V>(scene_.background), zero);
+        if (none(active)) return missed;
 
-        const LightingProperties<T> props =
-            object.material.properties(SurfacePoint<T>{point, object.shape.local_point(point), outward}, settings.material);
-        recorder.surface(SurfaceRecord<T>{object.name, hit.t, point, normal, props}, object);
-
-        // Local illumination: ambient, then diffuse and specular per light that gets through.
-        Rgb<T> result = props.ambient * scene.ambient_light;
-        const auto& lights = scene.lights();
-        for (std::size_t i = 0; i < lights.size(); ++i) {
-            const Vec3<T> light_dir = normalize(lights[i].position - point);
-            const T n_dot_l = dot(normal, light_dir);
-            if (!(n_dot_l > T(0))) continue;  // the light is behind the surface
-            const Rgb<T> through = light_through(at, normal, lights[i].position);
-            Rgb<T> contribution{T(0)};
-            if (max_channel(through) > T(0)) {
-                using std::pow;
-                const T r_dot_v = dot(reflect(-light_dir, normal), -view);
-                const T specular = r_dot_v > T(0) ? pow(r_dot_v, props.shininess) : T(0);
-                contribution = (props.diffuse * n_dot_l + props.specular * specular) * lights[i].color * through;
-            }
-            recorder.light(int(i), through, contribution);
-            result += contribution;
+        // Geometry and material of each object the rays hit, for the lanes that hit it: a
+        // coherent packet usually hit one object, and then nothing needs merging.
+        // (Value-initialised: lanes that hit nothing then hold zeros, not indeterminate values.)
+        PacketSurface<V> surface{};
+        LightingProperties<V> props{};
+        for (Mask remaining = active; any(remaining);) {
+            const int first = first_lane(remaining);
+            const auto type = lane_value(hit.type, first);
+            const auto index = lane_value(hit.index, first);
+            const Mask same = remaining && hit.type == type && hit.index == index;
+            const bool whole = all(same == active);
+            remaining = remaining && !same;
+            scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
+                const PacketSurface<V> s = surface_at(object.shape, ray, hit.t, hit.surface, error_bound, same);
+                const LightingProperties<V> p =
+                    properties_at(object.material, SurfacePoint<V>{s.at.point, s.local, s.outward}, settings_.material, same);
+                if constexpr (!packets)
+                    recorder_.surface(SurfaceRecord<T>{object.name, hit.t, s.at.point, facing(s.outward, ray), p}, object);
+                if (whole) {
+                    surface = s;
+                    props = p;
+                } else {
+                    surface = merged(same, s, surface);
+                    props = select(same, p, props);
+                }
+            });
         }
 
-        const bool can_recurse = depth < settings.max_depth;
-        Rgb<T> reflected_weight{props.reflectivity};
+        // The shading normal faces the incoming ray, so a surface seen from inside (or a plane
+        // seen from below) is lit on the side the ray arrives from.
+        const Vec3<V> view = normalize(ray.direction);
+        const Mask entering = dot(surface.outward, view) < T(0);
+        const Vec3<V> normal = select(entering, surface.outward, -surface.outward);
+        const Vec3<V>& point = surface.at.point;
 
-        // Transmission: Snell's law with the indices on either side taken from the media the
-        // ray is in; under total internal reflection the transmitted weight is reflected.
+        // Local illumination: ambient, then diffuse and specular per light that gets through.
+        Rgb<V> local = props.ambient * Rgb<V>(scene_.ambient_light);
+        const auto& lights = scene_.lights();
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            const Vec3<V> light_position(lights[i].position);
+            const Vec3<V> light_dir = normalize(light_position - point);
+            const V n_dot_l = dot(normal, light_dir);
+            Mask lit = active && n_dot_l > T(0);
+            if (none(lit)) continue;  // the light is behind the surface
+            const Rgb<V> through = light_through(surface.at, normal, light_position, lit, error_bound);
+            lit = lit && max_channel(through) > T(0);
+            Rgb<V> contribution = zero;
+            if (any(lit)) {
+                const V r_dot_v = dot(reflect(-light_dir, normal), -view);
+                const Mask facing_viewer = r_dot_v > T(0);
+                const V specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
+                contribution = select(lit, (props.diffuse * n_dot_l + props.specular * specular) * Rgb<V>(lights[i].color) * through, zero);
+            }
+            if constexpr (!packets) recorder_.light(int(i), through, contribution);
+            local += contribution;
+        }
+
+        const bool can_recurse = b.depth < settings_.max_depth;
+        Rgb<V> reflected_weight(props.reflectivity);
+
+        // Transmission: Snell's law with the indices on either side taken from each lane's
+        // media; under total internal reflection the transmitted weight is reflected.
         if constexpr (Transmission) {
-            if (settings.refraction && max_channel(props.transparency) > T(0)) {
-                const std::uint64_t id = SceneT::object_id(hit);
-                Media after = media;
-                T eta_from, eta_to;
-                if (entering) {
-                    eta_from = media.current();
-                    eta_to = props.index_of_refraction;
-                    after.enter(id, props.index_of_refraction);
-                } else if (media.contains(id)) {
-                    eta_from = media.current();
-                    after.leave(id);
-                    eta_to = after.current();
-                } else {  // the ray started inside this object
-                    eta_from = props.index_of_refraction;
-                    eta_to = media.current();
+            const Mask transmits = active && max_channel(props.transparency) > T(0);
+            if (settings_.refraction && any(transmits)) {
+                Branch& child = sink.next();  // filled in place; kept only if a lane goes on
+                child.media = b.media;
+                V eta_from(T(1)), eta_to(T(1));
+                const auto transmitting = lane_flags(transmits), entering_lane = lane_flags(entering);
+                for (int i = 0; i < width; ++i) {
+                    if (!transmitting[std::size_t(i)]) continue;
+                    const Crossing<T> crossing =
+                        cross_boundary(b.media[std::size_t(i)], child.media[std::size_t(i)],
+                                       SceneT::object_id(hit.template scene_hit<T>(i)),
+                                       T(lane_value(props.index_of_refraction, i)), entering_lane[std::size_t(i)]);
+                    set_lane_value(eta_from, i, crossing.eta_from);
+                    set_lane_value(eta_to, i, crossing.eta_to);
                 }
-                const Refracted<T> refracted = refract(view, normal, eta_from, eta_to);
-                const T reflectance = fresnel_reflectance(settings.fresnel, refracted, eta_from, eta_to);
-                recorder.refraction(eta_from, eta_to, refracted.total_internal);
+                const Refracted<V> refracted = refract(view, normal, eta_from, eta_to);
+                const V reflectance = select(transmits, fresnel_reflectance(settings_.fresnel, refracted, eta_from, eta_to), V(T(0)));
+                if constexpr (!packets) recorder_.refraction(eta_from, eta_to, refracted.total_internal);
                 reflected_weight += props.transparency * reflectance;
-                const Rgb<T> transmitted_weight = props.transparency * (T(1) - reflectance);
-                const Rgb<T> path_weight = weight * transmitted_weight;
-                if (!refracted.total_internal && can_recurse && any_weight_at_least(path_weight, settings.min_contribution)) {
-                    const Ray<T> transmitted{spawn(at, normal, refracted.direction), refracted.direction};
-                    result += transmitted_weight * trace(transmitted, RayKind::transmission, depth + 1, path_weight, after);
+                const Rgb<V> transmitted_weight = props.transparency * (V(T(1)) - reflectance);
+                const Rgb<V> path_weight = b.weight * transmitted_weight;
+                const Mask goes_on = transmits && !refracted.total_internal && max_channel(path_weight) >= T(settings_.min_contribution);
+                if (can_recurse && any(goes_on)) {
+                    child.ray = Ray<V>{spawn(surface.at, normal, refracted.direction, error_bound), refracted.direction};
+                    child.weight = path_weight;
+                    child.factor = transmitted_weight;
+                    child.active = goes_on;
+                    child.depth = b.depth + 1;
+                    child.kind = RayKind::transmission;
+                    sink.keep();
                 }
             }
         }
 
         // Mirror reflection while it can still matter to the pixel.
-        const Rgb<T> path_weight = weight * reflected_weight;
-        if (settings.reflections && can_recurse && max_channel(reflected_weight) > T(0) &&
-            any_weight_at_least(path_weight, settings.min_contribution)) {
-            const Vec3<T> direction = reflect(view, normal);
-            const Ray<T> reflected{spawn(at, normal, direction), direction};
-            result += reflected_weight * trace(reflected, RayKind::reflection, depth + 1, path_weight, media);
+        if (settings_.reflections && can_recurse) {
+            const Rgb<V> path_weight = b.weight * reflected_weight;
+            const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= T(settings_.min_contribution);
+            if (any(goes_on)) {
+                Branch& child = sink.next();
+                const Vec3<V> direction = reflect(view, normal);
+                child.ray = Ray<V>{spawn(surface.at, normal, direction, error_bound), direction};
+                child.weight = path_weight;
+                child.factor = reflected_weight;
+                child.active = goes_on;
+                child.depth = b.depth + 1;
+                child.kind = RayKind::reflection;
+                if constexpr (Transmission) child.media = b.media;
+                sink.keep();
+            }
         }
-        return result;
+        return select(active, local, missed);
     }
+
+    /// Light reaching the lit lanes' points from a light at `light_position`: white if unblocked,
+    /// black if an opaque object is in the way, tinted by transparent ones.
+    Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
+                         bool error_bound) {
+        const Rgb<V> white(V(T(1)));
+        if (!settings_.shadows) return white;
+        const Vec3<V> origin = spawn(at, normal, light_position - at.point, error_bound);
+        // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
+        const Ray<V> shadow{origin, light_position - origin};
+        if constexpr (packets) count(RayKind::shadow, lit);
+        else recorder_.shadow_ray(shadow);
+        Rgb<V> through = white;
+        if constexpr (Transmission) {
+            if (settings_.tinted_shadows) through = transmittance_lanes(scene_, shadow, lit, settings_.material);
+            else through = select(occluded_lanes(scene_, shadow, lit), Rgb<V>(V(T(0))), white);
+        } else {
+            through = select(occluded_lanes(scene_, shadow, lit), Rgb<V>(V(T(0))), white);
+        }
+        // Only a recorder that explains pixels asks what is in the way; others pay nothing.
+        if constexpr (requires { recorder_.shadow_blocker(std::string_view{}); }) {
+            const SceneHit<T> blocker = scene_.intersect(shadow, T(1));
+            if (blocker.hit())
+                recorder_.shadow_blocker(scene_.visit(blocker, [](const auto& o) { return std::string_view(o.name); }));
+        }
+        return through;
+    }
+
+    static Vec3<V> facing(const Vec3<V>& outward, const Ray<V>& ray) {
+        return select(dot(outward, ray.direction) < T(0), outward, -outward);
+    }
+
+    static PacketSurface<V> merged(const Mask& m, const PacketSurface<V>& from, const PacketSurface<V>& into) {
+        return {{select(m, from.at.point, into.at.point), select(m, from.at.error, into.at.error)},
+                select(m, from.outward, into.outward),
+                select(m, from.local, into.local)};
+    }
+
+    /// Origin of a secondary ray leaving the hit `at` in `direction`, by the chosen strategy.
+    static Vec3<V> spawn(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& direction, bool error_bound) {
+        if (error_bound) return offset_ray_origin(at, normal, direction);
+        return offset_ray_origin(at.point, normal, direction);
+    }
+
+    void count(RayKind kind, const Mask& lanes) {
+        if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, std::uint64_t(lane_count(lanes)));
+    }
+
+    // Each level of the tree leaves at most one sibling waiting: max_depth (<= 64) + 2 entries.
+    // With their media that is tens of KiB: one stack per thread, made once, never allocated.
+    using Stack = std::array<Branch, 66>;
+    static Stack& stack_storage() {
+        thread_local Stack stack;
+        return stack;
+    }
+
+    const SceneT& scene_;
+    const Settings& settings_;
+    Recorder& recorder_;
 };
 
-}  // namespace integrator_detail
+template <class SceneT, class V, class Recorder, bool Transmission>
+struct Integrator<SceneT, V, Recorder, Transmission>::StackSink {
+    Stack& stack;
+    std::size_t& pending;
+    Branch& next() { return stack[pending]; }
+    void keep() { ++pending; }
+};
 
 /// Colour seen along a camera ray. `Transmission` may be forced on to measure what compiling the
 /// refraction path costs a scene that does not need it.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
 Rgb<typename SceneT::Scalar> trace(const SceneT& scene, const Ray<typename SceneT::Scalar>& ray,
                                    const Settings& settings, Recorder& recorder) {
-    using T = typename SceneT::Scalar;
-    integrator_detail::Tracer<SceneT, Recorder, Transmission> tracer{scene, settings, recorder};
-    return tracer.trace(ray, RayKind::primary, 0, Rgb<T>{T(1)}, MediumStack<T>{});
+    Integrator<SceneT, typename SceneT::Scalar, Recorder, Transmission> integrator(scene, settings, recorder);
+    return integrator.trace(ray);
 }
 
 template <class SceneT>

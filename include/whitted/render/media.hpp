@@ -49,4 +49,27 @@ private:
     int size_ = 0;
 };
 
+/// The indices of refraction on either side of a boundary.
+template <class T>
+struct Crossing {
+    T eta_from, eta_to;
+};
+
+/// A ray travelling in the media `before` meets a boundary of `object` (index `ior`), entering it
+/// or not: the indices on either side, with `after` (a copy of `before`) updated to the media
+/// beyond the boundary.
+template <class T, int Capacity>
+Crossing<T> cross_boundary(const MediumStack<T, Capacity>& before, MediumStack<T, Capacity>& after,
+                           std::uint64_t object, T ior, bool entering) {
+    if (entering) {
+        after.enter(object, ior);
+        return {before.current(), ior};
+    }
+    if (before.contains(object)) {
+        after.leave(object);
+        return {before.current(), after.current()};
+    }
+    return {ior, before.current()};  // the ray started inside this object
+}
+
 }  // namespace whitted

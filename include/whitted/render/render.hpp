@@ -14,7 +14,6 @@
 #include "camera.hpp"
 #include "image.hpp"
 #include "integrator.hpp"
-#include "packet_tracer.hpp"
 #include "pixel_sample.hpp"
 #include "thread_pool.hpp"
 
@@ -26,8 +25,9 @@ struct RenderOptions {
     /// Called by the worker that finished the tile [x0, x1) × [y0, y1), while its pixels are
     /// still in that core's cache: the viewer converts them for display there.
     std::function<void(int x0, int y0, int x1, int y1)> on_tile_done{};
-    /// Trace W rays at once in SIMD lanes where the scene and recorder allow it (opaque
-    /// scenes; no recorder, or a ray counter): render/packet_tracer.hpp. False: one at a time.
+    /// Trace W rays at once in SIMD lanes where the scene and recorder allow it (brute-force
+    /// scenes; no recorder, or a ray counter). False: one at a time (the same integrator at
+    /// width 1).
     bool packets = true;
     /// Progressive rendering: when non-zero, the frame's samples are numbers first_sample …
     /// first_sample + spp − 1 of a pattern of `sample_pattern` samples per pixel, so that frames
@@ -84,6 +84,46 @@ auto thread_guard(const SceneT& scene) {
     else return NoThreadGuard{};
 }
 
+/// Pixels of a packet: a block `packet_block_width` wide and width / packet_block_width tall,
+/// so that neighbouring rays share a packet in both directions.
+inline constexpr int packet_block_width = 4;
+
+/// Renders the tile [x0, x1) × [y0, y1) in packets of W pixels (the same sample positions as
+/// one ray at a time, sample_position(s) for s < spp, averaged the same way).
+template <class SceneT, class Recorder, bool Transmission, class SamplePosition>
+void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
+                         Image& image, int x0, int y0, int x1, int y1, Recorder& recorder, SamplePosition&& sample_position) {
+    using T = typename SceneT::Scalar;
+    using P = Packet<T>;
+    constexpr int width = Lanes<P>::size;
+    constexpr int block_w = width < packet_block_width ? width : packet_block_width;
+    constexpr int block_h = width / block_w;
+    const P lane_x([](int i) { return T(i % block_w); });
+    const P lane_y([](int i) { return T(i / block_w); });
+    const unsigned spp = unsigned(settings.samples_per_pixel);
+    const T inv_w = T(1) / T(image.width());
+    const T inv_h = T(1) / T(image.height());
+    Integrator<SceneT, P, Recorder, Transmission> integrator(scene, settings, recorder);
+    for (int by = y0; by < y1; by += block_h)
+        for (int bx = x0; bx < x1; bx += block_w) {
+            const P px = P(T(bx)) + lane_x, py = P(T(by)) + lane_y;
+            const MaskOf<P> inside = px < T(x1) && py < T(y1);
+            Rgb<P> sum(P(T(0)));
+            for (unsigned s = 0; s < spp; ++s) {
+                const auto [dx, dy] = sample_position(s);
+                sum += integrator.trace(camera.ray((px + T(dx)) * inv_w, (py + T(dy)) * inv_h), inside);
+            }
+            const Rgb<P> mean = sum * P(T(1) / T(spp));
+            // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
+            alignas(64) T r[width], g[width], b[width];
+            mean.r.copy_to(r, stdx::vector_aligned);
+            mean.g.copy_to(g, stdx::vector_aligned);
+            mean.b.copy_to(b, stdx::vector_aligned);
+            for (int i = 0; i < width; ++i)
+                if (inside[i]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(Rgb<T>(r[i], g[i], b[i]));
+        }
+}
+
 /// Renders `settings.samples_per_pixel` stratified samples per pixel (one, at the centre, by
 /// default) and stores their mean. `recorders[i]` (if given) observes thread i.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
@@ -112,13 +152,14 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    return;
                                }
                            }
+                           Integrator<SceneT, T, Recorder, Transmission> integrator(scene, settings, recorder);
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
                                    Rgb<T> sum{T(0)};
                                    for (unsigned s = 0; s < spp; ++s) {
                                        const auto [dx, dy] = options.sample_position(s, spp);
                                        const Ray<T> ray = camera.ray((T(x) + T(dx)) * inv_w, (T(y) + T(dy)) * inv_h);
-                                       sum += trace<SceneT, Recorder, Transmission>(scene, ray, settings, recorder);
+                                       sum += integrator.trace(ray);
                                    }
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
                                }

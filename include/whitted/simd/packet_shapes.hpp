@@ -29,8 +29,9 @@ template <class S, class P>
 PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
     using T = ScalarOf<P>;
     PacketHit<P> hits{P(infinity<T>()), P(T(0))};
+    const auto lanes = lane_flags(active);
     for (int i = 0; i < Lanes<P>::size; ++i) {
-        if (!active[i]) continue;
+        if (!lanes[std::size_t(i)]) continue;
         const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
         hits.t[i] = h.t;
         hits.surface[i] = T(h.surface);
@@ -81,8 +82,9 @@ PacketSurface<P> surface_packet(const S& shape, const Ray<P>& ray, const PacketH
         s.outward = shape.template normal<P>(s.at.point, 0);
         s.local = shape.template local_point<P>(s.at.point);
     } else {
+        const auto lanes = lane_flags(active);
         for (int i = 0; i < Lanes<P>::size; ++i) {
-            if (!active[i]) continue;
+            if (!lanes[std::size_t(i)]) continue;
             const SurfaceId surface = SurfaceId(T(hit.surface[i]));
             const Vec3<T> raw = lane(ray, i).at(T(hit.t[i]));
             const SurfacePosition<T> at = refine_point ? shape.refine(raw, surface) : SurfacePosition<T>{raw, T(0)};
