@@ -198,3 +198,109 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         });
     }
 }
+
+namespace {
+
+/// Rays that exercise every case of the shapes' span code: from inside and outside, aimed at
+/// the shape (grazing ones included), along the cone's axis and parallel to its generators
+/// (a = 0), in the plane z = 0 (d.z = 0), and from 1e4 away (the far-ray shifts).
+template <class T>
+std::vector<Ray<T>> probing_rays(test::Rng& rng, int count) {
+    std::vector<Ray<T>> rays;
+    for (int n = 0; n < count; ++n) {
+        const Vec3<T> aim = rng.in_box<T>(1.2);
+        switch (n % 6) {
+            case 0: rays.push_back({rng.in_box<T>(3), rng.unit_vector<T>()}); break;
+            case 1: {
+                const Vec3<T> o = rng.in_box<T>(3);
+                rays.push_back({o, aim - o});
+                break;
+            }
+            case 2:  // parallel to a generator line of the unit cone, or along its axis
+                rays.push_back({rng.in_box<T>(2), n % 12 == 2 ? Vec3<T>{T(1), T(0), T(1)} : Vec3<T>{T(0), T(0), T(-1)}});
+                break;
+            case 3: rays.push_back({rng.in_box<T>(2), {T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(0)}}); break;
+            case 4: {
+                const Vec3<T> o = rng.unit_vector<T>() * T(1e4);
+                rays.push_back({o, aim - o});
+                break;
+            }
+            default: rays.push_back({aim, rng.unit_vector<T>()}); break;  // from inside, mostly
+        }
+    }
+    return rays;
+}
+
+/// Bit equality, with NaN equal to NaN.
+template <class T>
+bool same_bits(T a, T b) {
+    return a == b || (a != a && b != b);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the scalar hits, bit for bit", "[packet][csg][cone]",
+                   float, double) {
+    using T = TestType;
+    using P = Packet<T>;
+    using Sph = Sphere<T>;
+    const Transform<T> place = Transform<T>::translation({T(0.3), T(-0.2), T(-0.5)}) *
+                               Transform<T>::rotation({T(1), T(0.2), T(0)}, T(0.4)) * Transform<T>::scale({T(0.8), T(0.8), T(1.3)});
+    const Sph a({T(-0.3), T(0), T(0)}, T(0.8)), b({T(0.35), T(0.1), T(0)}, T(0.7));
+    const Transform<T> about_a = Transform<T>::translation(a.center()) * Transform<T>::rotation({T(0.3), T(0.5), T(0.8)}, T(0.7)) *
+                                 Transform<T>::translation(-a.center());
+    test::Rng rng(23);
+    auto check_shape = [&](const char* name, const auto& shape, bool lane_code, int min_hits = 50) {
+        using S = std::remove_cvref_t<decltype(shape)>;
+        // The shapes named as having packet code must not quietly fall back to lane by lane.
+        constexpr bool has_lane_code = ConvexLaneSpan<S, P> || requires(const S& s, const Ray<P>& r, const P& t) {
+            s.template intersect_lanes<P>(r, t);
+        } || requires(const S& s) { s.shape(); };
+        CHECK(has_lane_code == lane_code);
+        const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200 * Lanes<P>::size / 8);
+        int hits = 0;
+        for (std::size_t first = 0; first + std::size_t(Lanes<P>::size) <= rays.size(); first += std::size_t(Lanes<P>::size)) {
+            Ray<P> packet;
+            P tmax;
+            for (int i = 0; i < Lanes<P>::size; ++i) {
+                set_lane(packet.origin, i, rays[first + std::size_t(i)].origin);
+                set_lane(packet.direction, i, rays[first + std::size_t(i)].direction);
+                tmax[i] = i % 4 == 3 ? T(2) : infinity<T>();  // some lanes bounded
+            }
+            const PacketHit<P> h = intersect_packet(shape, packet, tmax, MaskOf<P>(true));
+            const MaskOf<P> found = h.t < infinity<T>();
+            const PacketSurface<P> s = surface_packet(shape, packet, h, true, found);
+            for (int i = 0; i < Lanes<P>::size; ++i) {
+                const Ray<T>& ray = rays[first + std::size_t(i)];
+                const ShapeHit<T> scalar = shape.intersect(ray, T(tmax[i]));
+                INFO(name << ": ray " << first + std::size_t(i) << " packet t " << T(h.t[i]) << " scalar t " << scalar.t);
+                REQUIRE(same_bits(T(h.t[i]), scalar.t));
+                if (!scalar.hit()) continue;
+                ++hits;
+                REQUIRE(SurfaceId(T(h.surface[i])) == scalar.surface);
+                const SurfacePosition<T> at = shape.refine(ray.at(scalar.t), scalar.surface);
+                CHECK(same_bits(T(s.at.point.x[i]), at.point.x));
+                CHECK(same_bits(T(s.at.point.z[i]), at.point.z));
+                CHECK(same_bits(T(s.at.error[i]), at.error));
+                const Vec3<T> n = shape.normal(at.point, scalar.surface);
+                CHECK(same_bits(T(s.outward.x[i]), n.x));
+                CHECK(same_bits(T(s.outward.y[i]), n.y));
+                CHECK(same_bits(T(s.local.z[i]), shape.local_point(at.point).z));
+            }
+        }
+        INFO(name);
+        CHECK(hits >= min_hits);  // the rays do meet the shape
+    };
+    check_shape("sphere", a, true);
+    check_shape("cone", Cone<T>{}, true);
+    check_shape("finite cone", finite_cone<T>(), true);
+    check_shape("placed finite cone", Transformed<FiniteCone<T>>(finite_cone<T>(), place), true);
+    check_shape("lens", Intersection<Sph, Sph>(a, b), true);
+    check_shape("bitten sphere", Difference<Sph, Sph>(a, b), true);
+    check_shape("cone minus a ball", Difference<FiniteCone<T>, Sph>(finite_cone<T>(), Sph({0, 0, T(1)}, T(0.5))), true);
+    check_shape("lens minus a half-space", Difference<Intersection<Sph, Sph>, Plane<T>>(Intersection<Sph, Sph>(a, b), Plane<T>({0, 1, 0}, {})), true);
+    check_shape("A minus A rotated (slivers only: no hit)", Difference<Sph, Transformed<Sph>>(a, Transformed<Sph>(a, about_a)), true, 0);
+    check_shape("placed lens", Transformed<Intersection<Sph, Sph>>(Intersection<Sph, Sph>(a, b), place), true);
+    // A union has no packet code (its spans merge data-dependently): lane by lane, same answers.
+    check_shape("union", Union<Sph, Sph>(a, b), false);
+}

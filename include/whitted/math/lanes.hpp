@@ -182,6 +182,23 @@ WHITTED_LANE_INLINE V lane_fma(const V& a, const V& b, const V& c) {
 #endif
 }
 
+/// a·b + c rounded once on every target, for scalars and packets alike: geometry that relies on
+/// the exact product (the compensated discriminant, shifted ray origins) calls this rather than
+/// lane_fma, which is a·b + c where the target cannot fuse.
+template <class V>
+WHITTED_LANE_INLINE V exact_fma(const V& a, const V& b, const V& c) {
+    if constexpr (!is_packet_v<V>) {
+        return std::fma(a, b, c);
+    } else {
+#if WHITTED_HAVE_FMA
+        return lane_fma(a, b, c);
+#else
+        using T = typename Lanes<V>::Scalar;
+        return V([&](auto i) { return std::fma(T(a[i]), T(b[i]), T(c[i])); });
+#endif
+    }
+}
+
 // --- conversions between real and integer lanes ---------------------------------------------
 //
 // GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined"

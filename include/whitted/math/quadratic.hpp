@@ -28,39 +28,35 @@ struct QuadraticRoots {
 /// h² − a·c with the rounding error of the products compensated.
 template <class T>
 T discriminant(T a, T h, T c) {
-    using std::fma;
     const T ac = a * c;
-    const T ac_error = fma(a, c, -ac);  // exact: a·c = ac + ac_error
-    return fma(h, h, -ac) - ac_error;
+    const T ac_error = exact_fma(a, c, T(-ac));  // exact: a·c = ac + ac_error
+    return exact_fma(h, h, T(-ac)) - ac_error;
 }
 
+/// For scalars and packets alike: every case is computed and the lane's own selected, so a
+/// packet's lanes get exactly the scalar answer.
 template <class T>
 QuadraticRoots<T> solve_quadratic(T a, T h, T c) {
     using std::copysign;
-    using std::sqrt;
+    using S = typename Lanes<T>::Scalar;
     const T disc = discriminant(a, h, c);
-    QuadraticRoots<T> roots;
-    if (a == T(0)) {
-        // Linear: 2·h·t + c = 0. The lone root is returned twice so callers need no branch to
-        // read it; `real` is false when h = 0 (no root, or every t when c = 0 as well).
-        const T t = -c / (T(2) * h);
-        roots.near = t;
-        roots.far = t;
-        roots.real = h != T(0);
-        return roots;
-    }
-    if (!(disc >= T(0))) return roots;
-    const T q = -(h + copysign(sqrt(disc), h));
-    if (q == T(0)) {  // h = 0 and disc = 0, so c = 0: a double root at zero
-        roots.near = roots.far = T(0);
-        roots.real = true;
-        return roots;
-    }
+    const T inf(infinity<S>());
+    // Linear (a = 0): 2·h·t + c = 0. The lone root is returned twice so callers need no branch
+    // to read it; `real` is false when h = 0 (no root, or every t when c = 0 as well).
+    const MaskOf<T> linear = a == S(0);
+    const T t_linear = -c / (S(2) * h);
+    const MaskOf<T> two_roots = disc >= S(0);
+    const T q = -(h + copysign(lane_sqrt(select(two_roots, disc, T(S(0)))), h));
+    // q = 0 means h = 0 and disc = 0, so c = 0: a double root at zero.
+    const MaskOf<T> double_zero = q == S(0);
     const T t0 = q / a;
     const T t1 = c / q;
-    roots.near = t0 < t1 ? t0 : t1;
-    roots.far = t0 < t1 ? t1 : t0;
-    roots.real = true;
+    const T lo = select(double_zero, T(S(0)), select(t0 < t1, t0, t1));
+    const T hi = select(double_zero, T(S(0)), select(t0 < t1, t1, t0));
+    QuadraticRoots<T> roots;
+    roots.real = (linear && h != S(0)) || (!linear && two_roots);
+    roots.near = select(linear, t_linear, select(two_roots, lo, inf));
+    roots.far = select(linear, t_linear, select(two_roots, hi, inf));
     return roots;
 }
 

@@ -25,6 +25,20 @@ bool is_valid(const Ray<T>& ray) {
     return is_finite(ray.origin) && is_finite(d) && (d.x != T(0) || d.y != T(0) || d.z != T(0));
 }
 
+/// is_valid for each lane of a ray or a packet of rays (NaN compares false: not valid).
+template <class V>
+WHITTED_LANE_INLINE MaskOf<V> valid_lanes(const Ray<V>& ray) {
+    if constexpr (!is_packet_v<V>) {
+        return is_valid(ray);
+    } else {
+        using T = ScalarOf<V>;
+        const V inf(infinity<T>());
+        const Vec3<V> o = abs(ray.origin), d = abs(ray.direction);
+        const MaskOf<V> finite = o.x < inf && o.y < inf && o.z < inf && d.x < inf && d.y < inf && d.z < inf;
+        return finite && (d.x != T(0) || d.y != T(0) || d.z != T(0));
+    }
+}
+
 /// The ray a scene query works on. Shapes square the direction (a = d·d), so a very long or very
 /// short one would overflow or underflow, and Embree rejects directions beyond about 1.8e18. A
 /// direction whose largest component lies outside [2⁻¹⁶, 2¹⁶] is therefore scaled by a power of

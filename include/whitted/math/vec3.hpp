@@ -36,12 +36,12 @@ struct Vec3 {
 };
 
 template <class T>
-constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
+WHITTED_LANE_INLINE constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
 template <class T>
-constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+WHITTED_LANE_INLINE constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
@@ -51,22 +51,22 @@ constexpr Vec3<T> hadamard(const Vec3<T>& a, const Vec3<T>& b) {
 }
 
 template <class T>
-constexpr T length_squared(const Vec3<T>& v) {
+WHITTED_LANE_INLINE constexpr T length_squared(const Vec3<T>& v) {
     return dot(v, v);
 }
 
 template <class T>
-T length(const Vec3<T>& v) {
+WHITTED_LANE_INLINE T length(const Vec3<T>& v) {
     return lane_sqrt(dot(v, v));
 }
 
 template <class T>
-Vec3<T> normalize(const Vec3<T>& v) {
+WHITTED_LANE_INLINE Vec3<T> normalize(const Vec3<T>& v) {
     return v / length(v);
 }
 
 template <class T>
-constexpr T max_component(const Vec3<T>& v) {
+WHITTED_LANE_INLINE constexpr T max_component(const Vec3<T>& v) {
     if constexpr (is_packet_v<T>) {
         return stdx::max(v.x, stdx::max(v.y, v.z));  // stdx::fmax runs lane by lane through libm
     } else {
@@ -78,13 +78,13 @@ constexpr T max_component(const Vec3<T>& v) {
 }
 
 template <class T>
-Vec3<T> abs(const Vec3<T>& v) {
+WHITTED_LANE_INLINE Vec3<T> abs(const Vec3<T>& v) {
     using std::fabs;
     return {fabs(v.x), fabs(v.y), fabs(v.z)};
 }
 
 template <class T>
-T max_abs(const Vec3<T>& v) {
+WHITTED_LANE_INLINE T max_abs(const Vec3<T>& v) {
     return max_component(abs(v));
 }
 
@@ -106,7 +106,7 @@ bool is_finite(const Vec3<T>& v) {
 
 /// Mirror direction of `incident` about the plane with unit normal `normal`.
 template <class T>
-constexpr Vec3<T> reflect(const Vec3<T>& incident, const Vec3<T>& normal) {
+WHITTED_LANE_INLINE constexpr Vec3<T> reflect(const Vec3<T>& incident, const Vec3<T>& normal) {
     return incident - normal * (T(2) * dot(incident, normal));
 }
 

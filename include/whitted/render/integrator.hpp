@@ -92,7 +92,9 @@ private:
     struct Branch {
         Ray<V> ray;
         Rgb<V> weight;  ///< per lane: the product of the weights along the path to the pixel
-        Rgb<V> factor;  ///< per lane: this ray's weight in its parent's colour
+        /// This ray's weight in its parent's colour: the recursion at width 1 needs it; the
+        /// packet walk sums path weights instead.
+        [[no_unique_address]] std::conditional_t<packets, Empty, Rgb<V>> factor;
         Mask active;
         int depth;
         RayKind kind;
@@ -102,7 +104,7 @@ private:
     static void start(Branch& b, const Ray<V>& ray, const Mask& lanes) {
         b.ray = ray;
         b.weight = Rgb<V>(V(T(1)));
-        b.factor = b.weight;
+        if constexpr (!packets) b.factor = b.weight;
         b.active = lanes;
         b.depth = 0;
         b.kind = RayKind::primary;
@@ -233,7 +235,7 @@ private:
                 if (can_recurse && any(goes_on)) {
                     child.ray = Ray<V>{spawn(surface.at, normal, refracted.direction, error_bound), refracted.direction};
                     child.weight = path_weight;
-                    child.factor = transmitted_weight;
+                    if constexpr (!packets) child.factor = transmitted_weight;
                     child.active = goes_on;
                     child.depth = b.depth + 1;
                     child.kind = RayKind::transmission;
@@ -251,7 +253,7 @@ private:
                 const Vec3<V> direction = reflect(view, normal);
                 child.ray = Ray<V>{spawn(surface.at, normal, direction, error_bound), direction};
                 child.weight = path_weight;
-                child.factor = reflected_weight;
+                if constexpr (!packets) child.factor = reflected_weight;
                 child.active = goes_on;
                 child.depth = b.depth + 1;
                 child.kind = RayKind::reflection;

@@ -19,14 +19,14 @@
 namespace whitted {
 
 template <class T>
-Vec3<T> push_along_normal(const Vec3<T>& point, const Vec3<T>& normal, const Vec3<T>& direction, T offset) {
+WHITTED_LANE_INLINE Vec3<T> push_along_normal(const Vec3<T>& point, const Vec3<T>& normal, const Vec3<T>& direction, T offset) {
     return point + normal * select(dot(normal, direction) >= typename Lanes<T>::Scalar(0), offset, T(-offset));
 }
 
 /// Fixed-epsilon strategy.
 // T is a scalar or a packet; the constants are those of its scalar type.
 template <class T>
-Vec3<T> offset_ray_origin(const Vec3<T>& point, const Vec3<T>& normal, const Vec3<T>& direction) {
+WHITTED_LANE_INLINE Vec3<T> offset_ray_origin(const Vec3<T>& point, const Vec3<T>& normal, const Vec3<T>& direction) {
     using Traits = ScalarTraits<typename Lanes<T>::Scalar>;
     const T magnitude = max_component(abs(point));
     return push_along_normal(point, normal, direction, Traits::absolute_ray_offset + Traits::relative_ray_offset * magnitude);
@@ -34,7 +34,7 @@ Vec3<T> offset_ray_origin(const Vec3<T>& point, const Vec3<T>& normal, const Vec
 
 /// Error-bound strategy.
 template <class T>
-Vec3<T> offset_ray_origin(const SurfacePosition<T>& hit, const Vec3<T>& normal, const Vec3<T>& direction) {
+WHITTED_LANE_INLINE Vec3<T> offset_ray_origin(const SurfacePosition<T>& hit, const Vec3<T>& normal, const Vec3<T>& direction) {
     using S = typename Lanes<T>::Scalar;
     const T offset = S(2) * S(1.7320508075688772) * hit.error + gamma<S>(3) * max_abs(hit.point);
     return push_along_normal(hit.point, normal, direction, offset);

@@ -37,78 +37,86 @@ public:
     static constexpr std::size_t surface_count = 1;
     static std::string type_name() { return "cone"; }
 
-    SpanList<T, 1> spans(const Ray<T>& ray) const {
-        // A NaN would fail every comparison below and leave the whole line "inside" (the pieces
+    SpanList<T, 1> spans(const Ray<T>& ray) const { return to_span_list(span(ray)); }
+
+    /// The span of K along a ray, or along each ray of a packet (U): one implementation, every
+    /// case computed and each lane's own selected.
+    template <class U>
+    WHITTED_LANE_INLINE LaneSpan<U> span(const Ray<U>& ray) const {
+        using Mask = MaskOf<U>;
+        const U inf(infinity<T>()), minus_inf(-infinity<T>());
+        const Vec3<U>& o = ray.origin;
+        const Vec3<U>& d = ray.direction;
+        const U a = d.x * d.x + d.y * d.y - d.z * d.z;
+        const U h = o.x * d.x + o.y * d.y - o.z * d.z;
+        const U c = o.x * o.x + o.y * o.y - o.z * o.z;
+        const QuadraticRoots<U> roots = solve_quadratic(a, h, c);
+
+        // Where along the line f <= 0, as up to two closed pieces [lo0, hi0] and [lo1, hi1]:
+        // a = 0, 2·h·t + c <= 0 (h = 0: f is the constant c along the line); a > 0, between the
+        // roots; otherwise (a < 0) outside them, or everywhere if there are none.
+        const Mask linear = a == T(0);
+        const Mask between = a > T(0);
+        const Mask outside = !linear && !between;
+        const Mask rising = h > T(0);
+        const Mask constant_inside = c <= T(0);
+        const U lo0 = select(linear, select(roots.real, select(rising, minus_inf, roots.near), select(constant_inside, minus_inf, inf)),
+                             select(between, select(roots.real, roots.near, inf), minus_inf));
+        const U hi0 = select(linear, select(roots.real, select(rising, roots.near, inf), select(constant_inside, inf, minus_inf)),
+                             select(between, select(roots.real, roots.far, minus_inf), select(roots.real, roots.near, inf)));
+        const Mask two_pieces = outside && roots.real;
+        const U lo1 = select(two_pieces, roots.far, inf);
+        const U hi1 = select(two_pieces, inf, minus_inf);
+
+        // Cut to z >= 0: oz + t·dz >= 0 (parallel to z = 0 and below it: nothing).
+        const U cut = -o.z / d.z;
+        const U z_lo = select(d.z > T(0), cut, select(d.z < T(0), minus_inf, select(o.z < T(0), inf, minus_inf)));
+        const U z_hi = select(d.z < T(0), cut, inf);
+
+        U enter = inf, exit = minus_inf;
+        const auto add_piece = [&](const U& lo, const U& hi) {
+            const U piece_lo = select(lo > z_lo, lo, z_lo);
+            const U piece_hi = select(hi < z_hi, hi, z_hi);
+            const Mask kept = piece_lo <= piece_hi;
+            enter = select(kept && piece_lo < enter, piece_lo, enter);
+            exit = select(kept && piece_hi > exit, piece_hi, exit);
+        };
+        add_piece(lo0, hi0);
+        add_piece(lo1, hi1);
+
+        // A NaN would fail every comparison above and leave the whole line "inside" (the pieces
         // start as ±∞): a ray that is not valid meets nothing.
-        if (!is_valid(ray)) return {};
-        const Vec3<T>& o = ray.origin;
-        const Vec3<T>& d = ray.direction;
-        const T a = d.x * d.x + d.y * d.y - d.z * d.z;
-        const T h = o.x * d.x + o.y * d.y - o.z * d.z;
-        const T c = o.x * o.x + o.y * o.y - o.z * o.z;
-        const QuadraticRoots<T> roots = solve_quadratic(a, h, c);
-
-        // Where along the line f <= 0, as up to two closed pieces.
-        constexpr T inf = infinity<T>();
-        T lo[2] = {inf, inf}, hi[2] = {-inf, -inf};
-        if (a == T(0)) {
-            if (roots.real) {  // 2·h·t + c <= 0
-                if (h > T(0)) { lo[0] = -inf; hi[0] = roots.near; }
-                else { lo[0] = roots.near; hi[0] = inf; }
-            } else if (c <= T(0)) {  // h = 0: f is the constant c along the line
-                lo[0] = -inf; hi[0] = inf;
-            }
-        } else if (a > T(0)) {
-            if (roots.real) { lo[0] = roots.near; hi[0] = roots.far; }
-        } else {
-            if (roots.real) { lo[0] = -inf; hi[0] = roots.near; lo[1] = roots.far; hi[1] = inf; }
-            else { lo[0] = -inf; hi[0] = inf; }
-        }
-
-        // Cut to z >= 0: oz + t·dz >= 0.
-        T z_lo = -inf, z_hi = inf;
-        if (d.z > T(0)) z_lo = -o.z / d.z;
-        else if (d.z < T(0)) z_hi = -o.z / d.z;
-        else if (o.z < T(0)) z_lo = inf;  // parallel to z = 0 and below it: nothing
-
-        T enter = inf, exit = -inf;
-        for (int i = 0; i < 2; ++i) {
-            const T piece_lo = lo[i] > z_lo ? lo[i] : z_lo;
-            const T piece_hi = hi[i] < z_hi ? hi[i] : z_hi;
-            if (piece_lo <= piece_hi) {
-                enter = piece_lo < enter ? piece_lo : enter;
-                exit = piece_hi > exit ? piece_hi : exit;
-            }
-        }
-        SpanList<T, 1> list;
-        if (enter <= exit)
-            list.push({{enter, enter == -inf ? no_surface : SurfaceId{0}},
-                       {exit, exit == inf ? no_surface : SurfaceId{0}}});
-        return list;
+        const Mask found = valid_lanes(ray) && enter <= exit;
+        const U none_ = U(T(no_surface)), surface0 = U(T(0));
+        return {select(found, enter, inf), select(found, exit, minus_inf),
+                select(found && enter != minus_inf, surface0, none_), select(found && exit != inf, surface0, none_)};
     }
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
 
     /// ∇f/|∇f| = (x, y, −z)/|…|, pointing out of K. At the apex the gradient vanishes; the
     /// normal there is taken as −z, the direction the tip points in.
-    Vec3<T> normal(const Vec3<T>& p, SurfaceId = 0) const {
-        const Vec3<T> g{p.x, p.y, -p.z};
-        const T len = length(g);
-        return len > T(0) ? g / len : Vec3<T>{0, 0, -1};
+    template <class U = T>
+    Vec3<U> normal(const Vec3<U>& p, SurfaceId = 0) const {
+        const Vec3<U> g{p.x, p.y, -p.z};
+        const U len = length(g);
+        return select(len > T(0), g / select(len > T(0), len, U(T(1))), Vec3<U>{U(T(0)), U(T(0)), U(T(-1))});
     }
     bool contains(const Vec3<T>& p) const { return p.x * p.x + p.y * p.y - p.z * p.z <= T(0) && p.z >= T(0); }
 
     /// One Newton step p − f(p)·∇f/|∇f|² towards f = 0. The computed point's distance to the
     /// surface is of the order of its own error, so one step leaves only rounding, of the order
     /// of u·|p| (the gradient's magnitude is 2|p|, which cancels).
-    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId = 0) const {
-        const T f = p.x * p.x + p.y * p.y - p.z * p.z;
-        const Vec3<T> g{T(2) * p.x, T(2) * p.y, T(-2) * p.z};
-        const T g2 = dot(g, g);
-        const Vec3<T> q = g2 > T(0) ? p - g * (f / g2) : p;
+    template <class U = T>
+    SurfacePosition<U> refine(const Vec3<U>& p, SurfaceId = 0) const {
+        const U f = p.x * p.x + p.y * p.y - p.z * p.z;
+        const Vec3<U> g{T(2) * p.x, T(2) * p.y, T(-2) * p.z};
+        const U g2 = dot(g, g);
+        const Vec3<U> q = select(g2 > T(0), p - g * (f / select(g2 > T(0), g2, U(T(1)))), p);
         return {q, gamma<T>(16) * max_abs(p)};
     }
-    Vec3<T> local_point(const Vec3<T>& p) const { return p; }
+    template <class U = T>
+    Vec3<U> local_point(const Vec3<U>& p) const { return p; }
     std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
 
     /// Bounds of K ∩ {n·p <= d} for a plane given in the cone's frame, or nullopt if that

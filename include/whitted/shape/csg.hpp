@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "lane_shape.hpp"
 #include "shape.hpp"
 #include "surface_position.hpp"
 
@@ -87,6 +88,54 @@ constexpr SpanList<T, N + 1> complement_spans(const SpanList<T, N>& list) {
     return out;
 }
 
+// --- the same combinations over lanes ------------------------------------------------------
+// Span sets over lanes are fixed arrays of disjoint spans, some empty, in no order: every pair
+// of operand spans is combined (branch-free), and the nearest hit is the least first boundary.
+
+template <class U>
+WHITTED_LANE_INLINE LaneSpan<U> renumbered(LaneSpan<U> s, SurfaceId offset) {
+    using T = ScalarOf<U>;
+    const U none_ = U(T(no_surface));
+    s.enter_surface = select(s.enter_surface != none_, s.enter_surface + T(offset), s.enter_surface);
+    s.exit_surface = select(s.exit_surface != none_, s.exit_surface + T(offset), s.exit_surface);
+    return s;
+}
+
+/// Spans inside both sets, pair by pair: the later entry and the earlier exit (ties to the
+/// first operand, as `later` and `earlier`), kept where it has a positive length.
+template <class U, std::size_t NA, std::size_t NB>
+WHITTED_LANE_INLINE std::array<LaneSpan<U>, NA * NB> intersect_lane_spans(const std::array<LaneSpan<U>, NA>& a,
+                                                      const std::array<LaneSpan<U>, NB>& b) {
+    const LaneSpan<U> empty = empty_lane_span<U>();
+    std::array<LaneSpan<U>, NA * NB> out;
+    for (std::size_t i = 0; i < NA; ++i)
+        for (std::size_t j = 0; j < NB; ++j) {
+            const LaneSpan<U>& x = a[i];
+            const LaneSpan<U>& y = b[j];
+            const MaskOf<U> enter_b = y.enter > x.enter, exit_b = y.exit < x.exit;
+            const U enter = select(enter_b, y.enter, x.enter), exit = select(exit_b, y.exit, x.exit);
+            const MaskOf<U> kept = enter < exit;
+            out[i * NB + j] = {select(kept, enter, empty.enter), select(kept, exit, empty.exit),
+                               select(kept, select(enter_b, y.enter_surface, x.enter_surface), empty.enter_surface),
+                               select(kept, select(exit_b, y.exit_surface, x.exit_surface), empty.exit_surface)};
+        }
+    return out;
+}
+
+/// The complement of one span: the gaps before and after it (the whole line where it is empty).
+template <class U>
+WHITTED_LANE_INLINE std::array<LaneSpan<U>, 2> complement_lane_span(const LaneSpan<U>& s) {
+    using T = ScalarOf<U>;
+    const LaneSpan<U> empty = empty_lane_span<U>();
+    const U inf(infinity<T>()), minus_inf(-infinity<T>());
+    const MaskOf<U> before = minus_inf < s.enter;
+    const MaskOf<U> after = s.enter <= s.exit && s.exit < inf;
+    return {LaneSpan<U>{select(before, minus_inf, empty.enter), select(before, s.enter, empty.exit), empty.enter_surface,
+                        select(before, s.enter_surface, empty.exit_surface)},
+            LaneSpan<U>{select(after, s.exit, empty.enter), select(after, inf, empty.exit),
+                        select(after, s.exit_surface, empty.enter_surface), empty.exit_surface}};
+}
+
 template <class A, class B>
 std::optional<Bounds3<typename A::Scalar>> intersection_bounds(const A& a, const B& b) {
     const auto ba = a.bounds();
@@ -126,7 +175,36 @@ public:
         return b_.refine(p, SurfaceId(surface - A::surface_count));
     }
     /// Materials follow the first operand's frame.
-    Vec3<T> local_point(const Vec3<T>& p) const { return a_.local_point(p); }
+    template <class U = T>
+    Vec3<U> local_point(const Vec3<U>& p) const {
+        if constexpr (std::is_same_v<U, T>) return a_.local_point(p);
+        else return a_.template local_point<U>(p);
+    }
+
+    /// refine and normal per lane, each lane on its own surface (U: a packet).
+    template <class U>
+        requires(LaneSurfaces<A, U> && LaneSurfaces<B, U>)
+    SurfacePosition<U> refine_lanes(const Vec3<U>& p, const U& surface) const {
+        const U offset(T(A::surface_count));
+        const MaskOf<U> on_a = surface < offset;
+        if (all(on_a)) return refine_on(a_, p, surface);
+        if (none(on_a)) return refine_on(b_, p, U(surface - offset));
+        const SurfacePosition<U> ra = refine_on(a_, p, surface), rb = refine_on(b_, p, U(surface - offset));
+        return {select(on_a, ra.point, rb.point), select(on_a, ra.error, rb.error)};
+    }
+    template <class U>
+        requires(LaneSurfaces<A, U> && LaneSurfaces<B, U>)
+    Vec3<U> normal_lanes(const Vec3<U>& p, const U& surface) const {
+        const U offset(T(A::surface_count));
+        const MaskOf<U> on_a = surface < offset;
+        const auto normal_b = [&] {
+            const Vec3<U> n = normal_on(b_, p, U(surface - offset));
+            return NegateB ? -n : n;
+        };
+        if (all(on_a)) return normal_on(a_, p, surface);
+        if (none(on_a)) return normal_b();
+        return select(on_a, normal_on(a_, p, surface), normal_b());
+    }
 
 protected:
     /// The first boundary in (0, tmax] of a span that is more than rounding. Two operands whose
@@ -169,6 +247,49 @@ protected:
         return true;
     }
 
+    /// first_solid_hit over lanes: the least first boundary of the spans that are not slivers.
+    template <class U, std::size_t N>
+    LaneHit<U> first_solid_hit_lanes(const std::array<LaneSpan<U>, N>& spans, const Ray<U>& ray, const U& tmax) const {
+        LaneHit<U> best{U(infinity<T>()), U(T(no_surface))};
+        for (const LaneSpan<U>& s : spans) {
+            MaskOf<U> usable = s.exit > T(0) && !(s.enter > tmax);
+            if (none(usable)) continue;
+            usable = usable && !sliver_lanes(s, ray, usable);
+            const LaneHit<U> h = first_hit_lanes(s, tmax);
+            const MaskOf<U> closer = usable && h.t < best.t;
+            best.t = select(closer, h.t, best.t);
+            best.surface = select(closer, h.surface, best.surface);
+        }
+        return best;
+    }
+
+    /// is_sliver for the lanes in `candidates`, with the same arithmetic.
+    template <class U>
+    MaskOf<U> sliver_lanes(const LaneSpan<U>& s, const Ray<U>& ray, const MaskOf<U>& candidates) const {
+        using std::fabs;
+        const U none_ = U(T(no_surface));
+        MaskOf<U> thin = candidates && s.enter_surface != none_ && s.exit_surface != none_ && s.enter_surface != s.exit_surface;
+        if (none(thin)) return thin;
+        for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
+            const U t = s.enter + (s.exit - s.enter) * fraction;
+            const Vec3<U> m = ray.at(t);
+            const U ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + fabs(t) * max_abs(ray.direction));
+            for (const U& surface : {s.enter_surface, s.exit_surface}) {
+                const SurfacePosition<U> q = refine_lanes(m, surface);
+                thin = thin && max_abs(m - q.point) <= T(2) * q.error + ray_rounding;
+                if (none(thin)) return thin;
+            }
+        }
+        return thin;
+    }
+
+    template <class U>
+    auto right_lane_spans(const Ray<U>& ray) const {
+        auto list = lane_spans_of(b_, ray);
+        for (LaneSpan<U>& span : list) span = csg_detail::renumbered(span, SurfaceId(A::surface_count));
+        return list;
+    }
+
     auto right_spans(const Ray<T>& ray) const {
         return csg_detail::renumbered(b_.spans(ray), SurfaceId(A::surface_count));
     }
@@ -195,6 +316,18 @@ public:
         return csg_detail::intersect_spans<max_spans>(a, this->right_spans(ray));
     }
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return this->first_solid_hit(spans(ray), ray, tmax); }
+
+    template <class U>
+        requires(LaneSpanned<A, U> && LaneSpanned<B, U>)
+    auto lane_spans(const Ray<U>& ray) const {
+        return csg_detail::intersect_lane_spans(lane_spans_of(this->a_, ray), this->right_lane_spans(ray));
+    }
+    template <class U>
+        requires(LaneSpanned<A, U> && LaneSpanned<B, U> && LaneSurfaces<A, U> && LaneSurfaces<B, U>)
+    LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
+        return this->first_solid_hit_lanes(lane_spans(ray), ray, tmax);
+    }
+
     bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && this->b_.contains(p); }
     std::optional<Bounds3<T>> bounds() const { return csg_detail::intersection_bounds(this->a_, this->b_); }
 };
@@ -242,6 +375,20 @@ public:
         return csg_detail::intersect_spans<max_spans>(a, csg_detail::complement_spans(this->right_spans(ray)));
     }
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return this->first_solid_hit(spans(ray), ray, tmax); }
+
+    /// Over lanes when B has one span (its complement is two).
+    template <class U>
+        requires(LaneSpanned<A, U> && LaneSpanned<B, U> && B::max_spans == 1)
+    auto lane_spans(const Ray<U>& ray) const {
+        return csg_detail::intersect_lane_spans(lane_spans_of(this->a_, ray),
+                                                csg_detail::complement_lane_span(this->right_lane_spans(ray)[0]));
+    }
+    template <class U>
+        requires(LaneSpanned<A, U> && LaneSpanned<B, U> && B::max_spans == 1 && LaneSurfaces<A, U> && LaneSurfaces<B, U>)
+    LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
+        return this->first_solid_hit_lanes(lane_spans(ray), ray, tmax);
+    }
+
     bool contains(const Vec3<T>& p) const { return this->a_.contains(p) && !this->b_.contains(p); }
     std::optional<Bounds3<T>> bounds() const { return this->a_.bounds(); }
 };

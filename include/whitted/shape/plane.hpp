@@ -44,17 +44,23 @@ public:
     T offset() const { return offset_; }
     T signed_distance(const Vec3<T>& p) const { return dot(normal_, p) - offset_; }
 
-    SpanList<T, 1> spans(const Ray<T>& ray) const {
-        if (!is_valid(ray)) return {};  // a NaN must not read as "parallel and inside"
+    SpanList<T, 1> spans(const Ray<T>& ray) const { return to_span_list(span(ray)); }
+
+    /// The span of the half-space along a ray or along each ray of a packet (U).
+    template <class U>
+    WHITTED_LANE_INLINE LaneSpan<U> span(const Ray<U>& ray) const {
         // n·(o + t·d) <= d  ⇔  t·(n·d) <= d − n·o.
-        const T along = dot(normal_, ray.direction);
-        const T gap = offset_ - dot(normal_, ray.origin);
-        const T t = gap / along;
-        SpanList<T, 1> list;
-        if (along > T(0)) list.push({{-infinity<T>(), no_surface}, {t, 0}});
-        else if (along < T(0)) list.push({{t, 0}, {infinity<T>(), no_surface}});
-        else if (gap >= T(0)) list.push({{-infinity<T>(), no_surface}, {infinity<T>(), no_surface}});
-        return list;
+        const Vec3<U> n(normal_);
+        const U along = dot(n, ray.direction);
+        const U gap = U(offset_) - dot(n, ray.origin);
+        const U t = gap / along;
+        const U inf(infinity<T>()), minus_inf(-infinity<T>()), none_ = U(T(no_surface)), surface0 = U(T(0));
+        const MaskOf<U> valid = valid_lanes(ray);  // a NaN must not read as "parallel and inside"
+        const MaskOf<U> leaving = valid && along > T(0), entering = valid && along < T(0);
+        const MaskOf<U> inside = valid && along == T(0) && gap >= T(0);
+        return {select(entering, t, select(leaving || inside, minus_inf, inf)),
+                select(leaving, t, select(entering || inside, inf, minus_inf)),
+                select(entering, surface0, none_), select(leaving, surface0, none_)};
     }
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "../math/lanes.hpp"
 #include "../math/scalar.hpp"
 
 namespace whitted {
@@ -46,6 +47,31 @@ struct SpanList {
     constexpr const Span<T>* begin() const { return spans.data(); }
     constexpr const Span<T>* end() const { return spans.data() + count; }
 };
+
+/// One span of a ray (V = float, double) or of each lane of a packet (V = Packet<T>): the closed
+/// interval [enter, exit], the surfaces of its ends as exact reals (no_surface at ±∞). A lane
+/// with no span holds enter = +∞, exit = −∞, so that !(enter <= exit) says "empty" and min/max
+/// combinations need no special case. Convex shapes (one span at most) describe themselves this
+/// way once, for both widths.
+template <class V>
+struct LaneSpan {
+    V enter, exit;
+    V enter_surface, exit_surface;
+};
+
+template <class V>
+constexpr LaneSpan<V> empty_lane_span() {
+    using T = ScalarOf<V>;
+    return {V(infinity<T>()), V(-infinity<T>()), V(T(no_surface)), V(T(no_surface))};
+}
+
+/// A scalar lane span as the span list the CSG code combines.
+template <class T>
+constexpr SpanList<T, 1> to_span_list(const LaneSpan<T>& s) {
+    SpanList<T, 1> list;
+    if (s.enter <= s.exit) list.push({{s.enter, SurfaceId(s.enter_surface)}, {s.exit, SurfaceId(s.exit_surface)}});
+    return list;
+}
 
 /// The nearest ray–surface hit: `t` is +∞ when there is none.
 template <class T>

@@ -41,28 +41,23 @@ public:
     /// Roots of |o + t·d − c|² = r², for a ray of this scalar type or a packet of rays (U).
     template <class U = T>
     WHITTED_LANE_INLINE QuadraticRoots<U> roots(const Ray<U>& ray) const {
-        if constexpr (!is_packet_v<U>) {
-            // From far away (more than 16 radii) the rounding of f = o − c alone moves the line
-            // by ε·|f|, which can exceed the radius: solve from the line's point closest to the
-            // centre instead, o' = o + s·d with one rounding per component (fma), so the answer
-            // errs by the magnitudes near the sphere, not by the distance travelled (Mitsuba's
-            // and Ray Tracing Gems' remedy). s only moves the origin along the line; t = s + t'.
-            // Packets (camera rays from nearby) keep the direct solution.
-            using std::fma;
-            const Vec3<T> f = ray.origin - center_;
-            if (dot(f, f) > T(256) * radius_ * radius_) {
-                const Vec3<T>& d = ray.direction;
-                const T s = -dot(f, d) / dot(d, d);
-                if (s < infinity<T>() && s > -infinity<T>()) {
-                    const Ray<T> near_ray{{fma(s, d.x, ray.origin.x), fma(s, d.y, ray.origin.y), fma(s, d.z, ray.origin.z)}, d};
-                    QuadraticRoots<T> r = direct_roots(near_ray);
-                    r.near += s;  // +∞ (no root) stays +∞
-                    r.far += s;
-                    return r;
-                }
-            }
-        }
-        return direct_roots(ray);
+        // From far away (more than 16 radii) the rounding of f = o − c alone moves the line by
+        // ε·|f|, which can exceed the radius: solve from the line's point closest to the centre
+        // instead, o' = o + s·d with one rounding per component (fma), so the answer errs by the
+        // magnitudes near the sphere, not by the distance travelled (Mitsuba's and Ray Tracing
+        // Gems' remedy). s only moves the origin along the line; t = s + t'. Packets do the same
+        // per lane, and pay one comparison when no lane is far.
+        const Vec3<U> f = ray.origin - Vec3<U>(center_);
+        const MaskOf<U> far = dot(f, f) > T(256) * radius_ * radius_;
+        if (none(far)) return direct_roots(ray);
+        const Vec3<U>& d = ray.direction;
+        const U s = -dot(f, d) / dot(d, d);
+        const MaskOf<U> moved = far && s < infinity<T>() && s > -infinity<T>();
+        const Vec3<U> closest{exact_fma(s, d.x, ray.origin.x), exact_fma(s, d.y, ray.origin.y), exact_fma(s, d.z, ray.origin.z)};
+        QuadraticRoots<U> r = direct_roots(Ray<U>{select(moved, closest, ray.origin), d});
+        r.near = select(moved, r.near + s, r.near);  // +∞ (no root) stays +∞
+        r.far = select(moved, r.far + s, r.far);
+        return r;
     }
 
 private:
@@ -105,11 +100,15 @@ private:
     }
 
 public:
-    SpanList<T, 1> spans(const Ray<T>& ray) const {
-        SpanList<T, 1> list;
-        const QuadraticRoots<T> r = roots(ray);
-        if (r.real) list.push({{r.near, 0}, {r.far, 0}});
-        return list;
+    SpanList<T, 1> spans(const Ray<T>& ray) const { return to_span_list(span(ray)); }
+
+    /// The span of the ball along a ray or along each ray of a packet (U).
+    template <class U>
+    WHITTED_LANE_INLINE LaneSpan<U> span(const Ray<U>& ray) const {
+        const QuadraticRoots<U> r = roots(ray);
+        const LaneSpan<U> empty = empty_lane_span<U>();
+        return {select(r.real, r.near, empty.enter), select(r.real, r.far, empty.exit),
+                select(r.real, U(T(0)), empty.enter_surface), select(r.real, U(T(0)), empty.exit_surface)};
     }
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {

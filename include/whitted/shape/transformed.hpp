@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../math/transform.hpp"
+#include "lane_shape.hpp"
 #include "shape.hpp"
 
 namespace whitted {
@@ -32,7 +33,7 @@ public:
     const Transform<T>& to_world() const { return to_world_; }
 
     auto spans(const Ray<T>& ray) const {
-        const Approach a = approach(ray);
+        const Approach<T> a = approach(ray);
         auto list = shape_.spans(to_world_.ray_to_local(a.ray));
         if (a.shift > T(0)) {
             for (std::size_t i = 0; i < list.count; ++i) {
@@ -43,7 +44,7 @@ public:
         return list;
     }
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
-        const Approach a = approach(ray);
+        const Approach<T> a = approach(ray);
         if (a.misses) return {};
         if (!(a.shift > T(0))) return shape_.intersect(to_world_.ray_to_local(ray), tmax);
         // The bound is checked on the distance returned, not on tmax − shift, whose rounding
@@ -52,6 +53,42 @@ public:
         h.t += a.shift;
         return h.t <= tmax ? h : ShapeHit<T>{};
     }
+
+    /// The spans along each lane's ray (U: a packet), as `spans` computes them for one.
+    template <class U>
+        requires LaneSpanned<S, U>
+    auto lane_spans(const Ray<U>& ray) const {
+        const Approach<U> a = approach(ray);
+        auto list = lane_spans_of(shape_, to_world_.ray_to_local(a.ray));
+        const MaskOf<U> shifted = a.shift > T(0);
+        for (LaneSpan<U>& span : list) {
+            span.enter = select(shifted, span.enter + a.shift, span.enter);
+            span.exit = select(shifted, span.exit + a.shift, span.exit);
+        }
+        return list;
+    }
+
+    /// Geometry on given surfaces per lane, when the placed shape is a composite.
+    template <class U>
+        requires(!LaneGeometry<S, U> && LaneSurfaces<S, U>)
+    SurfacePosition<U> refine_lanes(const Vec3<U>& p, const U& surface) const {
+        return to_world(refine_on(shape_, to_world_.point_to_local(p), surface));
+    }
+    template <class U>
+        requires(!LaneGeometry<S, U> && LaneSurfaces<S, U>)
+    Vec3<U> normal_lanes(const Vec3<U>& p, const U& surface) const {
+        return normalize(to_world_.normal_to_world(normal_on(shape_, to_world_.point_to_local(p), surface)));
+    }
+
+    /// The ray of each lane as the placed shape's test starts it (see `approach`): its hits are
+    /// the caller's at `shift` + t, and `misses` lanes meet nothing.
+    template <class U>
+    struct Approach {
+        Ray<U> ray;
+        U shift = U(T(0));
+        MaskOf<U> misses = MaskOf<U>(false);
+    };
+
     // The geometry at a point, for a point of this scalar type or a packet of points (U); a
     // packet needs the inner shape's geometry to take packets too.
     template <class U = T>
@@ -62,19 +99,14 @@ public:
     }
     bool contains(const Vec3<T>& p) const { return shape_.contains(to_world_.point_to_local(p)); }
 
-    /// Refined in the local frame and carried back: the local error grows by the transform's
-    /// norm, and the transform itself adds a few roundings of |M|·|p_local| + |t|.
+    /// Refined in the local frame and carried back (`to_world`).
     template <class U = T>
         requires(std::is_same_v<U, T> || LaneGeometry<S, U>)
     SurfacePosition<U> refine(const Vec3<U>& p, SurfaceId surface) const {
-        const SurfacePosition<U> local = inner_refine(to_world_.point_to_local(p), surface);
-        const T norm = to_world_.linear_norm();
-        const U error = local.error * (norm * (T(1) + gamma<T>(3))) +
-                        gamma<T>(4) * (norm * max_abs(local.point) + max_abs(to_world_.translation_part()));
-        return {to_world_.point_to_world(local.point), error};
+        return to_world(inner_refine(to_world_.point_to_local(p), surface));
     }
     template <class U = T>
-        requires(std::is_same_v<U, T> || LaneGeometry<S, U>)
+        requires(std::is_same_v<U, T> || LaneSurfaces<S, U>)
     Vec3<U> local_point(const Vec3<U>& p) const {
         if constexpr (std::is_same_v<U, T>) return shape_.local_point(to_world_.point_to_local(p));
         else return shape_.template local_point<U>(to_world_.point_to_local(p));
@@ -85,7 +117,6 @@ public:
         return to_world_.bounds_to_world(*local);
     }
 
-private:
     /// The ray, moved along itself to just before the shape's bounds when it starts far from
     /// them (more than 8 bounding radii). A far origin makes every product of the shape's test
     /// large — the cone's quadratic, solved from 1e7 away in double, put its hits 0.6 units off —
@@ -93,25 +124,36 @@ private:
     /// t >= t_c − R/|d| (t_c: the ray's closest approach to their centre), so starting at
     /// t_c − 2R/|d| (one rounding per component: fma) loses nothing, and the shape is solved at
     /// its own scale. The distances returned are the caller's: shift + t.
-    struct Approach {
-        Ray<T> ray;
-        T shift = 0;
-        bool misses = false;
-    };
-    Approach approach(const Ray<T>& ray) const {
-        using std::fma;
+    template <class U>
+    WHITTED_LANE_INLINE Approach<U> approach(const Ray<U>& ray) const {
+        using std::sqrt;
         if (!(radius_ > T(0))) return {ray};
-        const Vec3<T> to_centre = centre_ - ray.origin;
-        if (!(dot(to_centre, to_centre) > T(64) * radius_ * radius_)) return {ray};
-        const Vec3<T>& d = ray.direction;
-        const T dd = dot(d, d);
-        const T closest = dot(to_centre, d) / dd;
-        const T shift = closest - T(2) * radius_ / std::sqrt(dd);
-        if (!(shift > -infinity<T>() && shift < infinity<T>())) return {ray};  // leave a bad ray to the shape
-        // shift <= 0 from 8R away: the line's closest approach is behind the origin, or within
-        // 2R ahead and so (by Pythagoras) more than √60·R to the side — it never meets the ball.
-        if (!(shift > T(0))) return {ray, T(0), true};
-        return {{{fma(shift, d.x, ray.origin.x), fma(shift, d.y, ray.origin.y), fma(shift, d.z, ray.origin.z)}, d}, shift};
+        const Vec3<U> to_centre = Vec3<U>(centre_) - ray.origin;
+        const MaskOf<U> far = dot(to_centre, to_centre) > T(64) * radius_ * radius_;
+        if (none(far)) return {ray};
+        const Vec3<U>& d = ray.direction;
+        const U dd = dot(d, d);
+        const U closest = dot(to_centre, d) / dd;
+        const U shift = closest - T(2) * radius_ / lane_sqrt(dd);
+        // A bad ray is left to the shape. shift <= 0 from 8R away: the line's closest approach
+        // is behind the origin, or within 2R ahead and so (by Pythagoras) more than √60·R to the
+        // side — it never meets the ball.
+        const MaskOf<U> usable = far && shift > -infinity<T>() && shift < infinity<T>();
+        const MaskOf<U> moves = usable && shift > T(0);
+        const Vec3<U> start{exact_fma(shift, d.x, ray.origin.x), exact_fma(shift, d.y, ray.origin.y),
+                            exact_fma(shift, d.z, ray.origin.z)};
+        return {{select(moves, start, ray.origin), d}, select(moves, shift, U(T(0))), usable && !moves};
+    }
+
+private:
+    /// A point refined in the local frame, carried back: the local error grows by the
+    /// transform's norm, and the transform itself adds a few roundings of |M|·|p_local| + |t|.
+    template <class U>
+    SurfacePosition<U> to_world(const SurfacePosition<U>& local) const {
+        const T norm = to_world_.linear_norm();
+        const U error = local.error * (norm * (T(1) + gamma<T>(3))) +
+                        gamma<T>(4) * (norm * max_abs(local.point) + max_abs(to_world_.translation_part()));
+        return {to_world_.point_to_world(local.point), error};
     }
 
     template <class U>

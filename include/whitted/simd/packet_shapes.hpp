@@ -1,11 +1,11 @@
 #pragma once
 // Shapes asked about a packet of rays at once.
 //
-// Spheres, planes and transformed shapes answer with their own code instantiated for packets
-// (`Sphere::roots<U>`, `Plane::refine<U>`, …): every lane gets the arithmetic the scalar path
-// does. Any other shape — the cone, CSG solids — is asked lane by lane through its scalar
-// interface, so every scene can be traced in packets and the vector code grows one shape at a
-// time, where a profile says it pays.
+// Spheres, planes, cones, placed shapes and CSG solids of convex operands answer with their own
+// code instantiated for packets (`Sphere::roots<U>`, `Cone::span<U>`, `Intersection::lane_spans<U>`,
+// …): every lane gets the arithmetic the scalar path does. Any other shape (a union, a user's
+// shape without lane code) is asked lane by lane through its scalar interface, so every scene can
+// be traced in packets and the vector code grows one shape at a time.
 
 #include <concepts>
 
@@ -19,24 +19,28 @@ namespace whitted {
 /// Nearest hits of a packet of rays: `t` is +∞ in lanes without one; `surface` holds the
 /// SurfaceId as an (exact) real, so that it shares the ray lanes' masks.
 template <class P>
-struct PacketHit {
-    P t;
-    P surface;
-};
+using PacketHit = LaneHit<P>;
 
-/// Lane by lane through the scalar interface: any shape.
+/// Shapes with packet code (the cone, CSG of convex operands) answer for all lanes at once;
+/// any other shape lane by lane through its scalar interface.
 template <class S, class P>
 PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
     using T = ScalarOf<P>;
-    PacketHit<P> hits{P(infinity<T>()), P(T(0))};
-    const auto lanes = lane_flags(active);
-    for (int i = 0; i < Lanes<P>::size; ++i) {
-        if (!lanes[std::size_t(i)]) continue;
-        const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
-        hits.t[i] = h.t;
-        hits.surface[i] = T(h.surface);
+    if constexpr (requires { shape.template intersect_lanes<P>(ray, tmax); }) {
+        return shape.template intersect_lanes<P>(ray, tmax);
+    } else if constexpr (ConvexLaneSpan<S, P>) {
+        return first_hit_lanes(shape.template span<P>(ray), tmax);
+    } else {
+        PacketHit<P> hits{P(infinity<T>()), P(T(0))};
+        const auto lanes = lane_flags(active);
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            if (!lanes[std::size_t(i)]) continue;
+            const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
+            hits.t[i] = h.t;
+            hits.surface[i] = T(h.surface);
+        }
+        return hits;
     }
-    return hits;
 }
 
 template <class T, class P>
@@ -55,9 +59,16 @@ WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Plane<T>& plane, const R
     return {select(hit, t, P(infinity<T>())), P(T(0))};
 }
 
+/// As Transformed::intersect: rays from far away start near the shape (`approach`).
 template <class S, class P>
 WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Transformed<S>& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
-    return intersect_packet(shape.shape(), shape.to_world().ray_to_local(ray), tmax, active);
+    using T = ScalarOf<P>;
+    const P inf(infinity<T>());
+    const auto a = shape.approach(ray);
+    const MaskOf<P> shifted = a.shift > T(0);
+    PacketHit<P> h = intersect_packet(shape.shape(), shape.to_world().ray_to_local(a.ray), select(shifted, inf, tmax), active && !a.misses);
+    const P t = select(shifted, h.t + a.shift, h.t);
+    return {select(!a.misses && t <= tmax, t, inf), h.surface};
 }
 
 /// Where a packet of rays meets one shape: the hit points (reprojected when the error-bound
@@ -80,6 +91,12 @@ PacketSurface<P> surface_packet(const S& shape, const Ray<P>& ray, const PacketH
         const Vec3<P> raw = ray.at(hit.t);
         s.at = refine_point ? shape.template refine<P>(raw, 0) : SurfacePosition<P>{raw, P(T(0))};
         s.outward = shape.template normal<P>(s.at.point, 0);
+        s.local = shape.template local_point<P>(s.at.point);
+    } else if constexpr (LaneSurfaces<S, P>) {
+        // Composites: each lane on its own surface.
+        const Vec3<P> raw = ray.at(hit.t);
+        s.at = refine_point ? refine_on(shape, raw, hit.surface) : SurfacePosition<P>{raw, P(T(0))};
+        s.outward = normal_on(shape, s.at.point, hit.surface);
         s.local = shape.template local_point<P>(s.at.point);
     } else {
         const auto lanes = lane_flags(active);

@@ -1,0 +1,77 @@
+#pragma once
+// Shapes asked about a packet of rays (or one ray) at once, through their lane-type code.
+//
+// A convex shape gives its one span along each lane's ray (`span<U>`); CSG solids and placed
+// shapes give a fixed number of disjoint spans per lane (`lane_spans<U>`, empty ones allowed,
+// in no particular order: the nearest hit is the least first boundary over them). Surfaces are
+// lanes too (exact reals), so a composite's refine and normal select per lane among its
+// operands' (`refine_lanes`, `normal_lanes`).
+
+#include <array>
+#include <concepts>
+
+#include "../math/ray.hpp"
+#include "shape.hpp"
+#include "span.hpp"
+#include "surface_position.hpp"
+
+namespace whitted {
+
+/// The nearest hit along each lane's ray: `t` = +∞ where there is none; the surface is a SurfaceId
+/// held as an exact real, so that it shares the ray lanes' masks.
+template <class V>
+struct LaneHit {
+    V t;
+    V surface;
+};
+
+template <class S, class U>
+concept ConvexLaneSpan = requires(const S& s, const Ray<U>& r) {
+    { s.template span<U>(r) } -> std::same_as<LaneSpan<U>>;
+};
+
+/// Shapes whose spans along a lane type's rays are written for that lane type.
+template <class S, class U>
+concept LaneSpanned = ConvexLaneSpan<S, U> || requires(const S& s, const Ray<U>& r) { s.template lane_spans<U>(r); };
+
+template <class S, class U>
+    requires LaneSpanned<S, U>
+WHITTED_LANE_INLINE auto lane_spans_of(const S& shape, const Ray<U>& ray) {
+    if constexpr (ConvexLaneSpan<S, U>) return std::array<LaneSpan<U>, 1>{shape.template span<U>(ray)};
+    else return shape.template lane_spans<U>(ray);
+}
+
+/// The first boundary in (0, tmax] of one span (first_hit for lanes).
+template <class U>
+WHITTED_LANE_INLINE LaneHit<U> first_hit_lanes(const LaneSpan<U>& s, const U& tmax) {
+    using T = ScalarOf<U>;
+    const MaskOf<U> at_enter = s.enter > T(0) && s.enter <= tmax && s.enter <= s.exit;
+    const MaskOf<U> at_exit = !at_enter && s.exit > T(0) && s.exit <= tmax && s.enter <= s.exit;
+    return {select(at_enter, s.enter, select(at_exit, s.exit, U(infinity<T>()))),
+            select(at_enter, s.enter_surface, select(at_exit, s.exit_surface, U(T(no_surface))))};
+}
+
+/// Geometry at points on given surfaces, per lane: shapes with one surface (LaneGeometry) or
+/// composites that pick per lane.
+template <class S, class U>
+concept LaneSurfaces = LaneGeometry<S, U> || requires(const S& s, const Vec3<U>& p, const U& surface) {
+    { s.template refine_lanes<U>(p, surface) } -> std::same_as<SurfacePosition<U>>;
+    { s.template normal_lanes<U>(p, surface) } -> std::same_as<Vec3<U>>;
+    { s.template local_point<U>(p) } -> std::same_as<Vec3<U>>;
+};
+
+template <class S, class U>
+    requires LaneSurfaces<S, U>
+WHITTED_LANE_INLINE SurfacePosition<U> refine_on(const S& shape, const Vec3<U>& p, const U& surface) {
+    if constexpr (LaneGeometry<S, U>) return shape.template refine<U>(p, SurfaceId{0});
+    else return shape.template refine_lanes<U>(p, surface);
+}
+
+template <class S, class U>
+    requires LaneSurfaces<S, U>
+WHITTED_LANE_INLINE Vec3<U> normal_on(const S& shape, const Vec3<U>& p, const U& surface) {
+    if constexpr (LaneGeometry<S, U>) return shape.template normal<U>(p, SurfaceId{0});
+    else return shape.template normal_lanes<U>(p, surface);
+}
+
+}  // namespace whitted
