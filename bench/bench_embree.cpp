@@ -33,13 +33,15 @@ Settings primary_and_shadow() {
 }
 
 template <class SceneT>
-void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig) {
+void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig, bool packets = true) {
     Image image(640, 480);
     const Camera<T> camera = rig.camera(T(640) / T(480));
     std::vector<RayCounter> counters;
     RayCounter total;
+    RenderOptions options;
+    options.packets = packets;
     for (auto _ : state) {
-        render(scene, camera, primary_and_shadow(), image, {}, &counters);
+        render(scene, camera, primary_and_shadow(), image, options, &counters);
         for (const auto& c : counters) total += c;
         benchmark::ClobberMemory();
     }
@@ -57,6 +59,15 @@ void BM_SpheresEmbreeFrame(benchmark::State& state) {
     const Accelerated embree(lab.scene);
     frame(state, embree, lab.rig);
     state.counters["bytes/sphere"] = double(embree.memory_bytes()) / double(n);
+}
+
+/// Embree's packet traversal (rtcIntersect/rtcOccluded 8 or 16) against one ray at a time
+/// (rtcIntersect1), same scene, same run: arguments N, packets.
+void BM_SpheresEmbreeWidth(benchmark::State& state) {
+    const std::size_t n = std::size_t(state.range(0));
+    const Spheres& lab = spheres(n);
+    const Accelerated embree(lab.scene);
+    frame(state, embree, lab.rig, state.range(1) != 0);
 }
 
 void BM_SpheresEmbreeBuild(benchmark::State& state) {
@@ -91,5 +102,6 @@ BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, double)->Arg(100000)->Unit(benchma
 
 BENCHMARK(BM_SpheresBruteFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpheresEmbreeWidth)->ArgNames({"n", "packets"})->ArgsProduct({{100000, 1000000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeBuild)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <whitted/embree/embree_scene.hpp>
 #include <whitted/whitted.hpp>
@@ -111,10 +112,11 @@ struct Counts {
     long occluded = 0;       ///< occluded(ray, tmax) differs
     long transmitted = 0;    ///< transmittance differs
     long crashed = 0;        ///< a query threw
-    long total() const { return nearest + not_occluded + occluded + transmitted + crashed; }
+    long packet = 0;         ///< a lane of EmbreeScene's packet queries differs from its scalar query
+    long total() const { return nearest + not_occluded + occluded + transmitted + crashed + packet; }
     Counts& operator+=(const Counts& o) {
         rays += o.rays; hits += o.hits; nearest += o.nearest; not_occluded += o.not_occluded;
-        occluded += o.occluded; transmitted += o.transmitted; crashed += o.crashed;
+        occluded += o.occluded; transmitted += o.transmitted; crashed += o.crashed; packet += o.packet;
         return *this;
     }
 };
@@ -126,11 +128,62 @@ struct RaySet {
     int count = 2000;
 };
 
+/// EmbreeScene's packet queries (where this version of the library has them) against its scalar
+/// ones, lane for lane and bit for bit: mismatching lanes.
+template <class T, class EmbreeT>
+long compare_packet(const EmbreeT& embree, const std::vector<Ray<T>>& rays, const std::vector<T>& tmaxes) {
+    using P = Packet<T>;
+    constexpr int W = Lanes<P>::size;
+    if constexpr (!requires(const Ray<P>& r, const MaskOf<P>& m) { embree.template intersect_lanes<P>(r, m); }) {
+        return 0;
+    } else {
+        long mismatches = 0;
+        const MaterialOptions options;
+        for (std::size_t first = 0; first + W <= rays.size(); first += W) {
+            Ray<P> packet;
+            MaskOf<P> active(true);
+            for (int i = 0; i < W; ++i) {
+                set_lane(packet.origin, i, rays[first + std::size_t(i)].origin);
+                set_lane(packet.direction, i, rays[first + std::size_t(i)].direction);
+                active[i] = i != W / 2 || first % 3 != 0;  // now and then an inactive lane
+            }
+            const auto hits = embree.template intersect_lanes<P>(packet, active);
+            // The lane queries end at t = 1: scale each lane's direction so that its tmax is 1.
+            Ray<P> shadow = packet;
+            for (int i = 0; i < W; ++i) {
+                const Ray<T>& r = rays[first + std::size_t(i)];
+                set_lane(shadow.direction, i, r.direction * tmaxes[first + std::size_t(i)]);
+            }
+            const auto blocked = embree.template occluded_lanes<P>(shadow, active);
+            const Rgb<P> through = embree.template transmittance_lanes<P>(shadow, active, options);
+            for (int i = 0; i < W; ++i) {
+                const Ray<T>& r = rays[first + std::size_t(i)];
+                const Ray<T> s{r.origin, r.direction * tmaxes[first + std::size_t(i)]};
+                if (!active[i]) {
+                    mismatches += T(hits.t[i]) < infinity<T>() || blocked[i] || max_channel(lane(through, i)) > T(0);
+                    continue;
+                }
+                const SceneHit<T> h = embree.intersect(r);
+                const bool same = (T(hits.t[i]) < infinity<T>()) == h.hit() &&
+                                  (!h.hit() || (T(hits.t[i]) == h.t && std::uint32_t(T(hits.type[i])) == h.type_index &&
+                                                std::uint32_t(T(hits.index[i])) == h.object_index &&
+                                                SurfaceId(T(hits.surface[i])) == h.surface));
+                mismatches += !same;
+                mismatches += bool(blocked[i]) != embree.occluded(s, T(1));
+                mismatches += !(lane(through, i) == embree.transmittance(s, T(1), options));
+            }
+        }
+        return mismatches;
+    }
+}
+
 template <class T, class SceneT, class EmbreeT>
 Counts compare(const SceneT& scene, const EmbreeT& embree, const Layout& layout, const RaySet& rays, std::uint64_t seed) {
     Rng rng(seed);
     Counts n;
     const MaterialOptions options;
+    std::vector<Ray<T>> batch;
+    std::vector<T> tmaxes;
     for (int i = 0; i < rays.count; ++i) {
         // Aim at a random point of the scene's cube (a random sphere's centre half the time),
         // so far rays still meet objects.
@@ -155,7 +208,10 @@ Counts compare(const SceneT& scene, const EmbreeT& embree, const Layout& layout,
                          rays.direction_length);
         n.occluded += scene.occluded(ray, tmax) != embree.occluded(ray, tmax);
         n.transmitted += !(scene.transmittance(ray, tmax, options) == embree.transmittance(ray, tmax, options));
+        batch.push_back(ray);
+        tmaxes.push_back(tmax);
     }
+    n.packet = compare_packet<T>(embree, batch, tmaxes);
     return n;
 }
 

@@ -10,21 +10,26 @@ using namespace whitted;
 
 namespace {
 
-/// Renders `lab` with Scene and with EmbreeScene and returns how many pixels differ at all.
+/// Renders `lab` with Scene and with EmbreeScene, one ray at a time and in packets, and returns
+/// how many pixels differ at all between the two scenes at the same width (the integrator is
+/// the same code; the scenes' answers must be too).
 template <class Lab>
 int differing_pixels(Lab lab, int width = 64, int height = 48) {
     using T = typename decltype(lab.scene)::Scalar;
     const Camera<T> cam = lab.rig.camera(T(width) / T(height));
-    Image brute(width, height), embree(width, height);
-    // EmbreeScene traces one ray at a time: compared with the scalar path over the same objects
-    // (the packet path agrees with that one to rounding, tests/test_packet.cpp).
-    RenderOptions scalar;
-    scalar.packets = false;
-    render(lab.scene, cam, Settings{}, brute, scalar);
+    Image brute_one(width, height), brute_packets(width, height), embree_one(width, height), embree_packets(width, height);
+    RenderOptions one, packets;
+    one.packets = false;
+    render(lab.scene, cam, Settings{}, brute_one, one);
+    render(lab.scene, cam, Settings{}, brute_packets, packets);
     const EmbreeScene accelerated(std::move(lab.scene));
-    render(accelerated, cam, Settings{}, embree);
+    render(accelerated, cam, Settings{}, embree_one, one);
+    render(accelerated, cam, Settings{}, embree_packets, packets);
     int differing = 0;
-    for (std::size_t i = 0; i < brute.pixels().size(); ++i) differing += !(brute.pixels()[i] == embree.pixels()[i]);
+    for (std::size_t i = 0; i < brute_one.pixels().size(); ++i) {
+        differing += !(brute_one.pixels()[i] == embree_one.pixels()[i]);
+        differing += !(brute_packets.pixels()[i] == embree_packets.pixels()[i]);
+    }
     return differing;
 }
 

@@ -52,6 +52,7 @@ sweep::Ball<T> ball(const Vec3<T>& c, T r) {
 TEMPLATE_TEST_CASE("EmbreeScene agrees with Scene hit for hit over scales, far origins and direction lengths",
                    "[embree][exact]", float, double) {
     using T = TestType;
+    static_assert(AnswersPackets<Accelerated<T>, Packet<T>>, "the packet comparison must not be skipped");
     const sweep::Counts n = sweep::run<T>(rays_per_case, report);
     INFO(n.rays << " rays, " << n.hits << " hits");
     CHECK(n.hits > n.rays / 10);  // the sweep really meets objects
@@ -59,6 +60,7 @@ TEMPLATE_TEST_CASE("EmbreeScene agrees with Scene hit for hit over scales, far o
     CHECK(n.not_occluded == 0);
     CHECK(n.occluded == 0);
     CHECK(n.transmitted == 0);
+    CHECK(n.packet == 0);  // Embree's packet traversal: every lane as its scalar query
 }
 
 TEMPLATE_TEST_CASE("float boxes hold spheres a few ulps wide and spheres at 1e6 and 1e7", "[embree][exact]", float, double) {

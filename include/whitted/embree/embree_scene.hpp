@@ -38,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "../scene/lane_queries.hpp"
 #include "../scene/scene.hpp"
 #include "device.hpp"
 
@@ -60,6 +61,52 @@ public:
 private:
     unsigned ftz_, daz_;
 };
+
+namespace embree_detail {
+
+/// Embree's packet types and queries for packets of W rays.
+template <int W>
+struct PacketQueries;
+
+#if defined(WHITTED_EMBREE4)
+#define WHITTED_EMBREE_PACKET_QUERIES(W)                                                          \
+    template <>                                                                                   \
+    struct PacketQueries<W> {                                                                     \
+        using RayHit = RTCRayHit##W;                                                              \
+        using Ray = RTCRay##W;                                                                    \
+        static void intersect(const int* valid, RTCScene scene, RTCRayQueryContext& context, RayHit& rayhit) { \
+            RTCIntersectArguments args;                                                           \
+            rtcInitIntersectArguments(&args);                                                     \
+            args.context = &context;                                                              \
+            rtcIntersect##W(valid, scene, &rayhit, &args);                                        \
+        }                                                                                         \
+        static void occluded(const int* valid, RTCScene scene, RTCRayQueryContext& context, Ray& ray) { \
+            RTCOccludedArguments args;                                                            \
+            rtcInitOccludedArguments(&args);                                                      \
+            args.context = &context;                                                              \
+            rtcOccluded##W(valid, scene, &ray, &args);                                            \
+        }                                                                                         \
+    };
+#else
+#define WHITTED_EMBREE_PACKET_QUERIES(W)                                                          \
+    template <>                                                                                   \
+    struct PacketQueries<W> {                                                                     \
+        using RayHit = RTCRayHit##W;                                                              \
+        using Ray = RTCRay##W;                                                                    \
+        static void intersect(const int* valid, RTCScene scene, RTCIntersectContext& context, RayHit& rayhit) { \
+            rtcIntersect##W(valid, scene, &context, &rayhit);                                     \
+        }                                                                                         \
+        static void occluded(const int* valid, RTCScene scene, RTCIntersectContext& context, Ray& ray) { \
+            rtcOccluded##W(valid, scene, &context, &ray);                                         \
+        }                                                                                         \
+    };
+#endif
+WHITTED_EMBREE_PACKET_QUERIES(4)
+WHITTED_EMBREE_PACKET_QUERIES(8)
+WHITTED_EMBREE_PACKET_QUERIES(16)
+#undef WHITTED_EMBREE_PACKET_QUERIES
+
+}  // namespace embree_detail
 
 template <class T, class... Objects>
 class EmbreeScene {
@@ -164,16 +211,64 @@ public:
         return query.stop ? Rgb<T>{T(0)} : query.through;
     }
 
+    // The same three queries for a packet of rays (P = Packet<T>, 4, 8 or 16 lanes), traced by
+    // Embree's packet traversal (rtcIntersect4/8/16, rtcOccluded4/8/16). Each lane is the query
+    // the scalar functions above make of that lane's ray — the same rescaling, clipping, prune
+    // distances and tie rule, the same shape code in the callbacks — so every lane's answer is
+    // the scalar one, bit for bit; only the traversal is shared.
+
+    /// Nearest hits of the active lanes (t = +∞ where none).
+    template <class P>
+        requires is_packet_v<P>
+    LaneHits<P> intersect_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
+        PacketQuery<Lanes<P>::size> query(ray, active, Mode::nearest, infinity<T>());
+        trace_lanes(query);
+        LaneHits<P> hits{P(infinity<T>()), P(T(0)), P(T(0)), P(T(0))};
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const Query& q = query.lanes[std::size_t(i)];
+            if (!query.active[std::size_t(i)] || !q.found) continue;
+            const T t = q.query_ray->to_caller(q.best.t, q.caller_tmax);
+            if (!(t < infinity<T>())) continue;
+            hits.t[i] = t;
+            hits.type[i] = T(q.best.type_index);
+            hits.index[i] = T(q.best.object_index);
+            hits.surface[i] = T(q.best.surface);
+        }
+        return hits;
+    }
+
+    /// Active lanes with something on the ray for 0 < t <= 1 (shadow rays).
+    template <class P>
+        requires is_packet_v<P>
+    MaskOf<P> occluded_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
+        PacketQuery<Lanes<P>::size> query(ray, active, Mode::any, T(1));
+        trace_lanes(query);
+        MaskOf<P> blocked(false);
+        for (int i = 0; i < Lanes<P>::size; ++i) blocked[i] = query.active[std::size_t(i)] && query.lanes[std::size_t(i)].stop;
+        return blocked;
+    }
+
+    /// Light let through each active lane's shadow ray for 0 < t <= 1 (zero where inactive).
+    template <class P>
+        requires is_packet_v<P>
+    Rgb<P> transmittance_lanes(const Ray<P>& ray, const MaskOf<P>& active, const MaterialOptions& options) const {
+        PacketQuery<Lanes<P>::size> query(ray, active, Mode::transmit, T(1));
+        for (Query& q : query.lanes) q.options = &options;
+        trace_lanes(query);
+        Rgb<P> through(P(T(0)));
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const Query& q = query.lanes[std::size_t(i)];
+            if (!query.active[std::size_t(i)]) continue;
+            set_lane(through, i, q.stop ? Rgb<T>{T(0)} : (q.query_ray->valid() ? q.through : Rgb<T>{T(1)}));
+        }
+        return through;
+    }
+
 private:
     enum class Mode { nearest, any, transmit };
 
-    /// Embree's context first, so the callbacks can cast back to the whole query.
+    /// One ray's query: what the callbacks test against and update.
     struct Query {
-#if defined(WHITTED_EMBREE4)
-        RTCRayQueryContext context;
-#else
-        RTCIntersectContext context;
-#endif
         const QueryRay<T>* query_ray;
         const Ray<T>* ray;  ///< the query ray (direction in range), whose parameter t is
         Mode mode;
@@ -189,11 +284,6 @@ private:
 
         Query(const QueryRay<T>& r, Mode m, T caller_t)
             : query_ray(&r), ray(&r.ray()), mode(m), caller_tmax(caller_t), tmax(r.to_query(caller_t)) {
-#if defined(WHITTED_EMBREE4)
-            rtcInitRayQueryContext(&context);
-#else
-            rtcInitIntersectContext(&context);
-#endif
             best.t = tmax;
         }
         T limit() const { return mode == Mode::nearest ? best.t : tmax; }
@@ -206,6 +296,49 @@ private:
             if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
             const float f = round_up(t - shift);
             return f + std::fabs(f) * 0x1p-20f + slack;
+        }
+    };
+
+    /// Embree's context first, so the callbacks can cast back to it, then the queries of the
+    /// ray or of the packet's lanes: a callback finds its lane's query through the ray's `id`
+    /// (Embree may call back with another packet size or order than it was given).
+    struct QueryContext {
+#if defined(WHITTED_EMBREE4)
+        RTCRayQueryContext context;
+#else
+        RTCIntersectContext context;
+#endif
+        Query* lanes;
+
+        explicit QueryContext(Query* queries) : lanes(queries) {
+#if defined(WHITTED_EMBREE4)
+            rtcInitRayQueryContext(&context);
+#else
+            rtcInitIntersectContext(&context);
+#endif
+        }
+    };
+
+    /// The queries of a packet's W lanes: lane i's is what the scalar query of its ray would be.
+    template <int W>
+    struct PacketQuery {
+        std::array<bool, std::size_t(W)> active;
+        std::array<QueryRay<T>, std::size_t(W)> rays;
+        std::array<Query, std::size_t(W)> lanes;
+
+        template <class P>
+        PacketQuery(const Ray<P>& ray, const MaskOf<P>& mask, Mode mode, T caller_tmax)
+            : active(lane_flags(mask)),
+              rays(each_lane([&](int i) { return QueryRay<T>(lane(ray, i)); })),
+              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })) {}
+        PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`
+        PacketQuery& operator=(const PacketQuery&) = delete;
+
+        template <class F>
+        static auto each_lane(F&& f) {
+            return [&]<std::size_t... I>(std::index_sequence<I...>) {
+                return std::array{f(int(I))...};
+            }(std::make_index_sequence<std::size_t(W)>{});
         }
     };
 
@@ -350,24 +483,34 @@ private:
 
     template <std::size_t I>
     static void intersect_callback(const RTCIntersectFunctionNArguments* args) {
-        if (!args->valid[0]) return;
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
-        Query& q = *reinterpret_cast<Query*>(args->context);
-        if (data.self->template test_object<I>(data.object(args->primID), q)) {
-            RTCRayHit* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N = 1: rtcIntersect1 only
-            rayhit->ray.tfar = q.prune_distance(q.best.t);
-            rayhit->hit.geomID = args->geomID;
-            rayhit->hit.primID = args->primID;
+        const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
+        const unsigned n = args->N;
+        RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, n);
+        RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, n);
+        const std::uint32_t object = data.object(args->primID);
+        for (unsigned k = 0; k < n; ++k) {
+            if (!args->valid[k]) continue;
+            Query& q = c.lanes[RTCRayN_id(rays, n, k)];
+            if (!data.self->template test_object<I>(object, q)) continue;
+            RTCRayN_tfar(rays, n, k) = q.prune_distance(q.best.t);
+            RTCHitN_geomID(hits, n, k) = args->geomID;
+            RTCHitN_primID(hits, n, k) = args->primID;
         }
     }
 
     template <std::size_t I>
     static void occluded_callback(const RTCOccludedFunctionNArguments* args) {
-        if (!args->valid[0]) return;
         const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
-        Query& q = *reinterpret_cast<Query*>(args->context);
-        if (data.self->template test_object<I>(data.object(args->primID), q) && q.stop)
-            reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+        const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
+        const unsigned n = args->N;
+        const std::uint32_t object = data.object(args->primID);
+        for (unsigned k = 0; k < n; ++k) {
+            if (!args->valid[k]) continue;
+            Query& q = c.lanes[RTCRayN_id(args->ray, n, k)];
+            if (data.self->template test_object<I>(object, q) && q.stop)
+                RTCRayN_tfar(args->ray, n, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+        }
     }
 
     /// Every bounded object tested in turn, as Scene does: for rays from too far away.
@@ -378,51 +521,110 @@ private:
         });
     }
 
-    /// Runs Embree's traversal for the query (nearest: rtcIntersect1; any, transmit: rtcOccluded1).
-    void trace(Query& q) const {
-        if (q.stop || entry_box_.empty()) return;
+    /// Embree's float ray for a query: origin, direction and prune distance.
+    struct FloatRay {
+        float org[3], dir[3], tfar;
+    };
+
+    /// Prepares query q for Embree's traversal, or answers it without (returns false): nothing
+    /// to trace, or an origin too far for Embree's float ray (then the object loop answers).
+    bool float_ray(Query& q, FloatRay& out) const {
+        if (q.stop || entry_box_.empty()) return false;
         const Ray<T>& r = *q.ray;
         if (!(max_abs(r.origin) <= far_limit_)) {
             test_all_bounded(q);
-            return;
+            return false;
         }
         if constexpr (!std::is_same_v<T, float>) {
             // Start Embree's float ray where the query ray enters the scene, so that rounding it
             // to float moves it by the scene's magnitude times 2⁻²⁴, not the origin's.
             const auto [enter, exit] = clip(r, entry_box_);
-            if (!(enter <= exit) || exit < T(0) || enter > q.limit()) return;  // no box can be met
+            if (!(enter <= exit) || exit < T(0) || enter > q.limit()) return false;  // no box can be met
             if (enter > T(0)) q.shift = enter;
         }
         const Vec3<T> start = q.shift > T(0) ? r.at(q.shift) : r.origin;
+        out = {{float(start.x), float(start.y), float(start.z)},
+               {float(r.direction.x), float(r.direction.y), float(r.direction.z)},
+               0.0f};
+        q.slack = round_up(T(2) * padding_ / max_abs(r.direction));
+        out.tfar = q.prune_distance(q.limit());
+        return true;
+    }
+
+    /// Runs Embree's traversal for the query (nearest: rtcIntersect1; any, transmit: rtcOccluded1).
+    void trace(Query& q) const {
+        FloatRay f;
+        if (!float_ray(q, f)) return;
         RTCRayHit rayhit{};
         RTCRay& ray = rayhit.ray;
-        ray.org_x = float(start.x);
-        ray.org_y = float(start.y);
-        ray.org_z = float(start.z);
-        ray.dir_x = float(r.direction.x);
-        ray.dir_y = float(r.direction.y);
-        ray.dir_z = float(r.direction.z);
-        q.slack = round_up(T(2) * padding_ / max_abs(r.direction));
+        ray.org_x = f.org[0];
+        ray.org_y = f.org[1];
+        ray.org_z = f.org[2];
+        ray.dir_x = f.dir[0];
+        ray.dir_y = f.dir[1];
+        ray.dir_z = f.dir[2];
         ray.tnear = 0.0f;
-        ray.tfar = q.prune_distance(q.limit());
+        ray.tfar = f.tfar;
         ray.mask = 0xffffffffu;
+        ray.id = 0;
         rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        QueryContext c(&q);
 #if defined(WHITTED_EMBREE4)
         if (q.mode == Mode::nearest) {
             RTCIntersectArguments args;
             rtcInitIntersectArguments(&args);
-            args.context = &q.context;
+            args.context = &c.context;
             rtcIntersect1(rtc_scene_, &rayhit, &args);
         } else {
             RTCOccludedArguments args;
             rtcInitOccludedArguments(&args);
-            args.context = &q.context;
+            args.context = &c.context;
             rtcOccluded1(rtc_scene_, &ray, &args);
         }
 #else
-        if (q.mode == Mode::nearest) rtcIntersect1(rtc_scene_, &q.context, &rayhit);
-        else rtcOccluded1(rtc_scene_, &q.context, &ray);
+        if (q.mode == Mode::nearest) rtcIntersect1(rtc_scene_, &c.context, &rayhit);
+        else rtcOccluded1(rtc_scene_, &c.context, &ray);
 #endif
+    }
+
+    /// Each active lane's query as `intersect`/`occluded`/`transmittance` make it (unbounded
+    /// objects first), then one packet traversal for the lanes Embree must see.
+    template <int W>
+    void trace_lanes(PacketQuery<W>& query) const {
+        using Packet = embree_detail::PacketQueries<W>;
+        alignas(64) typename Packet::RayHit rayhit{};
+        alignas(64) int valid[W];
+        bool any_valid = false;
+        for (int i = 0; i < W; ++i) {
+            const auto k = std::size_t(i);
+            valid[i] = 0;
+            rayhit.ray.id[i] = unsigned(i);
+            rayhit.ray.tnear[i] = 0.0f;
+            rayhit.ray.tfar[i] = -std::numeric_limits<float>::infinity();
+            rayhit.ray.mask[i] = 0xffffffffu;
+            rayhit.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+            if (!query.active[k] || !query.rays[k].valid()) continue;
+            Query& q = query.lanes[k];
+            for (const Unbounded& u : unbounded_) {
+                test_unbounded(u, q);
+                if (q.stop) break;
+            }
+            FloatRay f;
+            if (!float_ray(q, f)) continue;
+            rayhit.ray.org_x[i] = f.org[0];
+            rayhit.ray.org_y[i] = f.org[1];
+            rayhit.ray.org_z[i] = f.org[2];
+            rayhit.ray.dir_x[i] = f.dir[0];
+            rayhit.ray.dir_y[i] = f.dir[1];
+            rayhit.ray.dir_z[i] = f.dir[2];
+            rayhit.ray.tfar[i] = f.tfar;
+            valid[i] = -1;
+            any_valid = true;
+        }
+        if (!any_valid) return;
+        QueryContext c(query.lanes.data());
+        if (query.lanes[0].mode == Mode::nearest) Packet::intersect(valid, rtc_scene_, c.context, rayhit);
+        else Packet::occluded(valid, rtc_scene_, c.context, rayhit.ray);
     }
 
     Objects_ objects_;

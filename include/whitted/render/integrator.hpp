@@ -54,8 +54,8 @@ public:
     static constexpr int width = Lanes<V>::size;
     static constexpr bool packets = is_packet_v<V>;
     static_assert(std::is_same_v<ScalarOf<V>, T>, "the lane type must hold the scene's scalar");
-    static_assert(!packets || (PacketTraceable<SceneT> && PacketRecorder<Recorder>),
-                  "packets need a brute-force scene and a recorder that only counts");
+    static_assert(!packets || (PacketScene<SceneT> && PacketRecorder<Recorder>),
+                  "packets need a scene with packet queries and a recorder that only counts");
 
     Integrator(const SceneT& scene, const Settings& settings, Recorder& recorder)
         : scene_(scene), settings_(settings), recorder_(recorder) {}

@@ -26,7 +26,7 @@ struct RenderOptions {
     /// still in that core's cache: the viewer converts them for display there.
     std::function<void(int x0, int y0, int x1, int y1)> on_tile_done{};
     /// Trace W rays at once in SIMD lanes where the scene and recorder allow it (brute-force
-    /// scenes; no recorder, or a ray counter). False: one at a time (the same integrator at
+    /// and Embree scenes; no recorder, or a ray counter). False: one at a time (the same integrator at
     /// width 1).
     bool packets = true;
     /// Progressive rendering: when non-zero, the frame's samples are numbers first_sample …
@@ -143,7 +143,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            // A scene may ask for a floating-point mode while it is traced
                            // (Embree: flush-to-zero); the guard restores the thread's mode.
                            [[maybe_unused]] const auto mode = thread_guard(scene);
-                           if constexpr (PacketTraceable<SceneT> && PacketRecorder<Recorder>) {
+                           if constexpr (PacketScene<SceneT> && PacketRecorder<Recorder>) {
                                if (options.packets) {
                                    render_tile_packets<SceneT, Recorder, Transmission>(
                                        scene, camera, settings, image, x0, y0, x1, y1, recorder,

@@ -5,8 +5,8 @@
 // At width 1 the answers are the scene's own queries (Scene and EmbreeScene: QueryRay's validity
 // rule and rescaling, the tie rule, Embree's traversal). Packets loop over a brute-force scene's
 // typed object arrays, every shape answering for all lanes at once where it has packet code
-// (simd/packet_shapes.hpp), with the same tie rule. This is the one place the integrator's lane
-// type meets a scene; a scene with its own packet queries adds overloads here.
+// (simd/packet_shapes.hpp), with the same tie rule; a scene with packet queries of its own
+// (EmbreeScene) answers them. This is the one place the integrator's lane type meets a scene.
 
 #include <concepts>
 #include <cstdint>
@@ -27,6 +27,18 @@ concept PacketTraceable = requires(const SceneT& s) {
     s.background;
     s.ambient_light;
 };
+
+/// Scenes that answer packets of rays themselves (EmbreeScene: Embree's packet traversal).
+template <class SceneT, class V>
+concept AnswersPackets = requires(const SceneT& s, const Ray<V>& r, const MaskOf<V>& m, const MaterialOptions& o) {
+    s.template intersect_lanes<V>(r, m);
+    s.template occluded_lanes<V>(r, m);
+    s.template transmittance_lanes<V>(r, m, o);
+};
+
+/// Scenes the integrator can trace in packets.
+template <class SceneT>
+concept PacketScene = PacketTraceable<SceneT> || AnswersPackets<SceneT, Packet<typename SceneT::Scalar>>;
 
 /// Which object of a scene each lane hit: as exact reals in packets (so that they share the ray
 /// lanes' masks), as integers in a single ray.
@@ -55,6 +67,8 @@ LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>
         if (!active) return {infinity<T>(), 0, 0, T(0)};
         const SceneHit<T> h = scene.intersect(ray);
         return {h.t, h.type_index, h.object_index, T(h.surface)};
+    } else if constexpr (AnswersPackets<SceneT, V>) {
+        return scene.template intersect_lanes<V>(ray, active);
     } else {
         const V inf(infinity<T>());
         LaneHits<V> best{select(active, inf, V(-infinity<T>())), V(T(0)), V(T(0)), V(T(0))};
@@ -81,6 +95,8 @@ MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         return active && scene.occluded(ray, T(1));
+    } else if constexpr (AnswersPackets<SceneT, V>) {
+        return scene.template occluded_lanes<V>(ray, active);
     } else {
         MaskOf<V> blocked(false);
         const V tmax = select(active, V(T(1)), V(-infinity<T>()));
@@ -146,6 +162,8 @@ Rgb<V> transmittance_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         return active ? scene.transmittance(ray, T(1), options) : Rgb<T>{T(0)};
+    } else if constexpr (AnswersPackets<SceneT, V>) {
+        return scene.template transmittance_lanes<V>(ray, active, options);
     } else {
         Rgb<V> through(V(T(1)));
         MaskOf<V> opaque = !active;
