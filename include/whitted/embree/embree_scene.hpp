@@ -152,7 +152,8 @@ public:
         std::size_t bytes = std::size_t(std::max<std::int64_t>(0, device_->bytes_in_use()));
         [&]<std::size_t... I>(std::index_sequence<I...>) {
             ((bytes += objects_.template objects<I>().capacity() * sizeof(ObjectType<I>) +
-                       std::get<I>(types_).primitive_to_object.capacity() * sizeof(std::uint32_t)),
+                       std::get<I>(types_).primitive_to_object.capacity() * sizeof(std::uint32_t) +
+                       std::get<I>(types_).shapes.capacity() * sizeof(typename ObjectType<I>::ShapeType)),
              ...);
         }(std::index_sequence_for<Objects...>{});
         return bytes + unbounded_.capacity() * sizeof(Unbounded);
@@ -309,6 +310,10 @@ private:
         RTCIntersectContext context;
 #endif
         Query* lanes;
+        /// Packets only: the lanes' query rays side by side and each lane's current limit, so
+        /// that a callback tests its primitive against all lanes at once.
+        const Ray<Packet<T>>* rays = nullptr;
+        T* limits = nullptr;
 
         explicit QueryContext(Query* queries) : lanes(queries) {
 #if defined(WHITTED_EMBREE4)
@@ -326,11 +331,20 @@ private:
         std::array<QueryRay<T>, std::size_t(W)> rays;
         std::array<Query, std::size_t(W)> lanes;
 
+        Ray<Packet<T>> query_rays;  ///< lane i: rays[i].ray()
+        alignas(64) std::array<T, std::size_t(W)> limits;
+
         template <class P>
         PacketQuery(const Ray<P>& ray, const MaskOf<P>& mask, Mode mode, T caller_tmax)
             : active(lane_flags(mask)),
               rays(each_lane([&](int i) { return QueryRay<T>(lane(ray, i)); })),
-              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })) {}
+              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })) {
+            static_assert(Lanes<P>::size == W);
+            for (int i = 0; i < W; ++i) {
+                set_lane(query_rays.origin, i, rays[std::size_t(i)].ray().origin);
+                set_lane(query_rays.direction, i, rays[std::size_t(i)].ray().direction);
+            }
+        }
         PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`
         PacketQuery& operator=(const PacketQuery&) = delete;
 
@@ -343,11 +357,15 @@ private:
     };
 
     /// Primitive i of a type's geometry is its i-th bounded object; when every object of the
-    /// type is bounded (the usual case) that is object i and no table is kept.
+    /// type is bounded (the usual case) that is object i and no table is kept. The primitives'
+    /// shapes are kept again side by side, in primitive order: a callback then reads a few bytes
+    /// per primitive, not the whole object (measured: 1M spheres, docs/performance.md).
+    template <class O>
     struct TypeData {
         const EmbreeScene* self = nullptr;
         std::uint32_t primitive_count = 0;
         std::vector<std::uint32_t> primitive_to_object;  ///< empty: identity
+        std::vector<typename O::ShapeType> shapes;       ///< of the primitives
         std::uint32_t object(unsigned primitive) const {
             return primitive_to_object.empty() ? primitive : primitive_to_object[primitive];
         }
@@ -407,7 +425,7 @@ private:
 
     template <std::size_t I>
     void add_type() {
-        TypeData& data = std::get<I>(types_);
+        auto& data = std::get<I>(types_);
         data.self = this;
         const auto& list = objects_.template objects<I>();
         std::vector<std::uint32_t> bounded;
@@ -418,6 +436,8 @@ private:
         }
         data.primitive_count = std::uint32_t(bounded.size());
         if (bounded.empty()) return;
+        data.shapes.reserve(bounded.size());
+        for (const std::uint32_t k : bounded) data.shapes.push_back(list[k].shape);
         if (bounded.size() < list.size()) data.primitive_to_object = std::move(bounded);
         RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
         rtcSetGeometryUserPrimitiveCount(geometry, data.primitive_count);
@@ -433,7 +453,7 @@ private:
 
     template <std::size_t I>
     static void bounds_callback(const RTCBoundsFunctionArguments* args) {
-        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        const auto& data = *static_cast<const TypeData<ObjectType<I>>*>(args->geometryUserPtr);
         const auto& object = data.self->objects_.template objects<I>()[data.object(args->primID)];
         const Bounds3<T> b = widened(*object.shape.bounds(), data.self->padding_);
         RTCBounds* out = args->bounds_o;
@@ -450,7 +470,20 @@ private:
     template <std::size_t I>
     bool test_object(std::uint32_t object_index, Query& q) const {
         const auto& object = objects_.template objects<I>()[object_index];
-        const ShapeHit<T> h = object.shape.intersect(*q.ray, q.limit());
+        return take_hit<I>(object_index, object.shape.intersect(*q.ray, q.limit()), q);
+    }
+
+    /// test_object for primitive p of type I's geometry, from the shapes kept side by side.
+    template <std::size_t I>
+    bool test_primitive(const TypeData<ObjectType<I>>& data, unsigned p, Query& q) const {
+        return take_hit<I>(data.object(p), data.shapes[p].intersect(*q.ray, q.limit()), q);
+    }
+
+    /// What the query makes of the object's hit h (found by the scalar or the packet shape code:
+    /// they agree bit for bit). Returns true if Embree should stop (or shorten) the ray.
+    template <std::size_t I>
+    bool take_hit(std::uint32_t object_index, const ShapeHit<T>& h, Query& q) const {
+        const auto& object = objects_.template objects<I>()[object_index];
         if (!h.hit() || !q.in_range(h.t)) return false;
         switch (q.mode) {
             case Mode::nearest:
@@ -481,42 +514,84 @@ private:
         }(std::index_sequence_for<Objects...>{});
     }
 
+    /// A callback's rays, one per lane of the query's packet in order? Then the primitive is
+    /// tested against all of them at once: `valid` as a mask, the limits as a packet.
+    static bool packet_order(const QueryContext& c, const int* valid, RTCRayN* rays, unsigned n, MaskOf<Packet<T>>& lanes) {
+        if (!c.rays || n != unsigned(Lanes<Packet<T>>::size)) return false;
+        for (unsigned k = 0; k < n; ++k) {
+            if (valid[k] && RTCRayN_id(rays, n, k) != k) return false;
+            lanes[int(k)] = valid[k] != 0;
+        }
+        return true;
+    }
+
+    /// The primitive's hits on the lanes of a packet query (`update` applies each taken hit).
+    template <std::size_t I, class Update>
+    void test_packet(const TypeData<ObjectType<I>>& data, unsigned primitive, const QueryContext& c, const MaskOf<Packet<T>>& lanes,
+                     Update&& update) const {
+        using P = Packet<T>;
+        const P limits(c.limits, stdx::vector_aligned);
+        const std::uint32_t object_index = data.object(primitive);
+        const PacketHit<P> h = intersect_packet(data.shapes[primitive], *c.rays, select(lanes, limits, P(-infinity<T>())), lanes);
+        const auto found = lane_flags(lanes && h.t < infinity<T>());
+        for (int k = 0; k < Lanes<P>::size; ++k) {
+            if (!found[std::size_t(k)]) continue;
+            Query& q = c.lanes[k];
+            if (take_hit<I>(object_index, {T(h.t[k]), SurfaceId(T(h.surface[k]))}, q)) update(unsigned(k), q);
+            c.limits[k] = q.limit();
+        }
+    }
+
     template <std::size_t I>
     static void intersect_callback(const RTCIntersectFunctionNArguments* args) {
-        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        const auto& data = *static_cast<const TypeData<ObjectType<I>>*>(args->geometryUserPtr);
         const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
         const unsigned n = args->N;
         RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, n);
         RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, n);
-        const std::uint32_t object = data.object(args->primID);
-        for (unsigned k = 0; k < n; ++k) {
-            if (!args->valid[k]) continue;
-            Query& q = c.lanes[RTCRayN_id(rays, n, k)];
-            if (!data.self->template test_object<I>(object, q)) continue;
+        const auto shorten = [&](unsigned k, const Query& q) {
             RTCRayN_tfar(rays, n, k) = q.prune_distance(q.best.t);
             RTCHitN_geomID(hits, n, k) = args->geomID;
             RTCHitN_primID(hits, n, k) = args->primID;
+        };
+        MaskOf<Packet<T>> lanes(false);
+        if (packet_order(c, args->valid, rays, n, lanes)) {
+            data.self->template test_packet<I>(data, args->primID, c, lanes, shorten);
+            return;
+        }
+        for (unsigned k = 0; k < n; ++k) {
+            if (!args->valid[k]) continue;
+            const unsigned lane = RTCRayN_id(rays, n, k);
+            Query& q = c.lanes[lane];
+            if (data.self->template test_primitive<I>(data, args->primID, q)) shorten(k, q);
+            if (c.limits) c.limits[lane] = q.limit();
         }
     }
 
     template <std::size_t I>
     static void occluded_callback(const RTCOccludedFunctionNArguments* args) {
-        const TypeData& data = *static_cast<const TypeData*>(args->geometryUserPtr);
+        const auto& data = *static_cast<const TypeData<ObjectType<I>>*>(args->geometryUserPtr);
         const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
         const unsigned n = args->N;
-        const std::uint32_t object = data.object(args->primID);
+        const auto stop = [&](unsigned k, const Query& q) {
+            if (q.stop) RTCRayN_tfar(args->ray, n, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+        };
+        MaskOf<Packet<T>> lanes(false);
+        if (packet_order(c, args->valid, args->ray, n, lanes)) {
+            data.self->template test_packet<I>(data, args->primID, c, lanes, stop);
+            return;
+        }
         for (unsigned k = 0; k < n; ++k) {
             if (!args->valid[k]) continue;
             Query& q = c.lanes[RTCRayN_id(args->ray, n, k)];
-            if (data.self->template test_object<I>(object, q) && q.stop)
-                RTCRayN_tfar(args->ray, n, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+            if (data.self->template test_primitive<I>(data, args->primID, q)) stop(k, q);
         }
     }
 
     /// Every bounded object tested in turn, as Scene does: for rays from too far away.
     void test_all_bounded(Query& q) const {
         Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
-            const TypeData& data = std::get<I>(types_);
+            const auto& data = std::get<I>(types_);
             for (std::uint32_t p = 0; p < data.primitive_count && !q.stop; ++p) test_object<I>(data.object(p), q);
         });
     }
@@ -622,7 +697,10 @@ private:
             any_valid = true;
         }
         if (!any_valid) return;
+        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].limit();
         QueryContext c(query.lanes.data());
+        c.rays = &query.query_rays;
+        c.limits = query.limits.data();
         if (query.lanes[0].mode == Mode::nearest) Packet::intersect(valid, rtc_scene_, c.context, rayhit);
         else Packet::occluded(valid, rtc_scene_, c.context, rayhit.ray);
     }
@@ -630,7 +708,7 @@ private:
     Objects_ objects_;
     std::shared_ptr<EmbreeDevice> device_;
     RTCScene rtc_scene_ = nullptr;
-    std::tuple<std::conditional_t<true, TypeData, Objects>...> types_;
+    std::tuple<TypeData<Objects>...> types_;
     std::vector<Unbounded> unbounded_;
     T padding_ = 0;
     Bounds3<T> entry_box_{};  ///< empty: no bounded object
