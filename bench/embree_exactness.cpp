@@ -41,9 +41,9 @@ void sweep_type(const char* name, int rays) {
         }
         auto print = [&](const char* lengths, const sweep::Counts& n) {
             std::printf("%-6s origins %-8s |d| %-12s rays %7ld hits %7ld | nearest %5ld  occluded(t_hit) false %5ld  "
-                        "occluded %5ld  transmittance %5ld\n",
+                        "occluded %5ld  transmittance %5ld  packet lanes %5ld\n",
                         name, distance > 0 ? "1e7 away" : "near", lengths, n.rays, n.hits, n.nearest, n.not_occluded, n.occluded,
-                        n.transmitted);
+                        n.transmitted, n.packet);
         };
         print("1e-6..1e6", near_lengths);
         print("<=1e-18", short_lengths);
