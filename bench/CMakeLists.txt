@@ -10,6 +10,10 @@ if(TARGET whitted::embree)
     target_link_libraries(whitted-embree-exactness PRIVATE whitted::embree whitted_project_options)
 endif()
 
+# lab-full in Tachyon's scene format, for the comparison bench/tachyon.sh runs.
+add_executable(whitted-tachyon-scene tachyon_scene.cpp)
+target_link_libraries(whitted-tachyon-scene PRIVATE whitted::whitted whitted_scenes whitted_project_options)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
     message(STATUS "whitted: Google Benchmark not found; bench/ is not built (install libbenchmark-dev)")
