@@ -62,6 +62,11 @@ private:
     unsigned ftz_, daz_;
 };
 
+/// Packets Embree's packet queries take: 4, 8 or 16 lanes. (Two double lanes, SSE without AVX,
+/// are not one of them: such builds trace Embree scenes one ray at a time.)
+template <class P>
+concept embree_packet_width = is_packet_v<P> && (Lanes<P>::size == 4 || Lanes<P>::size == 8 || Lanes<P>::size == 16);
+
 namespace embree_detail {
 
 /// Embree's packet types and queries for packets of W rays.
@@ -220,7 +225,7 @@ public:
 
     /// Nearest hits of the active lanes (t = +∞ where none).
     template <class P>
-        requires is_packet_v<P>
+        requires embree_packet_width<P>
     LaneHits<P> intersect_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
         PacketQuery<Lanes<P>::size> query(ray, active, Mode::nearest, infinity<T>());
         trace_lanes(query);
@@ -240,7 +245,7 @@ public:
 
     /// Active lanes with something on the ray for 0 < t <= 1 (shadow rays).
     template <class P>
-        requires is_packet_v<P>
+        requires embree_packet_width<P>
     MaskOf<P> occluded_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
         PacketQuery<Lanes<P>::size> query(ray, active, Mode::any, T(1));
         trace_lanes(query);
@@ -251,7 +256,7 @@ public:
 
     /// Light let through each active lane's shadow ray for 0 < t <= 1 (zero where inactive).
     template <class P>
-        requires is_packet_v<P>
+        requires embree_packet_width<P>
     Rgb<P> transmittance_lanes(const Ray<P>& ray, const MaskOf<P>& active, const MaterialOptions& options) const {
         PacketQuery<Lanes<P>::size> query(ray, active, Mode::transmit, T(1));
         for (Query& q : query.lanes) q.options = &options;
