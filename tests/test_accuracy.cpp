@@ -40,7 +40,7 @@ Ray<T> aimed_ray(test::Rng& rng, const Vec3<T>& target, T distance, T direction_
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("sphere hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("sphere hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Reference u = unit_roundoff<T>();
     test::Rng rng(61);
@@ -86,7 +86,7 @@ TEMPLATE_TEST_CASE("sphere hit distances stay within the claimed error bound ove
     CHECK(stats.ratios.size() > 4000u);
 }
 
-TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Reference u = unit_roundoff<T>();
     test::Rng rng(62);
@@ -119,7 +119,7 @@ TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over
     WARN("plane");
 }
 
-TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy][cone]", float, double) {
+TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy][cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Reference u = unit_roundoff<T>();
     test::Rng rng(63);
@@ -197,7 +197,7 @@ std::pair<int, int> reintersection_failures(const S& shape, const Vec3<typename 
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("rays spawned from hit points never find the surface they left, nor tunnel", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("rays spawned from hit points never find the surface they left, nor tunnel", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const int rays = 100000;
     for (double scale : {1e-3, 1.0, 1e4}) {
@@ -248,7 +248,7 @@ double max_difference(const Image& a, const Image& b) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("with error-bound offsets a scene renders the same at 1e-3 and at 1e6", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("with error-bound offsets a scene renders the same at 1e-3 and at 1e6", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Image unit = render_scaled<T>(T(1), RayOffset::error_bound);
     // Powers of two scale every coordinate exactly, so any difference is the offsets' doing.
@@ -260,7 +260,7 @@ TEMPLATE_TEST_CASE("with error-bound offsets a scene renders the same at 1e-3 an
         CHECK(max_difference(unit, render_scaled<T>(T(0x1p-10), RayOffset::fixed_epsilon)) > 1e-3);
 }
 
-TEMPLATE_TEST_CASE("degenerate rays: parallel, grazing, on the surface, tiny and huge directions", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("degenerate rays: parallel, grazing, on the surface, tiny and huge directions", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, 0}, 1);
     // Direction lengths from 1e-10 to 1e10 reach the same point.
@@ -283,7 +283,7 @@ TEMPLATE_TEST_CASE("degenerate rays: parallel, grazing, on the surface, tiny and
     CHECK_FALSE(cone.intersect({{T(0.5), 0, 0}, {1, 0, 1}}, infinity<T>()).hit());
 }
 
-TEMPLATE_TEST_CASE("refraction exactly at and one ulp either side of the critical angle", "[accuracy][refraction]", float, double) {
+TEMPLATE_TEST_CASE("refraction exactly at and one ulp either side of the critical angle", "[accuracy][refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     for (T eta1 : {T(1.0001), T(1.5), T(4), T(1000)}) {
         const T eta2 = T(1);
@@ -313,7 +313,7 @@ TEMPLATE_TEST_CASE("refraction exactly at and one ulp either side of the critica
     CHECK(-dense.direction.z == Approx(1.0).epsilon(1e-6));
 }
 
-TEMPLATE_TEST_CASE("bad values: rays with NaN or infinite parts answer no hit; constructors reject bad shapes", "[accuracy]", float, double) {
+TEMPLATE_TEST_CASE("bad values: rays with NaN or infinite parts answer no hit; constructors reject bad shapes", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
     const Sphere<T> sphere({0, 0, 0}, 1);
@@ -376,7 +376,7 @@ Reference placed_cone_bound(const Transform<Reference>& xf, const Ray<Reference>
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("placed cones and CSG solids: hit distances within their claimed bounds", "[accuracy][csg]", float, double) {
+TEMPLATE_TEST_CASE("placed cones and CSG solids: hit distances within their claimed bounds", "[accuracy][csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(81);
     ErrorStats cone_stats, lens_stats, bite_stats;

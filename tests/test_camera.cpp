@@ -4,9 +4,11 @@
 
 #include <whitted/render/camera.hpp>
 
+#include "test_scalars.hpp"
+
 using namespace whitted;
 
-TEMPLATE_TEST_CASE("the centre ray looks at the target and rays are unit length", "[camera]", float, double) {
+TEMPLATE_TEST_CASE("the centre ray looks at the target and rays are unit length", "[camera]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Camera<T> cam({4, -3, 2}, {0, 0, 1}, T(0.8), T(1.5));
     const Ray<T> centre = cam.ray(T(0.5), T(0.5));
@@ -14,7 +16,7 @@ TEMPLATE_TEST_CASE("the centre ray looks at the target and rays are unit length"
     CHECK(length(cam.ray(T(0.1), T(0.9)).direction) == Approx(1.0));
 }
 
-TEMPLATE_TEST_CASE("the film spans the vertical field of view and the aspect ratio", "[camera]", float, double) {
+TEMPLATE_TEST_CASE("the film spans the vertical field of view and the aspect ratio", "[camera]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const T fov = T(0.9), aspect = T(2);
     const Camera<T> cam({0, -5, 0}, {0, 0, 0}, fov, aspect);
@@ -29,7 +31,7 @@ TEMPLATE_TEST_CASE("the film spans the vertical field of view and the aspect rat
     CHECK(right.x > T(0));
 }
 
-TEMPLATE_TEST_CASE("the orbit rig keeps its distance and clamps its pitch", "[camera]", float, double) {
+TEMPLATE_TEST_CASE("the orbit rig keeps its distance and clamps its pitch", "[camera]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     OrbitRig<T> rig;
     rig.target = {1, 2, 3};

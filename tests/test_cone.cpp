@@ -17,7 +17,7 @@ template <class T>
 T f(const Vec3<T>& p) { return p.x * p.x + p.y * p.y - p.z * p.z; }
 }  // namespace
 
-TEMPLATE_TEST_CASE("rays along the cone's axis meet it at the apex", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("rays along the cone's axis meet it at the apex", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     // From inside, downwards: the only boundary ahead is the apex.
@@ -31,7 +31,7 @@ TEMPLATE_TEST_CASE("rays along the cone's axis meet it at the apex", "[cone]", f
     CHECK(n == Vec3<T>{0, 0, -1});
 }
 
-TEMPLATE_TEST_CASE("oblique rays hit the cone at the hand-derived roots", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("oblique rays hit the cone at the hand-derived roots", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     // Horizontal at z = 2 from x = −5: the cone spans |x| <= 2, so t = 3 and t = 7.
@@ -47,7 +47,7 @@ TEMPLATE_TEST_CASE("oblique rays hit the cone at the hand-derived roots", "[cone
     CHECK(hit<T>(cone, {0, -3, 1}, {0, 1, T(0.5)}).t == Approx(4.0 / 3.0));
 }
 
-TEMPLATE_TEST_CASE("rays parallel to a generator line take the linear case", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("rays parallel to a generator line take the linear case", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     // From outside: (−3 + t, 0, t) has f = 9 − 6t, entering at t = 1.5.
@@ -58,7 +58,7 @@ TEMPLATE_TEST_CASE("rays parallel to a generator line take the linear case", "[c
     CHECK(hit<T>(cone, {0, 0, 1}, {-1, 0, -1}).t == Approx(0.5));
 }
 
-TEMPLATE_TEST_CASE("rays through the apex enter the upper nappe there", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("rays through the apex enter the upper nappe there", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     // Steeper than the cone, through the apex at t = 1: f = −3(t − 1)² <= 0 everywhere,
@@ -71,7 +71,7 @@ TEMPLATE_TEST_CASE("rays through the apex enter the upper nappe there", "[cone]"
     if (!touch.empty()) CHECK(touch.spans[0].exit.t - touch.spans[0].enter.t <= T(1e-3));
 }
 
-TEMPLATE_TEST_CASE("tangent rays touch the cone along a generator, rays beside it miss", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("tangent rays touch the cone along a generator, rays beside it miss", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     // In the tangent plane x = z, crossing the generator (s, 0, s) at (2, 0, 2): f = y².
@@ -82,7 +82,7 @@ TEMPLATE_TEST_CASE("tangent rays touch the cone along a generator, rays beside i
     CHECK(hit<T>(cone, {T(1.99), -3, 2}, {0, 1, 0}).hit());
 }
 
-TEMPLATE_TEST_CASE("rays that only meet the lower nappe miss", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("rays that only meet the lower nappe miss", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     CHECK_FALSE(hit<T>(cone, {-5, 0, -2}, {1, 0, 0}).hit());
@@ -90,14 +90,14 @@ TEMPLATE_TEST_CASE("rays that only meet the lower nappe miss", "[cone]", float, 
     CHECK(cone.spans({{-5, 0, -2}, {1, 0, 0}}).empty());
 }
 
-TEMPLATE_TEST_CASE("rays starting inside the cone hit it on the way out", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("rays starting inside the cone hit it on the way out", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     CHECK(hit<T>(cone, {0, 0, 2}, {1, 0, 0}).t == Approx(2.0));
     CHECK(hit<T>(cone, {0, 0, 2}, {0, 0, 1}).hit() == false);  // up the axis: inside forever
 }
 
-TEMPLATE_TEST_CASE("cone normals match the numerical gradient of f", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("cone normals match the numerical gradient of f", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     test::Rng rng(21);
@@ -115,7 +115,7 @@ TEMPLATE_TEST_CASE("cone normals match the numerical gradient of f", "[cone]", f
     }
 }
 
-TEMPLATE_TEST_CASE("the cone's inside test is the sign of f on the upper half", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("the cone's inside test is the sign of f on the upper half", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Cone<T> cone;
     test::Rng rng(22);
@@ -126,7 +126,7 @@ TEMPLATE_TEST_CASE("the cone's inside test is the sign of f on the upper half", 
     CHECK_FALSE(cone.contains({0, 0, -1}));  // inside the mirror nappe: not in the solid
 }
 
-TEMPLATE_TEST_CASE("random hits on a placed cone lie on its surface", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("random hits on a placed cone lie on its surface", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(23);
     int hits = 0;
@@ -147,7 +147,7 @@ TEMPLATE_TEST_CASE("random hits on a placed cone lie on its surface", "[cone]", 
     CHECK(hits > 300);
 }
 
-TEMPLATE_TEST_CASE("the finite cone is bounded by its base, the infinite one is not", "[cone][csg]", float, double) {
+TEMPLATE_TEST_CASE("the finite cone is bounded by its base, the infinite one is not", "[cone][csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_FALSE(Cone<T>{}.bounds().has_value());
     const FiniteCone<T> finite = finite_cone<T>(T(2));
@@ -177,7 +177,7 @@ TEMPLATE_TEST_CASE("the finite cone is bounded by its base, the infinite one is 
     }
 }
 
-TEMPLATE_TEST_CASE("the finite cone's base is hit from below with the downward normal", "[cone][csg]", float, double) {
+TEMPLATE_TEST_CASE("the finite cone's base is hit from below with the downward normal", "[cone][csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const FiniteCone<T> cone = finite_cone<T>();
     // From above, down the axis: the base cap at z = 1 first.
@@ -194,7 +194,7 @@ TEMPLATE_TEST_CASE("the finite cone's base is hit from below with the downward n
     CHECK_FALSE(cone.intersect({{-3, 0, T(1.5)}, {1, 0, 0}}, infinity<T>()).hit());
 }
 
-TEMPLATE_TEST_CASE("a NaN or infinite ray meets neither the cone nor the finite cone", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("a NaN or infinite ray meets neither the cone nor the finite cone", "[cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = infinity<T>();
     const Cone<T> cone;
@@ -208,7 +208,7 @@ TEMPLATE_TEST_CASE("a NaN or infinite ray meets neither the cone nor the finite 
     }
 }
 
-TEMPLATE_TEST_CASE("a finite cone needs a positive finite height", "[cone][csg]", float, double) {
+TEMPLATE_TEST_CASE("a finite cone needs a positive finite height", "[cone][csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_THROWS_WITH(finite_cone<T>(T(0)), Catch::Contains("height"));
     CHECK_THROWS_WITH(finite_cone<T>(T(-1)), Catch::Contains("height"));
@@ -217,7 +217,7 @@ TEMPLATE_TEST_CASE("a finite cone needs a positive finite height", "[cone][csg]"
     CHECK_NOTHROW(finite_cone<T>(T(1e-3)));
 }
 
-TEMPLATE_TEST_CASE("a placed cone hit from 1e7 away lands on its surface", "[cone]", float, double) {
+TEMPLATE_TEST_CASE("a placed cone hit from 1e7 away lands on its surface", "[cone]", WHITTED_TEST_SCALARS) {
     // The quadratic solved at the far origin would put the hit ~0.6 units off in double; the
     // placed shape moves the ray up to its bounds first.
     using T = TestType;

@@ -126,7 +126,7 @@ void check_against_sampling(Make make, unsigned seed) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("CSG hits equal the first membership change found by dense sampling", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("CSG hits equal the first membership change found by dense sampling", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     SECTION("intersection") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_intersection<U>(p); }, 31); }
     SECTION("union") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_union<U>(p); }, 32); }
@@ -135,7 +135,7 @@ TEMPLATE_TEST_CASE("CSG hits equal the first membership change found by dense sa
     SECTION("three-level nesting") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_nested<U>(p); }, 35); }
 }
 
-TEMPLATE_TEST_CASE("CSG laws: A − A is empty, A ∩ A is A, A ∪ B is B ∪ A", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("CSG laws: A − A is empty, A ∩ A is A, A ∪ B is B ∪ A", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(36);
     for (int i = 0; i < 2000; ++i) {
@@ -153,7 +153,7 @@ TEMPLATE_TEST_CASE("CSG laws: A − A is empty, A ∩ A is A, A ∪ B is B ∪ A
     }
 }
 
-TEMPLATE_TEST_CASE("the normal of a subtracted operand is flipped", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("the normal of a subtracted operand is flipped", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // A unit sphere with a bite of radius ½ taken out at +x.
     const Difference<Sphere<T>, Sphere<T>> bitten(Sphere<T>({0, 0, 0}, 1), Sphere<T>({1, 0, 0}, T(0.5)));
@@ -168,7 +168,7 @@ TEMPLATE_TEST_CASE("the normal of a subtracted operand is flipped", "[csg]", flo
     CHECK_FALSE(bitten.contains({T(0.8), 0, 0}));
 }
 
-TEMPLATE_TEST_CASE("a lens is the intersection of two spheres", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("a lens is the intersection of two spheres", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Intersection<Sphere<T>, Sphere<T>> lens(Sphere<T>({0, 0, T(-0.6)}, 1), Sphere<T>({0, 0, T(0.6)}, 1));
     // Along the axis it spans z in [−0.4, 0.4].
@@ -185,7 +185,7 @@ TEMPLATE_TEST_CASE("a lens is the intersection of two spheres", "[csg]", float, 
     CHECK(lens.bounds()->upper.z == Approx(0.4));
 }
 
-TEMPLATE_TEST_CASE("a union of disjoint spheres has two spans and bounds around both", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("a union of disjoint spheres has two spans and bounds around both", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Union<Sphere<T>, Sphere<T>> pair(Sphere<T>({0, 0, 0}, 1), Sphere<T>({4, 0, 0}, 1));
     const auto spans = pair.spans({{-3, 0, 0}, {1, 0, 0}});
@@ -200,7 +200,7 @@ TEMPLATE_TEST_CASE("a union of disjoint spheres has two spans and bounds around 
     CHECK(touching.spans({{-3, 0, 0}, {1, 0, 0}}).count == 1);
 }
 
-TEMPLATE_TEST_CASE("A minus a copy of A computed another way never hits, and A ∩ A′ is still A", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("A minus a copy of A computed another way never hits, and A ∩ A′ is still A", "[csg]", WHITTED_TEST_SCALARS) {
     // A′ is A rotated about its own centre: the same solid, whose spans differ from A's by
     // rounding only. The slivers between them are no thicker than the error bounds of their ends.
     using T = TestType;
@@ -235,7 +235,7 @@ TEMPLATE_TEST_CASE("A minus a copy of A computed another way never hits, and A �
     }
 }
 
-TEMPLATE_TEST_CASE("a thin but real shell is not taken for a sliver", "[csg]", float, double) {
+TEMPLATE_TEST_CASE("a thin but real shell is not taken for a sliver", "[csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // A shell of thickness 1e-3 (far above rounding) between two concentric spheres.
     const T thickness = T(1e-3);

@@ -60,7 +60,7 @@ void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typ
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", float, double) {
+TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK(differing_pixels(scenes::make_lab_demo<T>(0.3)) == 0);
     CHECK(differing_pixels(scenes::make_lab_cone<T>(0)) == 0);
@@ -69,7 +69,7 @@ TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", 
     CHECK(differing_pixels(scenes::make_csg_gallery<T>(0)) == 0);
 }
 
-TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embree]", float, double) {
+TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     for (std::size_t n : {1u, 10u, 300u, 3000u}) {
         INFO("spheres:" << n);
@@ -77,7 +77,7 @@ TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embr
     }
 }
 
-TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[embree]", float, double) {
+TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     {
         auto lab = scenes::make_lab_full<T>(0.3);
@@ -95,7 +95,7 @@ TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[
     }
 }
 
-TEMPLATE_TEST_CASE("tinted shadows through Embree count each transparent object once", "[embree]", float, double) {
+TEMPLATE_TEST_CASE("tinted shadows through Embree count each transparent object once", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     using Glass = Object<Sphere<T>, GlassMaterial<T>>;
     Scene<T, Glass> scene;

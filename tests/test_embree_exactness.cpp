@@ -50,7 +50,7 @@ sweep::Ball<T> ball(const Vec3<T>& c, T r) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("EmbreeScene agrees with Scene hit for hit over scales, far origins and direction lengths",
-                   "[embree][exact]", float, double) {
+                   "[embree][exact]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // The packet comparison runs wherever Embree takes this build's packets (4, 8, 16 lanes).
     static_assert(AnswersPackets<Accelerated<T>, Packet<T>> == embree_packet_width<Packet<T>>);
@@ -64,7 +64,7 @@ TEMPLATE_TEST_CASE("EmbreeScene agrees with Scene hit for hit over scales, far o
     CHECK(n.packet == 0);  // Embree's packet traversal: every lane as its scalar query
 }
 
-TEMPLATE_TEST_CASE("float boxes hold spheres a few ulps wide and spheres at 1e6 and 1e7", "[embree][exact]", float, double) {
+TEMPLATE_TEST_CASE("float boxes hold spheres a few ulps wide and spheres at 1e6 and 1e7", "[embree][exact]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     sweep::MixedScene<T> s;
     add_crowd(s, {-50, -50, -50}, 10);
@@ -132,7 +132,7 @@ TEST_CASE("double rays from 1e7 away find the nearest object, not one behind it"
     CHECK(embree.occluded(ray, a.t));
 }
 
-TEMPLATE_TEST_CASE("every finite non-zero direction is valid in both scenes, and no ray aborts", "[embree][exact]", float, double) {
+TEMPLATE_TEST_CASE("every finite non-zero direction is valid in both scenes, and no ray aborts", "[embree][exact]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     sweep::MixedScene<T> s;
     add_crowd(s, {-40, -40, 0}, 10);
@@ -163,7 +163,7 @@ TEMPLATE_TEST_CASE("every finite non-zero direction is valid in both scenes, and
     }
 }
 
-TEMPLATE_TEST_CASE("hits both scenes agree on are the true nearest hits (long-double oracle)", "[embree][exact]", float, double) {
+TEMPLATE_TEST_CASE("hits both scenes agree on are the true nearest hits (long-double oracle)", "[embree][exact]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     using L = long double;
     // Spheres only: the oracle solves each sphere's quadratic in long double on the very same

@@ -29,7 +29,7 @@ template <class T>
 T luminance(const Rgb<T>& c) { return (c.r + c.g + c.b) / T(3); }
 }  // namespace
 
-TEMPLATE_TEST_CASE("a floor point behind a sphere as seen from the light is in shadow", "[integrator]", float, double) {
+TEMPLATE_TEST_CASE("a floor point behind a sphere as seen from the light is in shadow", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Ball<T>, Ground<T>> scene;
     scene.add(Ball<T>{Sphere<T>({0, 0, 2}, 1), SimpleMaterial<T>(matte(Rgb<T>(1))), "ball"});
@@ -50,7 +50,7 @@ TEMPLATE_TEST_CASE("a floor point behind a sphere as seen from the light is in s
     CHECK(luminance(trace(scene, to_lit, with)) == Approx(luminance(trace(scene, to_lit, without))));
 }
 
-TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its reflectivity", "[integrator]", float, double) {
+TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its reflectivity", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Ball<T>> scene;
     const T kr = T(0.5);
@@ -72,7 +72,7 @@ TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its refl
     CHECK((with.r - without.r) == Approx(kr * seen.r).epsilon(1e-3));
 }
 
-TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflections off", "[integrator]", float, double) {
+TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflections off", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_demo<T>(0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
@@ -93,7 +93,7 @@ TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflecti
     CHECK(a.pixels() != d.pixels());
 }
 
-TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "[integrator]", float, double) {
+TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(6);
     Image image(24, 18);
@@ -114,7 +114,7 @@ TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "
     }
 }
 
-TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the tile size", "[render]", float, double) {
+TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the tile size", "[render]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_demo<T>(0.7);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
@@ -147,7 +147,7 @@ TEST_CASE("invalid settings are rejected before rendering", "[render]") {
     CHECK_THROWS_WITH(render(lab.scene, lab.rig.camera(1.0f), bad, image), Catch::Contains("max_depth"));
 }
 
-TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes", "[render][ray_tree]", float, double) {
+TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_glass<T>(0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
@@ -199,7 +199,7 @@ TEST_CASE("pixel samples are stratified, deterministic and centred for one sampl
     }
 }
 
-TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample image", "[render][spp]", float, double) {
+TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample image", "[render][spp]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_demo<T>(0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));

@@ -10,6 +10,8 @@
 #include <whitted/shape/plane.hpp>
 #include <whitted/shape/sphere.hpp>
 
+#include "test_scalars.hpp"
+
 namespace whitted::test {
 
 /// The object types most tests build scenes from.

@@ -31,7 +31,7 @@ WoodParameters<T> clean_rings(T c = T(4)) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("blending lighting properties interpolates every coefficient", "[materials]", float, double) {
+TEMPLATE_TEST_CASE("blending lighting properties interpolates every coefficient", "[materials]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto a = props<T>(T(0.2), T(10), T(0));
     const auto b = props<T>(T(0.8), T(50), T(0.5));
@@ -43,7 +43,7 @@ TEMPLATE_TEST_CASE("blending lighting properties interpolates every coefficient"
     CHECK(mid.reflectivity == Approx(0.125));
 }
 
-TEMPLATE_TEST_CASE("the piecewise-linear map is exact at its knots and linear between them", "[materials]", float, double) {
+TEMPLATE_TEST_CASE("the piecewise-linear map is exact at its knots and linear between them", "[materials]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     using Knot = typename PiecewiseLinearMap<T>::Knot;
     const auto k0 = props<T>(T(0.1), T(5), T(0)), k1 = props<T>(T(0.5), T(20), T(0.2)), k2 = props<T>(T(0.9), T(80), T(0.4));
@@ -80,7 +80,7 @@ TEST_CASE("a map with unordered knots or bad properties is rejected", "[material
     CHECK_THROWS_WITH(SimpleMaterial<double>(bad), Catch::Contains("diffuse"));
 }
 
-TEMPLATE_TEST_CASE("the marble field lies in [0, 1] and its octaves setting changes it", "[materials]", float, double) {
+TEMPLATE_TEST_CASE("the marble field lies in [0, 1] and its octaves setting changes it", "[materials]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const MarbleField<T> field;
     test::Rng rng(12);
@@ -97,7 +97,7 @@ TEMPLATE_TEST_CASE("the marble field lies in [0, 1] and its octaves setting chan
     CHECK(changed > 2500);
 }
 
-TEMPLATE_TEST_CASE("the wood blend rises inside a ring and drops at ring boundaries", "[materials][wood]", float, double) {
+TEMPLATE_TEST_CASE("the wood blend rises inside a ring and drops at ring boundaries", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     for (T jitter : {T(0), T(0.25), T(0.7)}) {
         WoodParameters<T> params = clean_rings<T>();
@@ -127,7 +127,7 @@ TEMPLATE_TEST_CASE("the wood blend rises inside a ring and drops at ring boundar
     }
 }
 
-TEMPLATE_TEST_CASE("ring boundaries follow the profile c·r^p, narrower towards the pith", "[materials][wood]", float, double) {
+TEMPLATE_TEST_CASE("ring boundaries follow the profile c·r^p, narrower towards the pith", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     WoodParameters<T> params = clean_rings<T>(T(6));
     params.ring_exponent = T(0.7);
@@ -152,7 +152,7 @@ TEMPLATE_TEST_CASE("ring boundaries follow the profile c·r^p, narrower towards 
         CHECK(boundaries[k + 1] - boundaries[k] > boundaries[k] - boundaries[k - 1]);
 }
 
-TEMPLATE_TEST_CASE("year jitter makes ring widths vary around the profile", "[materials][wood]", float, double) {
+TEMPLATE_TEST_CASE("year jitter makes ring widths vary around the profile", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     WoodParameters<T> params = clean_rings<T>(T(8));
     params.ring_exponent = T(1);  // equal rings of width 1/8 without jitter
@@ -178,7 +178,7 @@ TEMPLATE_TEST_CASE("year jitter makes ring widths vary around the profile", "[ma
     CHECK(widest > T(1.15) * narrowest);  // the jitter is visible
 }
 
-TEMPLATE_TEST_CASE("wood rings follow the object when it is moved and rotated", "[materials][wood]", float, double) {
+TEMPLATE_TEST_CASE("wood rings follow the object when it is moved and rotated", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Wood<T> wood = scenes::lab_wood<T>();
     const Transform<T> place = Transform<T>::translation({5, -2, 1}) * Transform<T>::rotation({1, 2, 3}, T(0.9));
@@ -196,7 +196,7 @@ TEMPLATE_TEST_CASE("wood rings follow the object when it is moved and rotated", 
     }
 }
 
-TEMPLATE_TEST_CASE("the sawtooth holds for negative coordinates", "[materials][wood]", float, double) {
+TEMPLATE_TEST_CASE("the sawtooth holds for negative coordinates", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Wood<T> wood = scenes::lab_wood<T>(clean_rings<T>());
     test::Rng rng(14);

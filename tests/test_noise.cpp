@@ -9,7 +9,7 @@
 
 using namespace whitted;
 
-TEMPLATE_TEST_CASE("noise is zero at every lattice point", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise is zero at every lattice point", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(42);
     for (int x = -300; x <= 300; x += 7)
@@ -20,7 +20,7 @@ TEMPLATE_TEST_CASE("noise is zero at every lattice point", "[noise]", float, dou
         }
 }
 
-TEMPLATE_TEST_CASE("noise stays within its stated range and uses most of it", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise stays within its stated range and uses most of it", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(3);
     test::Rng rng(7);
@@ -42,7 +42,7 @@ TEMPLATE_TEST_CASE("noise stays within its stated range and uses most of it", "[
     CHECK(lo3 < T(-0.7));
 }
 
-TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the period", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the period", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(5);
     test::Rng rng(8);
@@ -60,7 +60,7 @@ TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the p
     }
 }
 
-TEMPLATE_TEST_CASE("the 1-D noise slope is at most 1.35, which bounds the wood jitter", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("the 1-D noise slope is at most 1.35, which bounds the wood jitter", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(7);  // the wood's default seed
     double max_slope = 0;
@@ -75,7 +75,7 @@ TEMPLATE_TEST_CASE("the 1-D noise slope is at most 1.35, which bounds the wood j
     CHECK(max_slope > 0.5);
 }
 
-TEMPLATE_TEST_CASE("noise is deterministic for a seed and differs between seeds", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise is deterministic for a seed and differs between seeds", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> a(11), b(11), c(12);
     int differ = 0;
@@ -88,7 +88,7 @@ TEMPLATE_TEST_CASE("noise is deterministic for a seed and differs between seeds"
     CHECK(differ > 900);
 }
 
-TEMPLATE_TEST_CASE("noise has mean near zero", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise has mean near zero", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(13);
     test::Rng rng(10);
@@ -105,7 +105,7 @@ TEMPLATE_TEST_CASE("noise has mean near zero", "[noise]", float, double) {
     CHECK(sd > 0.1);
 }
 
-TEMPLATE_TEST_CASE("noise is finite everywhere, with no overflow far from the origin", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("noise is finite everywhere, with no overflow far from the origin", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(17);
     const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
@@ -131,7 +131,7 @@ TEST_CASE("far from the origin double keeps the pattern that float loses", "[noi
     for (float f : {0.125f, 0.3f, 0.77f}) CHECK(nf(1e9f + f, 0.0f, 0.0f) == 0.0f);
 }
 
-TEMPLATE_TEST_CASE("fractal sums are bounded by the sum of their amplitudes", "[noise]", float, double) {
+TEMPLATE_TEST_CASE("fractal sums are bounded by the sum of their amplitudes", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(23);
     test::Rng rng(11);

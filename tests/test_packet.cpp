@@ -77,7 +77,7 @@ TEST_CASE("packet pow is as accurate as float evaluation of y·log2 x allows", "
 }
 
 TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-finite lanes too", "[packet][noise]",
-                   float, double) {
+                   WHITTED_TEST_SCALARS) {
     using T = TestType;
     using P = Packet<T>;
     const PerlinNoise<T> noise(3);
@@ -111,7 +111,7 @@ TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-
 }
 
 TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes and transformed spheres", "[packet]",
-                   float, double) {
+                   WHITTED_TEST_SCALARS) {
     using T = TestType;
     using P = Packet<T>;
     const Sphere<T> sphere({T(0.5), T(-0.2), T(0.3)}, T(1.2));
@@ -151,7 +151,7 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
     check_shape(standing_cone<T>({}, T(1)));  // lane by lane through the scalar code
 }
 
-TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, glass included", "[packet][render]", float, double) {
+TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, glass included", "[packet][render]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // Otherwise render() would quietly take the scalar path twice and this test could not fail.
     static_assert(PacketTraceable<scenes::DemoScene<T>> && PacketTraceable<scenes::ConeScene<T>> &&
@@ -240,7 +240,7 @@ bool same_bits(T a, T b) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the scalar hits, bit for bit", "[packet][csg][cone]",
-                   float, double) {
+                   WHITTED_TEST_SCALARS) {
     using T = TestType;
     using P = Packet<T>;
     using Sph = Sphere<T>;

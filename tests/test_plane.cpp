@@ -8,7 +8,7 @@
 
 using namespace whitted;
 
-TEMPLATE_TEST_CASE("a ray hits a plane at the analytic distance from either side", "[plane]", float, double) {
+TEMPLATE_TEST_CASE("a ray hits a plane at the analytic distance from either side", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Plane<T> floor({0, 0, 2}, {0, 0, 1});  // z = 1, normal length 2 is normalised
     CHECK(floor.intersect({{0, 0, 5}, {0, 0, -1}}, infinity<T>()).t == Approx(4.0));
@@ -17,7 +17,7 @@ TEMPLATE_TEST_CASE("a ray hits a plane at the analytic distance from either side
     CHECK(floor.intersect({{0, 0, 3}, {1, 0, -1}}, infinity<T>()).t == Approx(2.0));
 }
 
-TEMPLATE_TEST_CASE("rays parallel to or leaving a plane miss it", "[plane]", float, double) {
+TEMPLATE_TEST_CASE("rays parallel to or leaving a plane miss it", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Plane<T> floor({0, 0, 1}, {0, 0, 0});
     CHECK_FALSE(floor.intersect({{0, 0, 1}, {1, 0, 0}}, infinity<T>()).hit());
@@ -26,7 +26,7 @@ TEMPLATE_TEST_CASE("rays parallel to or leaving a plane miss it", "[plane]", flo
     CHECK_FALSE(floor.intersect({{0, 0, 1}, {0, 0, -1}}, T(0.5)).hit());
 }
 
-TEMPLATE_TEST_CASE("a plane's spans are the half-line below it", "[plane]", float, double) {
+TEMPLATE_TEST_CASE("a plane's spans are the half-line below it", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Plane<T> floor({0, 0, 1}, {0, 0, 0});
     const auto down = floor.spans({{0, 0, 2}, {0, 0, -1}});
@@ -39,7 +39,7 @@ TEMPLATE_TEST_CASE("a plane's spans are the half-line below it", "[plane]", floa
     CHECK(floor.spans({{0, 0, 1}, {1, 0, 0}}).empty());
 }
 
-TEMPLATE_TEST_CASE("a plane's normal, inside test and local frame", "[plane]", float, double) {
+TEMPLATE_TEST_CASE("a plane's normal, inside test and local frame", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Plane<T> p({1, 1, 0}, {1, 0, 0});
     const Vec3<T> n = p.normal({0, 0, 0});
@@ -54,7 +54,7 @@ TEMPLATE_TEST_CASE("a plane's normal, inside test and local frame", "[plane]", f
     CHECK_FALSE(p.bounds().has_value());
 }
 
-TEMPLATE_TEST_CASE("a plane with a zero normal is rejected", "[plane]", float, double) {
+TEMPLATE_TEST_CASE("a plane with a zero normal is rejected", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_THROWS_WITH(Plane<T>({0, 0, 0}, {0, 0, 0}), Catch::Contains("normal"));
     CHECK_THROWS(Plane<T>({0, 0, std::numeric_limits<T>::infinity()}, {0, 0, 0}));

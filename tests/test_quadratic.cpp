@@ -16,7 +16,7 @@ Reference relative_error(T got, Reference want) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("quadratic roots of well separated equations are accurate to a few ulps", "[quadratic]", float, double) {
+TEMPLATE_TEST_CASE("quadratic roots of well separated equations are accurate to a few ulps", "[quadratic]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(3);
     const Reference tolerance = 4 * Reference(std::numeric_limits<T>::epsilon());
@@ -40,7 +40,7 @@ TEMPLATE_TEST_CASE("quadratic roots of well separated equations are accurate to 
     }
 }
 
-TEMPLATE_TEST_CASE("the small root survives where the textbook formula cancels", "[quadratic]", float, double) {
+TEMPLATE_TEST_CASE("the small root survives where the textbook formula cancels", "[quadratic]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // t² − 2e4·t + 1 = 0: roots 1e4 ± sqrt(1e8 − 1), the small one ≈ 5e-5.
     const QuadraticRoots<T> roots = solve_quadratic(T(1), T(-1e4), T(1));
@@ -52,7 +52,7 @@ TEMPLATE_TEST_CASE("the small root survives where the textbook formula cancels",
     if constexpr (std::is_same_v<T, float>) CHECK(relative_error(textbook, exact_small) > Reference(0.1));
 }
 
-TEMPLATE_TEST_CASE("a vanishing quadratic coefficient gives the linear root", "[quadratic]", float, double) {
+TEMPLATE_TEST_CASE("a vanishing quadratic coefficient gives the linear root", "[quadratic]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const QuadraticRoots<T> roots = solve_quadratic(T(0), T(2), T(-8));  // 4t − 8 = 0
     REQUIRE(roots.real);
@@ -61,13 +61,13 @@ TEMPLATE_TEST_CASE("a vanishing quadratic coefficient gives the linear root", "[
     CHECK_FALSE(solve_quadratic(T(0), T(0), T(1)).real);
 }
 
-TEMPLATE_TEST_CASE("negative discriminants and NaN coefficients have no real root", "[quadratic]", float, double) {
+TEMPLATE_TEST_CASE("negative discriminants and NaN coefficients have no real root", "[quadratic]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_FALSE(solve_quadratic(T(1), T(0), T(1)).real);
     CHECK_FALSE(solve_quadratic(T(1), std::numeric_limits<T>::quiet_NaN(), T(1)).real);
 }
 
-TEMPLATE_TEST_CASE("a double root is found once the discriminant is exactly zero", "[quadratic]", float, double) {
+TEMPLATE_TEST_CASE("a double root is found once the discriminant is exactly zero", "[quadratic]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const QuadraticRoots<T> roots = solve_quadratic(T(1), T(-3), T(9));  // (t − 3)²
     REQUIRE(roots.real);

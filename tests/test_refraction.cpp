@@ -68,7 +68,7 @@ T sin_between(const Vec3<T>& a, const Vec3<T>& n) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("refracted rays obey Snell's law over the whole range of angles", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("refracted rays obey Snell's law over the whole range of angles", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Vec3<T> n{0, 0, 1};
     const T tolerance = std::is_same_v<T, float> ? T(2e-6) : T(1e-14);
@@ -94,7 +94,7 @@ TEMPLATE_TEST_CASE("refracted rays obey Snell's law over the whole range of angl
     }
 }
 
-TEMPLATE_TEST_CASE("just below the critical angle the ray refracts, just above it reflects totally", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("just below the critical angle the ray refracts, just above it reflects totally", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const T eta1 = T(1.5), eta2 = T(1);
     const T critical = std::asin(eta2 / eta1);
@@ -108,7 +108,7 @@ TEMPLATE_TEST_CASE("just below the critical angle the ray refracts, just above i
     CHECK(fresnel_reflectance(FresnelModel::none, at(critical + delta), eta1, eta2) == T(1));
 }
 
-TEMPLATE_TEST_CASE("Fresnel models agree at normal incidence and differ at grazing angles", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("Fresnel models agree at normal incidence and differ at grazing angles", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Vec3<T> n{0, 0, 1};
     const Refracted<T> normal = refract(Vec3<T>{0, 0, -1}, n, T(1), T(1.5));
@@ -129,7 +129,7 @@ TEMPLATE_TEST_CASE("Fresnel models agree at normal incidence and differ at grazi
     CHECK(length(same.direction - normalize(Vec3<T>{1, 2, -3})) <= T(1e-6));
 }
 
-TEMPLATE_TEST_CASE("a ray through the centre of a glass sphere goes straight through", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("a ray through the centre of a glass sphere goes straight through", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Glass<T>> scene;
     scene.add(Glass<T>{Sphere<T>({0, 0, 0}, 1), GlassMaterial<T>(pure_glass<T>(T(1.5))), "glass"});
@@ -146,7 +146,7 @@ TEMPLATE_TEST_CASE("a ray through the centre of a glass sphere goes straight thr
     CHECK(log.boundaries[1].eta_to == T(1));
 }
 
-TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount", "[refraction][csg]", float, double) {
+TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount", "[refraction][csg]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // The slab 0 <= z <= d as the intersection of two half-spaces.
     const T thickness = T(0.5), n = T(1.5);
@@ -180,7 +180,7 @@ TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount
     }
 }
 
-TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transparency weights", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transparency weights", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_demo<T>(0.3);
     Scene<T, scenes::MirrorBall<T>, scenes::MarbleFloor<T>, scenes::WoodBall<T>, Glass<T>> with;
@@ -209,7 +209,7 @@ TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transp
     CHECK(differing <= int(plain.pixels().size()) / 50);
 }
 
-TEMPLATE_TEST_CASE("nested media give the right pair of indices at each boundary", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("nested media give the right pair of indices at each boundary", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Glass<T>> scene;
     scene.add(Glass<T>{Sphere<T>({0, 0, 0}, 2), GlassMaterial<T>(pure_glass<T>(T(1.33))), "water"});
@@ -234,7 +234,7 @@ TEMPLATE_TEST_CASE("nested media give the right pair of indices at each boundary
     CHECK(log2.boundaries[2].eta_to == T(1.5));
 }
 
-TEMPLATE_TEST_CASE("touching media with equal indices do not bend the ray", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("touching media with equal indices do not bend the ray", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // Two glass hemispheres (a ball cut by a plane) of the same index, as two objects.
     using Half = Object<Intersection<Sphere<T>, HalfSpace<T>>, GlassMaterial<T>>;
@@ -253,7 +253,7 @@ TEMPLATE_TEST_CASE("touching media with equal indices do not bend the ray", "[re
     CHECK(length(through[1].ray.direction - through[0].ray.direction) <= T(1e-5));
 }
 
-TEMPLATE_TEST_CASE("a tinted shadow lets through the product of the transmissions", "[refraction][shadows]", float, double) {
+TEMPLATE_TEST_CASE("a tinted shadow lets through the product of the transmissions", "[refraction][shadows]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     using Pane = Object<Sphere<T>, GlassMaterial<T>>;
     LightingProperties<T> white;
@@ -280,7 +280,7 @@ TEMPLATE_TEST_CASE("a tinted shadow lets through the product of the transmission
     }
 }
 
-TEMPLATE_TEST_CASE("rays trapped by total internal reflection stop at max_depth", "[refraction]", float, double) {
+TEMPLATE_TEST_CASE("rays trapped by total internal reflection stop at max_depth", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Glass<T>> scene;
     scene.add(Glass<T>{Sphere<T>({0, 0, 0}, 1), GlassMaterial<T>(pure_glass<T>(T(30))), "diamond-like"});

@@ -13,7 +13,7 @@ template <class T>
 SimpleMaterial<T> plain() { return SimpleMaterial<T>(LightingProperties<T>{}); }
 }  // namespace
 
-TEMPLATE_TEST_CASE("the scene's nearest hit is the nearest over all object types", "[scene]", float, double) {
+TEMPLATE_TEST_CASE("the scene's nearest hit is the nearest over all object types", "[scene]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Ball<T>, Ground<T>> scene;
     scene.add(Ball<T>{Sphere<T>({0, 0, 5}, 1), plain<T>(), "far ball"});
@@ -33,7 +33,7 @@ TEMPLATE_TEST_CASE("the scene's nearest hit is the nearest over all object types
     CHECK_FALSE(scene.intersect({{3, 0, 0}, {0, 0, -1}}).hit());
 }
 
-TEMPLATE_TEST_CASE("brute-force nearest hit agrees with the scene query for random rays", "[scene]", float, double) {
+TEMPLATE_TEST_CASE("brute-force nearest hit agrees with the scene query for random rays", "[scene]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(5);
     Scene<T, Ball<T>> scene;
@@ -55,7 +55,7 @@ TEMPLATE_TEST_CASE("brute-force nearest hit agrees with the scene query for rand
     }
 }
 
-TEMPLATE_TEST_CASE("shadow queries see only blockers before the light", "[scene]", float, double) {
+TEMPLATE_TEST_CASE("shadow queries see only blockers before the light", "[scene]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     Scene<T, Ball<T>> scene;
     scene.add(Ball<T>{Sphere<T>({0, 0, 5}, 1), plain<T>(), "ball"});
@@ -76,7 +76,7 @@ TEST_CASE("a light with a negative colour is rejected", "[scene]") {
     CHECK_NOTHROW(scene.add(PointLight<double>{{0, 0, 5}, Rgb<double>(0, 0, 0)}));
 }
 
-TEMPLATE_TEST_CASE("spheres whose squared size overflows are rejected", "[scene][sphere]", float, double) {
+TEMPLATE_TEST_CASE("spheres whose squared size overflows are rejected", "[scene][sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const T huge = std::sqrt(std::numeric_limits<T>::max()) * T(2);
     CHECK_THROWS_WITH(Sphere<T>({0, 0, 0}, huge), Catch::Contains("overflow"));
@@ -97,7 +97,7 @@ TEST_CASE("a material whose reflectivity and transparency add up to more than 1 
     CHECK_NOTHROW(GlassMaterial<double>(p));
 }
 
-TEMPLATE_TEST_CASE("a ray trapped by total internal reflection gains no energy", "[scene][refraction]", float, double) {
+TEMPLATE_TEST_CASE("a ray trapped by total internal reflection gains no energy", "[scene][refraction]", WHITTED_TEST_SCALARS) {
     // A glass ball of index 3, the ray starting inside it at a grazing angle: every bounce is
     // totally reflected, so with reflectivity + transparency <= 1 the colour stays within the
     // brightest thing it can see (the background) — not the 3.7e18 of an unchecked material.

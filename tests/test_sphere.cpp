@@ -9,7 +9,7 @@
 
 using namespace whitted;
 
-TEMPLATE_TEST_CASE("a ray from outside hits a sphere at the analytic distance", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("a ray from outside hits a sphere at the analytic distance", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, 0}, 2);
     const ShapeHit<T> h = s.intersect({{0, 0, -5}, {0, 0, 1}}, infinity<T>());
@@ -21,14 +21,14 @@ TEMPLATE_TEST_CASE("a ray from outside hits a sphere at the analytic distance", 
     CHECK(s.intersect({{1, 0, -5}, {0, 0, 1}}, infinity<T>()).t == Approx(5.0 - std::sqrt(3.0)));
 }
 
-TEMPLATE_TEST_CASE("a ray from inside a sphere hits it on the way out", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("a ray from inside a sphere hits it on the way out", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({1, 2, 3}, 2);
     CHECK(s.intersect({{1, 2, 3}, {1, 0, 0}}, infinity<T>()).t == Approx(2.0));
     CHECK(s.intersect({{1, 2, 4}, {0, 0, -1}}, infinity<T>()).t == Approx(3.0));
 }
 
-TEMPLATE_TEST_CASE("a ray starting on a sphere finds only the far side", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("a ray starting on a sphere finds only the far side", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, 0}, 2);
     // Inward: the root at t = 0 is not in (0, tmax]; the far side is 4 away.
@@ -37,7 +37,7 @@ TEMPLATE_TEST_CASE("a ray starting on a sphere finds only the far side", "[spher
     CHECK_FALSE(s.intersect({{0, 0, -2}, {0, 0, -1}}, infinity<T>()).hit());
 }
 
-TEMPLATE_TEST_CASE("tangent rays touch a sphere, rays just outside miss it", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("tangent rays touch a sphere, rays just outside miss it", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, 0}, 2);
     const ShapeHit<T> touch = s.intersect({{2, 0, -5}, {0, 0, 1}}, infinity<T>());
@@ -47,7 +47,7 @@ TEMPLATE_TEST_CASE("tangent rays touch a sphere, rays just outside miss it", "[s
     CHECK(s.intersect({{T(1.999), 0, -5}, {0, 0, 1}}, infinity<T>()).hit());
 }
 
-TEMPLATE_TEST_CASE("spheres behind the ray or beyond tmax are not hit", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("spheres behind the ray or beyond tmax are not hit", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, 0}, 1);
     CHECK_FALSE(s.intersect({{0, 0, 5}, {0, 0, 1}}, infinity<T>()).hit());
@@ -56,7 +56,7 @@ TEMPLATE_TEST_CASE("spheres behind the ray or beyond tmax are not hit", "[sphere
     CHECK_FALSE(s.intersect({{5, 0, -5}, {0, 0, 1}}, infinity<T>()).hit());
 }
 
-TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit vectors", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit vectors", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(4);
     const T tolerance = T(64) * std::numeric_limits<T>::epsilon();
@@ -80,7 +80,7 @@ TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit ve
     CHECK(hits > 3000);
 }
 
-TEMPLATE_TEST_CASE("a distant small sphere is hit at the right distance", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("a distant small sphere is hit at the right distance", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({0, 0, T(1e4)}, T(1));
     const ShapeHit<T> h = s.intersect({{0, 0, 0}, {0, 0, 1}}, infinity<T>());
@@ -92,7 +92,7 @@ TEMPLATE_TEST_CASE("a distant small sphere is hit at the right distance", "[sphe
     CHECK(off.t == Approx(1e4 - 0.8).epsilon(1e-6));
 }
 
-TEMPLATE_TEST_CASE("the inside test agrees with the distance to the centre", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("the inside test agrees with the distance to the centre", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Sphere<T> s({1, 1, 1}, 1);
     CHECK(s.contains({1, 1, 1}));
@@ -109,7 +109,7 @@ TEMPLATE_TEST_CASE("the inside test agrees with the distance to the centre", "[s
     }
 }
 
-TEMPLATE_TEST_CASE("sphere bounds hold the exact sphere at every magnitude", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("sphere bounds hold the exact sphere at every magnitude", "[sphere]", WHITTED_TEST_SCALARS) {
     // c ± r rounded to nearest can cut a sliver off the sphere (issue 14: a float sphere of
     // radius 0.33 at 1e6 lost its cap); the box is checked against long double arithmetic.
     using T = TestType;
@@ -127,7 +127,7 @@ TEMPLATE_TEST_CASE("sphere bounds hold the exact sphere at every magnitude", "[s
     }
 }
 
-TEMPLATE_TEST_CASE("invalid spheres are rejected and invalid rays miss", "[sphere]", float, double) {
+TEMPLATE_TEST_CASE("invalid spheres are rejected and invalid rays miss", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_THROWS_WITH(Sphere<T>({0, 0, 0}, T(-1)), Catch::Contains("radius"));
     CHECK_THROWS_WITH(Sphere<T>({0, 0, 0}, T(0)), Catch::Contains("radius"));

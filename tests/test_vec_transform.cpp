@@ -8,7 +8,7 @@
 
 using namespace whitted;
 
-TEMPLATE_TEST_CASE("cross product is orthogonal to both operands and follows the right hand", "[vec]", float, double) {
+TEMPLATE_TEST_CASE("cross product is orthogonal to both operands and follows the right hand", "[vec]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Vec3<T> x{1, 0, 0}, y{0, 1, 0};
     CHECK(cross(x, y) == Vec3<T>{0, 0, 1});
@@ -21,14 +21,14 @@ TEMPLATE_TEST_CASE("cross product is orthogonal to both operands and follows the
     }
 }
 
-TEMPLATE_TEST_CASE("reflection keeps the tangential part and negates the normal part", "[vec]", float, double) {
+TEMPLATE_TEST_CASE("reflection keeps the tangential part and negates the normal part", "[vec]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Vec3<T> n{0, 0, 1};
     const Vec3<T> r = reflect(Vec3<T>{1, 2, -3}, n);
     CHECK(r == Vec3<T>{1, 2, 3});
 }
 
-TEMPLATE_TEST_CASE("a transform and its inverse round-trip points and keep ray parameters", "[transform]", float, double) {
+TEMPLATE_TEST_CASE("a transform and its inverse round-trip points and keep ray parameters", "[transform]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     test::Rng rng(2);
     for (int i = 0; i < 50; ++i) {
@@ -46,7 +46,7 @@ TEMPLATE_TEST_CASE("a transform and its inverse round-trip points and keep ray p
     }
 }
 
-TEMPLATE_TEST_CASE("normals transform by the inverse transpose and stay perpendicular to surfaces", "[transform]", float, double) {
+TEMPLATE_TEST_CASE("normals transform by the inverse transpose and stay perpendicular to surfaces", "[transform]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Transform<T> xf = Transform<T>::rotation({1, 1, 0}, T(0.7)) * Transform<T>::scale(Vec3<T>{3, 1, T(0.5)});
     const Vec3<T> tangent{1, -1, 2}, normal = normalize(cross(tangent, Vec3<T>{0, 1, 1}));
