@@ -253,9 +253,7 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
     auto check_shape = [&](const char* name, const auto& shape, bool lane_code, int min_hits = 50) {
         using S = std::remove_cvref_t<decltype(shape)>;
         // The shapes named as having packet code must not quietly fall back to lane by lane.
-        constexpr bool has_lane_code = ConvexLaneSpan<S, P> || requires(const S& s, const Ray<P>& r, const P& t) {
-            s.template intersect_lanes<P>(r, t);
-        } || requires(const S& s) { s.shape(); };
+        constexpr bool has_lane_code = LaneSpanned<S, P>;  // a placed shape only if what it places is
         CHECK(has_lane_code == lane_code);
         const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200 * Lanes<P>::size / 8);
         int hits = 0;
