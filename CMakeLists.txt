@@ -15,8 +15,11 @@ include(CMakePackageConfigHelpers)
 find_package(Threads REQUIRED)
 add_library(whitted INTERFACE)
 add_library(whitted::whitted ALIAS whitted)
+# whitted/version.hpp is generated from project(VERSION) into the build tree.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/whitted/version.hpp @ONLY)
 target_include_directories(whitted INTERFACE
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(whitted INTERFACE cxx_std_20)
 target_link_libraries(whitted INTERFACE Threads::Threads)
@@ -25,7 +28,18 @@ target_link_libraries(whitted INTERFACE Threads::Threads)
 # into Scene::intersect, Scene::occluded and an Embree callback could differ by an ulp, and
 # occluded(ray, t) could miss the very t intersect found. Fusing stays explicit (std::fma).
 target_compile_options(whitted INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
-set(whitted_export_targets whitted)
+
+# --- whitted::native: opt-in code generation for the building machine's CPU -----------------
+# The packet width follows the compiler's target: default flags give SSE (4 floats), this CPU's
+# flags AVX2 (8) or AVX-512 (16), 2-2.5x faster frames. The core never forces it, since a binary
+# built so runs only on CPUs like the builder's.
+add_library(whitted_native INTERFACE)
+add_library(whitted::native ALIAS whitted_native)
+set_target_properties(whitted_native PROPERTIES EXPORT_NAME native)
+target_link_libraries(whitted_native INTERFACE whitted)
+target_compile_options(whitted_native INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-march=native>)
+
+set(whitted_components "")  # the optional components this build has, each exported on its own
 
 # --- whitted::image_io: EXR/PNG through OpenImageIO ------------------------------------------
 include(WhittedOpenImageIO)
@@ -34,7 +48,7 @@ if(TARGET OpenImageIO::OpenImageIO)
     add_library(whitted::image_io ALIAS whitted_image_io)
     set_target_properties(whitted_image_io PROPERTIES EXPORT_NAME image_io)
     target_link_libraries(whitted_image_io INTERFACE whitted OpenImageIO::OpenImageIO)
-    list(APPEND whitted_export_targets whitted_image_io)
+    list(APPEND whitted_components image_io)
     set(WHITTED_HAVE_IMAGE_IO TRUE)
 else()
     set(WHITTED_HAVE_IMAGE_IO FALSE)
@@ -49,7 +63,7 @@ if(TARGET embree)
     add_library(whitted::embree ALIAS whitted_embree)
     set_target_properties(whitted_embree PROPERTIES EXPORT_NAME embree)
     target_link_libraries(whitted_embree INTERFACE whitted embree)
-    list(APPEND whitted_export_targets whitted_embree)
+    list(APPEND whitted_components embree)
     set(WHITTED_HAVE_EMBREE TRUE)
     message(STATUS "whitted: Embree ${embree_VERSION} found; building whitted::embree")
 else()
@@ -64,14 +78,23 @@ target_compile_options(whitted_project_options INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
     -Wdouble-promotion -Wimplicit-fallthrough -Werror)
 if(WHITTED_NATIVE)
-    target_compile_options(whitted_project_options INTERFACE -march=native)
+    target_link_libraries(whitted_project_options INTERFACE whitted_native)
 endif()
 
 # --- Install and export ---------------------------------------------------------------------
+# The core (whitted::whitted, whitted::native) and each optional component (image_io, embree) are
+# export sets of their own: whittedConfig.cmake loads a component's targets, and finds its
+# dependency, only when a consumer asks for it or the dependency is there (see the config file).
 install(DIRECTORY include/whitted DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS ${whitted_export_targets} EXPORT whittedTargets)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/whitted/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/whitted)
 set(whitted_cmake_dir ${CMAKE_INSTALL_DATADIR}/cmake/whitted)
+install(TARGETS whitted whitted_native EXPORT whittedTargets)
 install(EXPORT whittedTargets NAMESPACE whitted:: DESTINATION ${whitted_cmake_dir})
+foreach(component IN LISTS whitted_components)
+    install(TARGETS whitted_${component} EXPORT whitted_${component}_targets)
+    install(EXPORT whitted_${component}_targets NAMESPACE whitted:: DESTINATION ${whitted_cmake_dir}
+        FILE whitted_${component}Targets.cmake)
+endforeach()
 configure_package_config_file(cmake/whittedConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/whittedConfig.cmake INSTALL_DESTINATION ${whitted_cmake_dir})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/whittedConfigVersion.cmake
@@ -81,6 +104,10 @@ install(FILES
     ${CMAKE_CURRENT_BINARY_DIR}/whittedConfigVersion.cmake
     cmake/WhittedOpenImageIO.cmake
     DESTINATION ${whitted_cmake_dir})
+# pkg-config, for Meson and Make users of the header-only core; arch-independent like the headers.
+configure_file(cmake/whitted.pc.in ${CMAKE_CURRENT_BINARY_DIR}/whitted.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/whitted.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+install(FILES LICENSE README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # --- Project programs -------------------------------------------------------------------------
 if(WHITTED_BUILD_EXAMPLES OR WHITTED_BUILD_TESTS OR WHITTED_BUILD_BENCHMARKS)

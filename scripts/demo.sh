@@ -8,11 +8,13 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 [ -f build/release/CMakeCache.txt ] || cmake --preset release >/dev/null
-cmake --build --preset release
 bin=build/release/examples
+# Only the program the demo runs is built (the test suite and benchmarks are scripts/test.sh's).
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  cmake --build --preset release --target whitted-viewer
   exec "$bin/viewer/whitted-viewer" --scene lab-demo "$@"
 fi
+cmake --build --preset release --target whitted-render
 mkdir -p out
 "$bin/render/whitted-render" --scene lab-demo --out out/lab-demo.exr "$@"
 "$bin/render/whitted-render" --scene lab-demo --out out/lab-demo.png "$@"

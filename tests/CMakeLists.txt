@@ -49,13 +49,61 @@ if(TARGET whitted-viewer AND TARGET whitted-render)
     add_subdirectory(viewer)
 endif()
 
-# The installed package: install this build into a scratch prefix, then configure and build a
-# separate project against it with find_package(whitted CONFIG REQUIRED).
-add_test(NAME "install: consumer project builds against the installed package"
-    COMMAND ${CMAKE_COMMAND}
-        -DBUILD_DIR=${PROJECT_BINARY_DIR}
-        -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check
-        -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-        -DGENERATOR=${CMAKE_GENERATOR}
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
+# The installed package, met as a consumer meets it: this build installed into a scratch prefix
+# (the fixture), then separate projects configured and built against it, each in its own
+# directory (they run in parallel).
+set(whitted_install_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+function(whitted_package_test name mode)
+    cmake_parse_arguments(ARG "" "COMPONENTS;DISABLE;EXPECT_TARGETS;EXPECT_FAILURE" "" ${ARGN})
+    string(MAKE_C_IDENTIFIER "${name}" work)
+    add_test(NAME "install: ${name}"
+        COMMAND ${CMAKE_COMMAND}
+            -DMODE=${mode}
+            -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DPREFIX=${whitted_install_prefix}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package/${work}
+            -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -DGENERATOR=${CMAKE_GENERATOR}
+            "-DCOMPONENTS=${ARG_COMPONENTS}" "-DDISABLE=${ARG_DISABLE}"
+            "-DEXPECT_TARGETS=${ARG_EXPECT_TARGETS}" "-DEXPECT_FAILURE=${ARG_EXPECT_FAILURE}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
+    if(mode STREQUAL "install")
+        set_tests_properties("install: ${name}" PROPERTIES FIXTURES_SETUP whitted_package)
+    elseif(NOT mode STREQUAL "subdirectory")
+        set_tests_properties("install: ${name}" PROPERTIES FIXTURES_REQUIRED whitted_package)
+    endif()
+endfunction()
+
+whitted_package_test("the package installs headers, version, CMake and pkg-config files, docs" install)
+whitted_package_test("the core header-only library is usable through pkg-config, without CMake" pkgconfig)
+whitted_package_test("add_subdirectory of the source tree builds the README example" subdirectory)
+set(all_components "whitted,native")
+if(TARGET whitted::image_io)
+    string(APPEND all_components ",image_io")
+endif()
+if(TARGET whitted::embree)
+    string(APPEND all_components ",embree")
+endif()
+whitted_package_test("a consumer naming no component gets every installed one, cleanly configured" consumer
+    EXPECT_TARGETS "${all_components}")
+whitted_package_test("a consumer without Embree or OpenImageIO configures and builds with the core" consumer
+    DISABLE "embree,OpenImageIO" EXPECT_TARGETS "whitted,native")
+if(TARGET whitted::embree)
+    whitted_package_test("a consumer asking for the embree component alone gets it without OpenImageIO" consumer
+        COMPONENTS embree DISABLE OpenImageIO EXPECT_TARGETS "whitted,native,embree")
+    whitted_package_test("asking for the embree component without Embree fails, naming the package" consumer
+        COMPONENTS embree DISABLE embree EXPECT_FAILURE "apt-get install libembree-dev")
+endif()
+if(TARGET whitted::image_io)
+    whitted_package_test("a consumer asking for the image_io component alone gets it without Embree" consumer
+        COMPONENTS image_io DISABLE embree EXPECT_TARGETS "whitted,native,image_io")
+    whitted_package_test("asking for the image_io component without OpenImageIO fails, naming the package" consumer
+        COMPONENTS image_io DISABLE OpenImageIO EXPECT_FAILURE "apt-get install libopenimageio-dev")
+endif()
+whitted_package_test("asking for an unknown component fails, naming it" consumer
+    COMPONENTS sparkles EXPECT_FAILURE "Unknown component 'sparkles'")
+
+add_test(NAME "readme: the library example is examples/hello/hello.cpp verbatim"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)

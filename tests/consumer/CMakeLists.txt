@@ -1,12 +1,39 @@
-# A project outside whitted that uses the installed package, as a user would.
+# A project outside whitted that uses the installed package, as a user would. It asks for the
+# components in WHITTED_COMPONENTS (none: whatever is installed), writes the whitted targets it
+# got to targets.txt, and builds a program for each.
 cmake_minimum_required(VERSION 3.25)
 project(whitted_consumer LANGUAGES CXX)
-find_package(whitted CONFIG REQUIRED)
+set(WHITTED_COMPONENTS "" CACHE STRING "the components find_package asks for")
+set(HELLO_SOURCE "" CACHE FILEPATH "the README's example program")
+if(WHITTED_COMPONENTS)
+    find_package(whitted CONFIG REQUIRED COMPONENTS ${WHITTED_COMPONENTS})
+else()
+    find_package(whitted CONFIG REQUIRED)
+endif()
+
+set(targets "")
+foreach(target IN ITEMS whitted native image_io embree)
+    if(TARGET whitted::${target})
+        list(APPEND targets ${target})
+    endif()
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/targets.txt "${targets}")
+
+# The core, with the consumer's own (default) flags, and with whitted::native.
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE whitted::whitted)
+add_executable(consumer_native main.cpp)
+target_link_libraries(consumer_native PRIVATE whitted::native)
+foreach(program IN ITEMS consumer consumer_native)
+    target_compile_definitions(${program} PRIVATE PACKAGE_VERSION="${whitted_VERSION}")
+endforeach()
 if(TARGET whitted::image_io)
     add_executable(consumer_io main_io.cpp)
     target_link_libraries(consumer_io PRIVATE whitted::image_io)
+    if(HELLO_SOURCE)
+        add_executable(hello ${HELLO_SOURCE})
+        target_link_libraries(hello PRIVATE whitted::image_io)
+    endif()
 endif()
 if(TARGET whitted::embree)
     add_executable(consumer_embree main_embree.cpp)
