@@ -108,6 +108,7 @@ install(FILES
 configure_file(cmake/whitted.pc.in ${CMAKE_CURRENT_BINARY_DIR}/whitted.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/whitted.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 install(FILES LICENSE README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # --- Project programs -------------------------------------------------------------------------
 if(WHITTED_BUILD_EXAMPLES OR WHITTED_BUILD_TESTS OR WHITTED_BUILD_BENCHMARKS)

@@ -75,7 +75,7 @@ function(whitted_package_test name mode)
     endif()
 endfunction()
 
-whitted_package_test("the package installs headers, version, CMake and pkg-config files, docs" install)
+whitted_package_test("the package installs headers, version, CMake and pkg-config files, programs, docs" install)
 whitted_package_test("the core header-only library is usable through pkg-config, without CMake" pkgconfig)
 whitted_package_test("add_subdirectory of the source tree builds the README example" subdirectory)
 set(all_components "whitted,native")

@@ -1,8 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <whitted/io/image_io.hpp>
 
@@ -22,6 +27,23 @@ Image random_image(int w, int h, unsigned seed, float hi) {
     Image image(w, h);
     for (auto& p : image.pixels()) p = {u(rng), u(rng), u(rng)};
     return image;
+}
+
+/// The writers' temporary files in `dir` (".NAME.XXXXXX") and the old fixed name (NAME.partial).
+std::vector<fs::path> temporaries_in(const fs::path& dir) {
+    std::vector<fs::path> found;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if ((name.size() > 8 && name[0] == '.' && name[name.size() - 7] == '.') || entry.path().extension() == ".partial")
+            found.push_back(entry.path());
+    }
+    return found;
+}
+
+/// `image` as it reads back from a file of `path`'s format (8-bit quantisation included).
+Image read_image_via(const Image& image, const fs::path& path) {
+    write_image(image, path);
+    return read_image(path);
 }
 }  // namespace
 
@@ -65,12 +87,93 @@ TEST_CASE("a failed write names the file and leaves nothing behind", "[io]") {
     CHECK_THROWS_WITH(write_image(image, "/nonexistent-dir/out.png"), Catch::Contains("/nonexistent-dir/out.png"));
     CHECK_THROWS_WITH(write_image(image, scratch("out.notaformat")), Catch::Contains("no image format"));
 
-    // The target is a directory: the data is written, the rename fails, the partial file goes.
+    CHECK_THROWS_WITH(write_image(image, scratch("no-extension")), Catch::Contains("no extension"));
+    CHECK_THROWS_WITH(write_image(image, scratch("x.sgi")), Catch::Contains("cannot be written safely"));
+
+    // The target is a directory: refused before anything is written.
     const fs::path blocker = scratch("blocked.png");
     fs::create_directories(blocker);
-    CHECK_THROWS_AS(write_image(image, blocker), ImageIoError);
+    CHECK_THROWS_WITH(write_image(image, blocker), Catch::Contains("it is a directory"));
     CHECK(fs::is_directory(blocker));
-    CHECK_FALSE(fs::exists(fs::path(blocker).concat(".partial")));
+    CHECK(temporaries_in(blocker.parent_path()).empty());
+}
+
+TEST_CASE("an image file is checked when it is opened, before the image exists", "[io]") {
+    CHECK_THROWS_WITH(ImageFile("/nonexistent-dir/later.exr"), Catch::Contains("directory '/nonexistent-dir' does not exist"));
+    CHECK_THROWS_WITH(ImageFile(scratch("later.bogus")), Catch::Contains("no image format for extension '.bogus'"));
+    // Opened but never written (the program failed in between): nothing is left.
+    const fs::path dir = scratch("opened-only");
+    fs::create_directories(dir);
+    { const ImageFile unused(dir / "later.png"); }
+    CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("a cancelled write leaves the previous file and no temporary", "[io]") {
+    const fs::path dir = scratch("cancelled");
+    fs::create_directories(dir);
+    const fs::path path = dir / "image.exr";
+    const Image first = random_image(6, 4, 4, 1.0f);
+    write_image(first, path);
+    const std::atomic<bool> cancel{true};
+    ImageFile file(path);
+    CHECK_THROWS_AS(file.write(random_image(6, 4, 5, 1.0f), &cancel), WriteCancelled);
+    CHECK(read_image(path).pixels() == first.pixels());
+    CHECK(temporaries_in(dir).empty());
+}
+
+TEST_CASE("writers of one destination use distinct temporaries, and the last commit wins whole", "[io]") {
+    const fs::path dir = scratch("concurrent");
+    fs::create_directories(dir);
+    const fs::path path = dir / "shared.png";
+    ImageFile a(path), b(path);
+    CHECK(temporaries_in(dir).size() == 2);
+    const Image image_a = random_image(8, 8, 6, 1.0f), image_b = random_image(8, 8, 7, 1.0f);
+    a.write(image_a);
+    b.write(image_b);
+    const Image back = read_image(path);
+    CHECK(back.pixels() == read_image_via(image_b, dir / "expected-b.png").pixels());
+    CHECK(temporaries_in(dir).empty());
+}
+
+TEST_CASE("a write through a symbolic link replaces the link's target and keeps the link", "[io]") {
+    const fs::path dir = scratch("linked");
+    fs::remove_all(dir);
+    fs::create_directories(dir / "real");
+    fs::create_directories(dir / "links");
+    fs::create_symlink("../real/image.exr", dir / "links" / "image.exr");
+    const Image image = random_image(3, 3, 8, 2.0f);
+    write_image(image, dir / "links" / "image.exr");
+    CHECK(fs::is_symlink(dir / "links" / "image.exr"));
+    CHECK(read_image(dir / "real" / "image.exr").pixels() == image.pixels());
+}
+
+TEST_CASE("every common format is written whole and reads back as the image", "[io]") {
+    // A smooth image: lossy encoders keep it close (random noise they would not).
+    Image image(13, 7);
+    for (int y = 0; y < 7; ++y)
+        for (int x = 0; x < 13; ++x) image.at(x, y) = {float(x) / 12.0f, float(y) / 6.0f, 0.5f};
+    for (const char* ext : {".png", ".exr", ".jpg", ".bmp", ".tif", ".tga", ".ppm", ".webp", ".hdr"}) {
+        INFO(ext);
+        const fs::path path = scratch(std::string("format") + ext);
+        write_image(image, path);
+        const Image back = read_image(path);
+        REQUIRE(back.width() == 13);
+        REQUIRE(back.height() == 7);
+        // Lossy formats (JPEG, WebP) stay near on average; the others within 8-bit sRGB steps
+        // (HDR: its shared exponent, 8 bits of mantissa).
+        const bool lossy = std::string(ext) == ".jpg" || std::string(ext) == ".webp";
+        double max_error = 0, sum_error = 0;
+        for (std::size_t i = 0; i < image.pixels().size(); ++i) {
+            const Rgb<float> a = image.pixels()[i], b = back.pixels()[i];
+            for (const float e : {std::fabs(a.r - b.r), std::fabs(a.g - b.g), std::fabs(a.b - b.b)}) {
+                max_error = std::max(max_error, double(e));
+                sum_error += double(e);
+            }
+        }
+        const double mean_error = sum_error / double(3 * image.pixels().size());
+        if (lossy) CHECK(mean_error <= 0.08);  // chroma subsampling of a 13x7 image; a black or grey one is 0.3 off
+        else CHECK(max_error <= 0.01);
+    }
 }
 
 TEST_CASE("a failed write keeps the previous file intact", "[io]") {

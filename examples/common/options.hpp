@@ -3,6 +3,7 @@
 // number, an unknown flag or a missing value is a one-line error naming the flag.
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -12,6 +13,8 @@
 #include <string_view>
 
 #include <whitted/render/settings.hpp>
+
+#include "scenes/lab_scenes.hpp"
 
 namespace whitted::cli {
 
@@ -26,6 +29,9 @@ Number parse_number(std::string_view flag, std::string_view text) {
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size())
         throw UsageError(std::string(flag) + ": '" + std::string(text) + "' is not a valid number");
+    if constexpr (std::is_floating_point_v<Number>) {
+        if (!std::isfinite(value)) throw UsageError(std::string(flag) + ": '" + std::string(text) + "' is not a finite number");
+    }
     return value;
 }
 
@@ -63,26 +69,37 @@ inline bool use_embree(const CommonOptions& o, std::size_t object_count) {
     return o.accel == Accel::embree;
 }
 
-inline constexpr std::string_view common_flags_help =
-    "  --scene NAME            scene to render (default lab-demo)\n"
-    "  --preset NAME           realtime, balanced or reference settings (flags after it adjust them)\n"
-    "  --width W, --height H   image size in pixels (default 640x480)\n"
-    "  --time T                animation time in seconds (default 0)\n"
-    "  --max-depth N           reflection bounces (default 5)\n"
-    "  --min-contribution X    smallest weight of a secondary ray (default 0.01)\n"
-    "  --octaves N             noise octaves of procedural materials (default 4)\n"
-    "  --spp N                 stratified samples per pixel, averaged (default 1)\n"
-    "  --no-shadows            light every point as if unblocked\n"
-    "  --no-reflections        cast no reflected rays\n"
-    "  --no-refraction         cast no transmitted rays through glass\n"
-    "  --opaque-shadows        transparent objects cast black shadows (default: tinted)\n"
-    "  --fresnel none|schlick|exact  split of reflected and transmitted light (default none)\n"
-    "  --offset error-bound|fixed  where secondary rays start (default error-bound)\n"
-    "  --precision float|double  scalar type of the tracer (default float)\n"
-    "  --threads N             worker threads (default: all cores)\n"
-    "  --accel auto|brute|embree  traversal: Embree's BVH or a loop over objects (auto: Embree from\n"
-    "                          10 objects on)\n"
-    "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n";
+/// Help for the common flags; the defaults shown are those of `defaults`, the settings the
+/// program starts from (the renderer's balanced preset, the viewer's realtime one).
+inline std::string common_flags_help(const Settings& defaults) {
+    const char* fresnel = defaults.fresnel == FresnelModel::none      ? "none"
+                          : defaults.fresnel == FresnelModel::schlick ? "schlick"
+                                                                      : "exact";
+    char text[3072];
+    std::snprintf(text, sizeof text,
+        "  --scene NAME            scene to render (default lab-demo)\n"
+        "  --preset NAME           realtime, balanced or reference settings (flags after it adjust them)\n"
+        "  --width W, --height H   image size in pixels (default 640x480)\n"
+        "  --time T                animation time in seconds (default 0)\n"
+        "  --max-depth N           reflection bounces (default %d)\n"
+        "  --min-contribution X    smallest weight of a secondary ray (default %g)\n"
+        "  --octaves N             noise octaves of procedural materials (default %d)\n"
+        "  --spp N                 stratified samples per pixel, averaged (default %d)\n"
+        "  --no-shadows            light every point as if unblocked\n"
+        "  --no-reflections        cast no reflected rays\n"
+        "  --no-refraction         cast no transmitted rays through glass\n"
+        "  --opaque-shadows        transparent objects cast black shadows (default: tinted)\n"
+        "  --fresnel none|schlick|exact  split of reflected and transmitted light (default %s)\n"
+        "  --offset error-bound|fixed  where secondary rays start (default %s)\n"
+        "  --precision float|double  scalar type of the tracer (default float)\n"
+        "  --threads N             worker threads (default: all cores)\n"
+        "  --accel auto|brute|embree  traversal: Embree's BVH or a loop over objects (auto: Embree from\n"
+        "                          %zu objects on)\n"
+        "  --yaw R, --pitch R, --distance D   camera orbit around the scene's target (radians)\n",
+        defaults.max_depth, defaults.min_contribution, defaults.material.noise_octaves, defaults.samples_per_pixel,
+        fresnel, std::string(to_string(defaults.ray_offset)).c_str(), embree_crossover_objects);
+    return text;
+}
 
 /// Consumes a common flag at args[i] (and its value), advancing i; false if it is not one.
 inline bool parse_common_flag(std::span<const std::string_view> args, std::size_t& i, CommonOptions& o) {
@@ -154,6 +171,11 @@ inline void validate(const CommonOptions& o) {
         o.settings.validate();
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
+    }
+    try {  // the scene name, before anything is built or opened
+        scenes::with_lab_scene_builder<float>(o.scene, [](auto) {});
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--scene: ") + e.what());
     }
 }
 

@@ -22,6 +22,7 @@
 #include <whitted/embree/embree_scene.hpp>
 #endif
 #include <whitted/io/image_io.hpp>
+#include <whitted/version.hpp>
 #include <whitted/whitted.hpp>
 
 #include "common/frame_budget.hpp"
@@ -39,7 +40,7 @@ constexpr const char* program = "whitted-viewer";
 
 void print_help() {
     std::printf(
-        "usage: %s [options]\n\nRay traces a scene in real time in a window.\n\noptions:\n%.*s"
+        "usage: %s [options]\n\nRay traces a scene in real time in a window.\n\noptions:\n%s"
         "  --scale S               internal resolution as a fraction of the window (default 1)\n"
         "  --budget MS             adaptive quality: hold MS per frame while the view moves, refine\n"
         "                          and accumulate 64 anti-aliasing samples while it stands still\n"
@@ -47,13 +48,14 @@ void print_help() {
         "  --frames N              render N frames, print frame-time statistics and exit\n"
         "  --screenshot FILE       save the last frame to FILE (.exr or .png) on exit\n"
         "  --stats                 print frame statistics once per second\n"
+        "  --version               the version\n"
         "  --help                  this text\n\n"
         "mouse: drag (left button) orbits, wheel zooms, click prints the ray tree of that pixel\n"
         "keys:  space pause   s shadows   r reflections   t refraction   h tinted shadows\n"
         "       f Fresnel model   [ ] max depth   - = min contribution   o noise octaves\n"
         "       b frame budget on/off (--budget, or 16.7 ms)\n"
         "       n next scene   p screenshot (EXR and PNG)   escape quit\n\nscenes:\n",
-        program, int(cli::common_flags_help.size()), cli::common_flags_help.data());
+        program, cli::common_flags_help(preset("realtime")).c_str());
     for (const auto& info : scenes::lab_scene_list())
         std::printf("  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(), int(info.summary.size()), info.summary.data());
 }
@@ -67,6 +69,7 @@ struct Options {
     std::filesystem::path screenshot;
     bool stats = false;
     bool help = false;
+    bool version = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -80,6 +83,7 @@ Options parse(int argc, char** argv) {
             return args[++i];
         };
         if (flag == "--help" || flag == "-h") o.help = true;
+        else if (flag == "--version") o.version = true;
         else if (flag == "--scale") o.scale = cli::parse_number<double>(flag, value());
         else if (flag == "--budget") o.budget_ms = cli::parse_number<double>(flag, value());
         else if (flag == "--paused") o.paused = true;
@@ -88,18 +92,19 @@ Options parse(int argc, char** argv) {
         else if (flag == "--stats") o.stats = true;
         else throw cli::UsageError("unknown flag '" + std::string(flag) + "' (see --help)");
     }
-    if (o.help) return o;
+    if (o.help || o.version) return o;
     cli::validate(o.common);
+    if (!o.screenshot.empty()) {
+        try {  // the format and the directory, before a window opens (the file is written on exit)
+            const ImageFile check(o.screenshot);
+        } catch (const ImageIoError& e) {
+            throw cli::UsageError(std::string("--screenshot: ") + e.what());
+        }
+    }
     if (!(o.scale > 0.05 && o.scale <= 1.0)) throw cli::UsageError("--scale: must lie in (0.05, 1]");
     if (o.frames && *o.frames < 1) throw cli::UsageError("--frames: must be at least 1");
     if (o.budget_ms && !(*o.budget_ms >= 1.0 && *o.budget_ms <= 10000.0))
         throw cli::UsageError("--budget: the frame time must lie in [1, 10000] ms");
-    // Check the scene name before a window opens.
-    try {
-        scenes::with_lab_scene_builder<float>(o.common.scene, [](auto) {});
-    } catch (const std::invalid_argument& e) {
-        throw cli::UsageError(e.what());
-    }
     return o;
 }
 
@@ -565,6 +570,10 @@ int main(int argc, char** argv) {
         const Options o = parse(argc, argv);
         if (o.help) {
             print_help();
+            return 0;
+        }
+        if (o.version) {
+            std::printf("%s %s\n", program, WHITTED_VERSION_STRING);
             return 0;
         }
         const bool ok = o.common.double_precision ? run<double>(o) : run<float>(o);

@@ -1,5 +1,6 @@
-# Runs the command after "--", and passes if it exits non-zero with exactly one line on stderr
-# matching PATTERN, and OUT was not created.
+# Runs the command after "--", and passes if it exits with STATUS (2: bad usage, 1: a failure at
+# run time) with exactly one line on stderr matching PATTERN, and neither OUT nor a temporary
+# file beside it (".NAME.XXXXXX", or the old "NAME.partial") was left.
 set(cmd "")
 set(seen_separator FALSE)
 foreach(i RANGE ${CMAKE_ARGC})
@@ -11,8 +12,8 @@ foreach(i RANGE ${CMAKE_ARGC})
 endforeach()
 file(REMOVE ${OUT})
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0)
-    message(FATAL_ERROR "expected a failure, got exit 0\nstdout: ${out}\nstderr: ${err}")
+if(NOT rc STREQUAL STATUS)
+    message(FATAL_ERROR "expected exit status ${STATUS}, got ${rc}\nstdout: ${out}\nstderr: ${err}")
 endif()
 string(STRIP "${err}" err_stripped)
 string(FIND "${err_stripped}" "\n" newline)
@@ -26,7 +27,9 @@ endif()
 if(EXISTS ${OUT})
     message(FATAL_ERROR "a failed run left ${OUT} behind")
 endif()
-file(GLOB leftovers ${OUT}*.partial)
+get_filename_component(out_dir ${OUT} DIRECTORY)
+get_filename_component(out_name ${OUT} NAME)
+file(GLOB leftovers ${OUT}*.partial ${out_dir}/.${out_name}.*)
 if(leftovers)
     message(FATAL_ERROR "a failed run left a partial file: ${leftovers}")
 endif()

@@ -1,4 +1,4 @@
-# whitted-render writes both formats, prints its render time, and leaves no partial files.
+# whitted-render writes both formats, prints its render time, and leaves no temporary files.
 file(REMOVE ${OUT_DIR}/ok.exr ${OUT_DIR}/ok.png)
 foreach(ext exr png)
     execute_process(COMMAND ${RENDER} --width 32 --height 24 --out ${OUT_DIR}/ok.${ext}
@@ -10,7 +10,7 @@ foreach(ext exr png)
         message(FATAL_ERROR "render time not printed: ${out}")
     endif()
 endforeach()
-file(GLOB leftovers ${OUT_DIR}/*.partial)
+file(GLOB leftovers ${OUT_DIR}/*.partial ${OUT_DIR}/.ok.*)
 if(leftovers)
     message(FATAL_ERROR "partial files left: ${leftovers}")
 endif()

@@ -1,7 +1,8 @@
 # Checks of the installed package, one per MODE, against a scratch install of the build at
 # BUILD_DIR into PREFIX (MODE=install makes it; the others need it, as a CTest fixture):
 #   install       the install tree holds the headers, version.hpp, the CMake and pkg-config
-#                 files, LICENSE, README and CHANGELOG
+#                 files, the programs built (which print the version), LICENSE, README,
+#                 CHANGELOG and the docs
 #   consumer      tests/consumer configured with COMPONENTS and the packages in DISABLE hidden
 #                 (CMAKE_DISABLE_FIND_PACKAGE_<name>): the configure output is clean, the targets
 #                 it gets are EXPECT_TARGETS, and every program it builds runs; or, with
@@ -67,7 +68,24 @@ if(MODE STREQUAL "install")
     if(at EQUAL -1)
         message(FATAL_ERROR "CHANGELOG.md has no '## [${CMAKE_MATCH_1}]' entry for the installed version")
     endif()
-    message(STATUS "install tree complete, version ${CMAKE_MATCH_1}")
+    set(version ${CMAKE_MATCH_1})
+    # The programs this build has are installed and say the package's version.
+    foreach(program IN ITEMS render/whitted-render viewer/whitted-viewer)
+        get_filename_component(name ${program} NAME)
+        if(EXISTS ${BUILD_DIR}/examples/${program})
+            if(NOT EXISTS ${PREFIX}/bin/${name})
+                message(FATAL_ERROR "${name} was built but not installed in bin/")
+            endif()
+            run(${PREFIX}/bin/${name} --version)
+            if(NOT output STREQUAL "${name} ${version}\n")
+                message(FATAL_ERROR "${name} --version printed '${output}', expected '${name} ${version}'")
+            endif()
+        endif()
+    endforeach()
+    if(NOT EXISTS ${PREFIX}/share/doc/whitted/design.md)
+        message(FATAL_ERROR "the docs are not installed in share/doc/whitted")
+    endif()
+    message(STATUS "install tree complete, version ${version}")
 
 elseif(MODE STREQUAL "consumer")
     set(build ${WORK_DIR}/build)

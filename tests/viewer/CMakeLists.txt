@@ -24,17 +24,26 @@ else()
 endif()
 
 set(cli_dir ${PROJECT_SOURCE_DIR}/tests/cli)
-function(expect_viewer_failure name pattern)
+function(expect_viewer_failure name status pattern)
     add_test(NAME "viewer: ${name}"
-        COMMAND ${CMAKE_COMMAND} -DPATTERN=${pattern} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never.png
+        COMMAND ${CMAKE_COMMAND} -DSTATUS=${status} -DPATTERN=${pattern} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/never.png
             -P ${cli_dir}/expect_failure.cmake -- ${ARGN})
 endfunction()
-expect_viewer_failure("unknown scene is rejected" "unknown scene 'nope'" ${viewer} --scene nope)
-expect_viewer_failure("unknown flag is rejected" "unknown flag '--bogus'" ${viewer} --bogus)
-expect_viewer_failure("no display without the dummy driver is a clear error" "no display found"
+expect_viewer_failure("unknown scene is a usage error naming the flag" 2 "--scene: unknown scene 'nope'" ${viewer} --scene nope)
+expect_viewer_failure("a malformed spheres:N is a usage error" 2 "--scene: scene 'spheres:abc': N must be" ${viewer} --scene spheres:abc)
+expect_viewer_failure("unknown flag is rejected" 2 "unknown flag '--bogus'" ${viewer} --bogus)
+expect_viewer_failure("a non-finite yaw is a usage error naming the flag" 2 "--yaw: 'nan' is not a finite number" ${viewer} --yaw nan)
+expect_viewer_failure("no display without the dummy driver is a clear error" 1 "no display found"
     ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${viewer} --frames 1)
-expect_viewer_failure("a failed screenshot is reported" "screenshot failed"
+expect_viewer_failure("a screenshot into a missing directory is refused before the window opens" 2
+    "--screenshot: cannot write '${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png': directory"
     ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${viewer} --width 16 --height 16 --frames 2 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png)
+add_test(NAME "viewer: --version prints the package version" COMMAND ${viewer} --version)
+set_tests_properties("viewer: --version prints the package version" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^whitted-viewer ${PROJECT_VERSION}\n$")
+add_test(NAME "viewer: --help shows the realtime preset's defaults" COMMAND ${viewer} --help)
+set_tests_properties("viewer: --help shows the realtime preset's defaults" PROPERTIES
+    PASS_REGULAR_EXPRESSION "--spp N [^\n]*\\(default 1\\).*--fresnel [^\n]*\\(default none\\)")
 
 # A running viewer allocates nothing per frame: the animated lab scenes move their objects in
 # place, the title is formatted on the stack (counted by the replaced operator new, in builds
@@ -54,5 +63,5 @@ foreach(scene lab-demo lab-glass)
         COMMAND ${CMAKE_COMMAND} -DVIEWER=${viewer} -DRENDER=${render} -DIDIFF=${IDIFF} -DSCENE=${scene}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/budget-${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_refines_to_render.cmake)
 endforeach()
-expect_viewer_failure("a frame budget out of range is rejected" "--budget: the frame time must lie in"
+expect_viewer_failure("a frame budget out of range is rejected" 2 "--budget: the frame time must lie in"
     ${viewer} --budget 0.2)

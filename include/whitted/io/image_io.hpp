@@ -1,26 +1,31 @@
 #pragma once
 // Image files through OpenImageIO (target whitted::image_io): linear float EXR, and 8-bit sRGB
-// for every other format (PNG, ...). A write goes to a temporary file beside the target that is
-// renamed over it only once complete, so a failed write never leaves a partial image behind.
+// for every other format (PNG, ...). An image is encoded in memory and written through an
+// AtomicFile: the destination is replaced only by a complete, fsync'ed file, and a failed or
+// cancelled write leaves nothing behind (io/atomic_file.hpp).
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <atomic>
+#include <cctype>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "../render/image.hpp"
 #include "../render/srgb.hpp"
+#include "atomic_file.hpp"
 
 namespace whitted {
 
-class ImageIoError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+/// An image file could not be read or written (IoError: the message names the file).
+using ImageIoError = IoError;
 
 namespace image_io_detail {
 
@@ -34,22 +39,31 @@ inline bool is_float_format(const std::filesystem::path& path) {
     throw ImageIoError("cannot write '" + path.string() + "': " + why);
 }
 
-}  // namespace image_io_detail
-
-/// Writes `image` to `path`, choosing the format by the extension. Throws ImageIoError.
-inline void write_image(const Image& image, const std::filesystem::path& path) {
-    namespace fs = std::filesystem;
-    using namespace image_io_detail;
-    if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
-    if (path.filename().empty()) fail(path, "no file name");
-
+/// OpenImageIO's writer for the path's extension, if it can encode into memory (every common
+/// format can: PNG, EXR, JPEG, TIFF, BMP, GIF, WebP, HDR, TGA, PNM, DPX, JPEG 2000).
+inline std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& path) {
+    if (!path.has_filename()) fail(path, "no file name");
+    if (!path.has_extension()) fail(path, "no extension to choose the format by (.exr, .png, ...)");
     auto output = OIIO::ImageOutput::create(path.string());
     if (!output) fail(path, "no image format for extension '" + path.extension().string() + "'");
+    if (!output->supports("ioproxy"))
+        fail(path, std::string("format '") + output->format_name() + "' cannot be written safely (use .exr or .png)");
+    return output;
+}
+
+}  // namespace image_io_detail
+
+/// The image file's bytes in `path`'s format (chosen by its extension), in memory.
+inline std::vector<std::byte> encode_image(const Image& image, const std::filesystem::path& path) {
+    using namespace image_io_detail;
+    if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
+    auto output = writer_for(path);
 
     const bool linear_float = is_float_format(path);
     const OIIO::TypeDesc type = linear_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
     if (!linear_float) spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("tiff:write_exif", 0);  // OpenImageIO 2.4 cannot write TIFF's Exif block to memory
 
     const Image::Pixels& pixels = image.pixels();
     std::vector<std::uint8_t> encoded;
@@ -64,23 +78,52 @@ inline void write_image(const Image& image, const std::filesystem::path& path) {
         data = encoded.data();
     }
 
-    const fs::path partial = fs::path(path).concat(".partial");
-    if (!output->open(partial.string(), spec)) fail(path, output->geterror());
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    if (!output->set_ioproxy(&memory)) fail(path, "the format cannot be encoded in memory");
+    if (!output->open(path.string(), spec)) fail(path, output->geterror());
     const bool written = output->write_image(type, data);
     const bool closed = output->close();
-    if (!written || !closed) {
+    if (!written || !closed || output->has_error()) {
         const std::string why = output->geterror();
-        std::error_code ignored;
-        fs::remove(partial, ignored);
-        fail(path, why.empty() ? "write failed" : why);
+        fail(path, why.empty() ? "encoding failed" : why);
     }
-    std::error_code ec;
-    fs::rename(partial, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(partial, ignored);
-        fail(path, ec.message());
+    if (bytes.empty()) fail(path, "the encoder produced no data");
+    const auto* first = reinterpret_cast<const std::byte*>(bytes.data());
+    return std::vector<std::byte>(first, first + bytes.size());
+}
+
+/// An image file to be written, opened before the image exists: constructing it checks the
+/// format (by extension) and that the destination can be written, so that a program learns of
+/// a bad path before it renders. write() encodes and commits; an ImageFile never written (an
+/// error, a cancel) leaves the destination untouched and no temporary file.
+class ImageFile {
+public:
+    explicit ImageFile(const std::filesystem::path& path) : path_(checked_format(path)), file_(path) {}
+
+    /// Writes `image` and replaces the destination with it. Throws ImageIoError, or
+    /// WriteCancelled when `cancel` is raised before the file is complete.
+    void write(const Image& image, const std::atomic<bool>* cancel = nullptr) {
+        const std::vector<std::byte> bytes = encode_image(image, path_);
+        file_.write(std::span<const std::byte>(bytes), cancel);
+        file_.commit(cancel);
     }
+
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    static const std::filesystem::path& checked_format(const std::filesystem::path& path) {
+        image_io_detail::writer_for(path);  // throws for an unknown or unsafe format
+        return path;
+    }
+
+    std::filesystem::path path_;
+    AtomicFile file_;
+};
+
+/// Writes `image` to `path`, choosing the format by the extension. Throws ImageIoError.
+inline void write_image(const Image& image, const std::filesystem::path& path) {
+    ImageFile(path).write(image);
 }
 
 /// Reads an image as linear float RGB (8-bit files are taken as sRGB and decoded).

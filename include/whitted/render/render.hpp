@@ -34,6 +34,9 @@ struct RenderOptions {
     /// averaged together form that pattern (the viewer refines a still image this way).
     unsigned first_sample = 0;
     unsigned sample_pattern = 0;
+    /// When given and raised (a signal handler may raise it: it is lock-free), workers take no
+    /// further tile and render() returns false, the image only partly rendered.
+    const std::atomic<bool>* cancel = nullptr;
 
     /// Position inside the pixel of this frame's sample s of spp.
     std::pair<double, double> sample_position(unsigned s, unsigned spp) const {
@@ -48,16 +51,23 @@ inline int resolve_thread_count(int requested) {
 }
 
 /// Runs body(tile_x0, tile_y0, tile_x1, tile_y1, thread_index) over all tiles of a
-/// width × height image on `threads` threads (the calling thread is one of them).
+/// width × height image on `threads` threads (the calling thread is one of them). Returns
+/// false when `cancel` was raised before every tile was taken.
 template <class Body>
-void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&& body) {
+bool parallel_for_tiles(int width, int height, int tile_size, int threads, Body&& body,
+                        const std::atomic<bool>* cancel = nullptr) {
     const int tiles_x = (width + tile_size - 1) / tile_size;
     const int tiles_y = (height + tile_size - 1) / tile_size;
     const int tile_count = tiles_x * tiles_y;
     std::atomic<int> next{0};
+    std::atomic<bool> cancelled{false};
     auto work = [&](int thread_index) {
         for (int tile = next.fetch_add(1, std::memory_order_relaxed); tile < tile_count;
              tile = next.fetch_add(1, std::memory_order_relaxed)) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) {
+                cancelled.store(true, std::memory_order_relaxed);
+                return;
+            }
             const int x0 = (tile % tiles_x) * tile_size;
             const int y0 = (tile / tiles_x) * tile_size;
             body(x0, y0, std::min(x0 + tile_size, width), std::min(y0 + tile_size, height), thread_index);
@@ -67,13 +77,16 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
     ThreadPool& pool = ThreadPool::shared();
     if (threads <= pool.capacity()) {
         pool.run(threads, work);  // no thread is started and nothing is allocated per frame
-        return;
+        return !cancelled.load();
     }
     // More threads than the machine has: start them for this call.
-    std::vector<std::jthread> workers;
-    workers.reserve(std::size_t(threads - 1));
-    for (int i = 1; i < threads; ++i) workers.emplace_back(work, i);
-    work(0);
+    {
+        std::vector<std::jthread> workers;
+        workers.reserve(std::size_t(threads - 1));
+        for (int i = 1; i < threads; ++i) workers.emplace_back(work, i);
+        work(0);
+    }
+    return !cancelled.load();
 }
 
 struct NoThreadGuard {};
@@ -125,9 +138,10 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
 }
 
 /// Renders `settings.samples_per_pixel` stratified samples per pixel (one, at the centre, by
-/// default) and stores their mean. `recorders[i]` (if given) observes thread i.
+/// default) and stores their mean. `recorders[i]` (if given) observes thread i. Returns true
+/// when every pixel was rendered, false when `options.cancel` stopped it.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
-void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
+bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
             Image& image, const RenderOptions& options = {}, std::vector<Recorder>* recorders = nullptr) {
     using T = typename SceneT::Scalar;
     settings.validate();
@@ -136,7 +150,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const unsigned spp = unsigned(settings.samples_per_pixel);
     const T inv_w = T(1) / T(image.width());
     const T inv_h = T(1) / T(image.height());
-    parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
+    return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
                        [&](int x0, int y0, int x1, int y1, int thread_index) {
                            Recorder local;
                            Recorder& recorder = recorders ? (*recorders)[std::size_t(thread_index)] : local;
@@ -164,7 +178,7 @@ void render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
                                }
                            if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
-                       });
+                       }, options.cancel);
 }
 
 }  // namespace whitted

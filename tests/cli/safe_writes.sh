@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# whitted-render's output is complete or absent: a full disk, a signal, two renderers writing
+# the same file, a symbolic link and a user's file with the old temporary name each leave
+# either the previous file or a complete new image, no temporary file, and an honest exit status.
+# Usage: safe_writes.sh WHITTED_RENDER IDIFF WORK_DIR
+set -uo pipefail
+render=$1
+idiff=$2
+work=$3
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work" || exit 1
+small=(--preset realtime --width 320 --height 240)
+
+# No temporary file anywhere under the directory: ".NAME.XXXXXX" (or the old NAME.partial).
+no_temporaries() {
+  local left
+  left=$(find "$1" -name '.*.??????' -o -name '*.partial' -newer "$work/started" | grep -v '/mine\.png\.partial$' || true)
+  if [ -n "$left" ]; then fail "$2: temporary files left: $left"; else pass "$2: no temporary file"; fi
+}
+same_image() { "$idiff" -q -fail 0 -failpercent 0 "$1" "$2" >/dev/null 2>&1; }
+touch "$work/started"
+
+"$render" "${small[@]}" --scene lab-demo --out ref-a.png >/dev/null || fail "reference render a"
+"$render" "${small[@]}" --scene csg --out ref-b.png >/dev/null || fail "reference render b"
+
+# --- A full disk (a 1 MiB tmpfs with 4 KiB free): exit 1, "No space left", no file. ------------
+mkdir -p full
+if mount -t tmpfs -o size=1m tmpfs full 2>mount.err; then
+  dd if=/dev/zero of=full/filler bs=1k count=1020 status=none 2>/dev/null || true
+  for ext in png bmp gif webp jpg exr tif; do
+    "$render" "${small[@]}" --out "full/x.$ext" >out.txt 2>err.txt
+    status=$?
+    if [ $status -ne 1 ]; then fail "full disk .$ext: exit $status (expected 1): $(cat out.txt err.txt)"
+    elif ! grep -q "No space left on device" err.txt; then fail "full disk .$ext: stderr does not say why: $(cat err.txt)"
+    elif [ -e "full/x.$ext" ]; then fail "full disk .$ext: x.$ext exists"
+    else pass "full disk .$ext: exit 1, '$(cat err.txt)'"; fi
+  done
+  no_temporaries full "full disk"
+  umount full
+else
+  echo "SKIPPED (full disk): cannot mount a tmpfs here: $(cat mount.err)"
+fi
+
+# --- A signal while rendering: exit 128 + N, no output, no temporary. ---------------------------
+for signal in TERM INT HUP; do
+  "$render" --preset reference --width 1280 --height 960 --out "killed-$signal.exr" >/dev/null 2>err.txt &
+  pid=$!
+  sleep 1.5
+  kill -s "$signal" $pid
+  wait $pid
+  status=$?
+  expected=$((128 + $(kill -l "$signal")))
+  if [ $status -ne $expected ]; then fail "SIG$signal: exit $status (expected $expected): $(cat err.txt)"
+  elif [ -e "killed-$signal.exr" ]; then fail "SIG$signal: the output exists"
+  elif ! grep -q "was not written" err.txt; then fail "SIG$signal: stderr does not say so: $(cat err.txt)"
+  else pass "SIG$signal: exit $status, '$(cat err.txt)'"; fi
+done
+no_temporaries . "signals"
+
+# --- Two renderers, one --out: both succeed, the file is one whole image of the two. ------------
+for trial in 1 2 3 4; do
+  "$render" "${small[@]}" --scene lab-demo --out shared.png >/dev/null 2>err-a.txt &
+  a=$!
+  "$render" "${small[@]}" --scene csg --out shared.png >/dev/null 2>err-b.txt &
+  b=$!
+  wait $a; status_a=$?
+  wait $b; status_b=$?
+  if [ $status_a -ne 0 ] || [ $status_b -ne 0 ]; then
+    fail "concurrent trial $trial: exits $status_a and $status_b: $(cat err-a.txt err-b.txt)"
+  elif same_image shared.png ref-a.png || same_image shared.png ref-b.png; then
+    pass "concurrent trial $trial: both exit 0, the file is one complete image"
+  else
+    fail "concurrent trial $trial: shared.png is neither render"
+  fi
+done
+no_temporaries . "concurrent writers"
+
+# --- Through symbolic links: the link stays a link, its target gets the image. -------------------
+mkdir -p target links
+echo old > target/real.png
+chmod 640 target/real.png
+ln -sf ../target/real.png links/relative.png
+ln -sf "$work/target/absolute.png" links/absolute.png   # dangling until written
+for link in relative absolute; do
+  if ! "$render" "${small[@]}" --scene lab-demo --out "links/$link.png" >/dev/null 2>err.txt; then
+    fail "symlink $link: $(cat err.txt)"
+  elif [ ! -L "links/$link.png" ]; then fail "symlink $link: the link was replaced by a file"
+  elif ! same_image "links/$link.png" ref-a.png; then fail "symlink $link: the target is not the image"
+  else pass "symlink $link: still a link, its target written"; fi
+done
+mode=$(stat -c %a target/real.png)
+if [ "$mode" = 640 ]; then pass "the replaced file keeps its mode (640)"; else fail "mode of the replaced file: $mode, was 640"; fi
+no_temporaries . "symbolic links"
+
+# --- A user's file named like the old fixed temporary is not touched. ----------------------------
+echo "the user's own data" > mine.png.partial
+"$render" "${small[@]}" --out mine.png >/dev/null 2>err.txt || fail "render beside a .partial file: $(cat err.txt)"
+if [ "$(cat mine.png.partial)" = "the user's own data" ]; then pass "mine.png.partial untouched"
+else fail "mine.png.partial was clobbered"; fi
+
+echo "$failures failure(s)"
+[ $failures -eq 0 ]
