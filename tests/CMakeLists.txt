@@ -18,7 +18,8 @@ add_executable(whitted-tests
     test_refraction.cpp
     test_accuracy.cpp
     test_packet.cpp
-    test_frame_budget.cpp)
+    test_frame_budget.cpp
+    test_frames_and_regions.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
@@ -42,6 +43,18 @@ if(TARGET whitted::embree)
     catch_discover_tests(whitted-embree-tests TEST_PREFIX "embree: ")
 endif()
 
+# A program's --version prints the package version, and its --help the defaults of the preset it
+# starts from (samples per pixel, Fresnel model).
+function(whitted_program_says_who_it_is prefix name program preset spp fresnel)
+    add_test(NAME "${prefix}: --version prints the package version" COMMAND ${program} --version)
+    set_tests_properties("${prefix}: --version prints the package version" PROPERTIES
+        PASS_REGULAR_EXPRESSION "^${name} ${PROJECT_VERSION}\n$")
+    set(help "${prefix}: --help shows the defaults of the ${preset} preset, which the program starts from")
+    add_test(NAME "${help}" COMMAND ${program} --help)
+    set_tests_properties("${help}" PROPERTIES
+        PASS_REGULAR_EXPRESSION "--spp N [^\n]*\\(default ${spp}\\).*--fresnel [^\n]*\\(default ${fresnel}\\)")
+endfunction()
+
 if(TARGET whitted-render)
     add_subdirectory(cli)
 endif()
@@ -53,6 +66,14 @@ endif()
 # (the fixture), then separate projects configured and built against it, each in its own
 # directory (they run in parallel).
 set(whitted_install_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+set(programs "")
+foreach(program IN ITEMS whitted-render whitted-viewer)
+    if(TARGET ${program})
+        list(APPEND programs ${program})
+    endif()
+endforeach()
+string(JOIN "," whitted_installed_programs ${programs})  # commas: add_test splits arguments at ';'
+
 function(whitted_package_test name mode)
     cmake_parse_arguments(ARG "" "COMPONENTS;DISABLE;EXPECT_TARGETS;EXPECT_FAILURE" "" ${ARGN})
     string(MAKE_C_IDENTIFIER "${name}" work)
@@ -67,6 +88,7 @@ function(whitted_package_test name mode)
             -DGENERATOR=${CMAKE_GENERATOR}
             "-DCOMPONENTS=${ARG_COMPONENTS}" "-DDISABLE=${ARG_DISABLE}"
             "-DEXPECT_TARGETS=${ARG_EXPECT_TARGETS}" "-DEXPECT_FAILURE=${ARG_EXPECT_FAILURE}"
+            "-DPROGRAMS=${whitted_installed_programs}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
     if(mode STREQUAL "install")
         set_tests_properties("install: ${name}" PROPERTIES FIXTURES_SETUP whitted_package)

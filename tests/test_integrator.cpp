@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 
 #include <whitted/whitted.hpp>
@@ -137,6 +139,41 @@ TEST_CASE("ray counters see one primary ray per pixel and a shadow ray per lit l
     CHECK(total.reflection == 0u);
     CHECK(total.shadow > 0u);
     CHECK(total.shadow <= total.primary * lab.scene.lights().size());
+}
+
+TEST_CASE("an image rendered as a window of a picture equals that part of the whole, bit for bit", "[render]") {
+    // Unaligned windows regroup the pixels into other packets and tiles; every pixel must still
+    // be traced with the same rays, in packets and one ray at a time.
+    const auto lab = scenes::make_lab_glass<float>(0.3);
+    const Camera<float> camera = lab.rig.camera(61.0f / 45.0f);
+    Settings settings;
+    settings.samples_per_pixel = 2;
+    for (const bool packets : {true, false}) {
+        INFO("packets " << packets);
+        Image whole(61, 45);
+        render(lab.scene, camera, settings, whole, {.packets = packets});
+        for (const auto [x, y, w, h] : {std::array{0, 0, 61, 45}, std::array{5, 3, 17, 29}, std::array{37, 40, 24, 5}}) {
+            Image part(w, h);
+            render(lab.scene, camera, settings, part, {.packets = packets, .window = {x, y, 61, 45}});
+            for (int j = 0; j < h; ++j)
+                for (int i = 0; i < w; ++i) REQUIRE(part.at(i, j) == whole.at(x + i, y + j));
+        }
+    }
+    Image outside(10, 10);
+    CHECK_THROWS_WITH(render(lab.scene, camera, settings, outside, {.window = {55, 0, 61, 45}}),
+                      Catch::Contains("does not lie inside its picture window"));
+}
+
+TEST_CASE("a raised cancel flag stops a render before its tiles, and render says so", "[render]") {
+    const auto lab = scenes::make_lab_demo<float>(0.0);
+    Image image(64, 64);
+    image.at(10, 10) = {7.0f, 7.0f, 7.0f};
+    const std::atomic<bool> cancel{true};
+    CHECK_FALSE(render(lab.scene, lab.rig.camera(1.0f), Settings{}, image, {.cancel = &cancel}));
+    CHECK(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});  // no tile was rendered
+    const std::atomic<bool> go{false};
+    CHECK(render(lab.scene, lab.rig.camera(1.0f), Settings{}, image, {.cancel = &go}));
+    CHECK_FALSE(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});
 }
 
 TEST_CASE("invalid settings are rejected before rendering", "[render]") {

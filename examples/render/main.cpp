@@ -1,9 +1,14 @@
-// whitted-render: renders a lab scene to an image file (linear float EXR, or 8-bit sRGB PNG).
+// whitted-render: renders a lab scene to an image file (linear float EXR, or 8-bit sRGB PNG),
+// a region of it, or a range of animation frames.
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,23 +20,38 @@
 #include <whitted/whitted.hpp>
 
 #include "common/cancel_on_signal.hpp"
+#include "common/frames_and_regions.hpp"
 #include "common/options.hpp"
 #include "scenes/lab_scenes.hpp"
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+using whitted::cli::CancelOnSignal;
+using whitted::cli::UsageError;
+
 constexpr const char* program = "whitted-render";
 // A still image is worth anti-aliasing: the renderer starts from the balanced preset.
 constexpr std::string_view starting_preset = "balanced";
+constexpr double default_fps = 24.0;
 
 void print_help() {
     std::printf("usage: %s --out FILE [options]\n\nRenders a scene to FILE: .exr is written as linear float RGB,\n"
                 ".png (and other 8-bit formats) as sRGB.\n\noptions:\n"
                 "  --out FILE              output image (required; its directory and format are checked\n"
                 "                          before rendering, and it is replaced only by a complete file)\n%s"
+                "  --frame-range A:B[:STEP]  render frames A, A+STEP, ... B (both ends included); frame k is\n"
+                "                          the scene at time k / fps, written to --out with its %%d or %%0Nd\n"
+                "                          field replaced by k (e.g. --out frame-%%04d.exr)\n"
+                "  --fps F                 frames per second of --frame-range (default %g)\n"
+                "  --skip-existing         with --frame-range: leave frames whose file exists (resumable)\n"
+                "  --region X,Y,W,H        render only W x H pixels from (X, Y) of the --width x --height\n"
+                "                          image, the same pixels as a full render, to an EXR whose data\n"
+                "                          window is the region inside the full display window\n"
+                "  --quiet                 no progress line (there is none when stderr is not a terminal)\n"
                 "  --version               the version\n"
                 "  --help                  this text\n\nscenes:\n",
-                program, whitted::cli::common_flags_help(whitted::preset(starting_preset)).c_str());
+                program, whitted::cli::common_flags_help(whitted::preset(starting_preset)).c_str(), default_fps);
     for (const auto& info : whitted::scenes::lab_scene_list())
         std::printf("  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(), int(info.summary.size()),
                     info.summary.data());
@@ -39,7 +59,12 @@ void print_help() {
 
 struct Options {
     whitted::cli::CommonOptions common;
-    std::filesystem::path out;
+    std::string out;
+    std::optional<whitted::cli::FrameRange> frames;
+    double fps = default_fps;
+    bool skip_existing = false;
+    std::optional<whitted::cli::Region> region;
+    bool quiet = false;
     bool help = false;
     bool version = false;
 };
@@ -48,60 +73,176 @@ Options parse(int argc, char** argv) {
     std::vector<std::string_view> args(argv + 1, argv + argc);
     Options o;
     o.common.settings = whitted::preset(starting_preset);
+    bool time_given = false, fps_given = false;
+    std::optional<std::string_view> region_text;
     for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view flag = args[i];
+        if (flag == "--time") time_given = true;
         if (whitted::cli::parse_common_flag(args, i, o.common)) continue;
-        if (args[i] == "--help" || args[i] == "-h") o.help = true;
-        else if (args[i] == "--version") o.version = true;
-        else if (args[i] == "--out") {
-            if (i + 1 >= args.size()) throw whitted::cli::UsageError("--out: missing value");
-            o.out = std::string(args[++i]);
-        } else {
-            throw whitted::cli::UsageError("unknown flag '" + std::string(args[i]) + "' (see --help)");
-        }
+        auto value = [&]() -> std::string_view {
+            if (i + 1 >= args.size()) throw UsageError(std::string(flag) + ": missing value");
+            return args[++i];
+        };
+        if (flag == "--help" || flag == "-h") o.help = true;
+        else if (flag == "--version") o.version = true;
+        else if (flag == "--out") o.out = std::string(value());
+        else if (flag == "--frame-range") o.frames = whitted::cli::parse_frame_range(value());
+        else if (flag == "--fps") {
+            o.fps = whitted::cli::parse_number<double>(flag, value());
+            fps_given = true;
+        } else if (flag == "--skip-existing") o.skip_existing = true;
+        else if (flag == "--region") region_text = value();
+        else if (flag == "--quiet") o.quiet = true;
+        else throw UsageError("unknown flag '" + std::string(flag) + "' (see --help)");
     }
     if (o.help || o.version) return o;
-    if (o.out.empty()) throw whitted::cli::UsageError("--out FILE is required (see --help)");
+    if (o.out.empty()) throw UsageError("--out FILE is required (see --help)");
     whitted::cli::validate(o.common);
+    if (region_text) o.region = whitted::cli::parse_region(*region_text, o.common.width, o.common.height);
+    if (!(o.fps > 0.0 && o.fps <= 1e6)) throw UsageError("--fps: must lie in (0, 1000000]");
+    if (o.frames) {
+        if (time_given) throw UsageError("--time: not with --frame-range (frame k is at time k / fps)");
+        whitted::cli::frame_path(o.out, 0);  // throws unless --out has one frame number field
+    } else {
+        if (fps_given) throw UsageError("--fps: only with --frame-range");
+        if (o.skip_existing) throw UsageError("--skip-existing: only with --frame-range");
+    }
+    if (o.region && !whitted::format_has_windows(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out))
+        throw UsageError("--region: the output must be an .exr file (its data window holds the region)");
     return o;
 }
 
-/// Renders and writes the image; returns the exit status (128 + N after signal N).
+/// A single updating line on a terminal: percentage, primary rays per second, time left.
+/// Workers report finished tiles; whichever reports when the line is due prints it.
+class Progress {
+public:
+    Progress(bool enabled, std::string label, long pixels, int samples_per_pixel)
+        : enabled_(enabled), label_(std::move(label)), pixels_(pixels), spp_(samples_per_pixel), start_(Clock::now()) {}
+
+    void tile_done(int x0, int y0, int x1, int y1) {
+        const long done = done_.fetch_add(long(x1 - x0) * (y1 - y0), std::memory_order_relaxed) + long(x1 - x0) * (y1 - y0);
+        if (!enabled_) return;
+        const long now_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start_).count();
+        long due = next_print_ms_.load(std::memory_order_relaxed);
+        if (now_ms < due || !next_print_ms_.compare_exchange_strong(due, now_ms + 200)) return;
+        const double seconds = double(now_ms) / 1000.0;
+        const double fraction = double(done) / double(pixels_);
+        const double rays_per_second = seconds > 0 ? double(done) * spp_ / seconds : 0.0;
+        const double left = fraction > 0 ? seconds * (1.0 - fraction) / fraction : 0.0;
+        std::fprintf(stderr, "\r%s%s: %5.1f%%  %.2f Mrays/s (primary)  %.0f s left\033[K", program, label_.c_str(),
+                     100.0 * fraction, rays_per_second * 1e-6, left);
+    }
+
+    /// Clears the line (the result is printed on stdout).
+    ~Progress() {
+        if (enabled_ && next_print_ms_.load() > first_print_ms) std::fprintf(stderr, "\r\033[K");
+    }
+
+private:
+    bool enabled_;
+    std::string label_;
+    long pixels_;
+    int spp_;
+    Clock::time_point start_;
+    std::atomic<long> done_{0};
+    static constexpr long first_print_ms = 500;  // nothing for renders shorter than half a second
+    std::atomic<long> next_print_ms_{first_print_ms};
+};
+
+double milliseconds_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Renders every requested image of the scene (one, a region, or each frame of the range) and
+/// writes it; returns the exit status (128 + N after signal N).
 template <class T>
-int render_to_file(const Options& o) {
-    using Clock = std::chrono::steady_clock;
-    using whitted::cli::CancelOnSignal;
+int render_to_files(const Options& o) {
     const CancelOnSignal cancel_on_signal;
+    const std::vector<int> frames = o.frames ? o.frames->frames() : std::vector<int>{};
+    auto path_of = [&](int frame) { return o.frames ? whitted::cli::frame_path(o.out, frame) : o.out; };
+    auto time_of = [&](int frame) { return o.frames ? double(frame) / o.fps : o.common.time; };
+    const int width = o.region ? o.region->width : o.common.width;
+    const int height = o.region ? o.region->height : o.common.height;
+    const whitted::PictureWindow window = o.region ? o.region->window : whitted::PictureWindow{};
+    const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
+
     // Before any work: the format is known and the destination's directory takes a new file.
-    whitted::ImageFile file(o.out);
-    return whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](auto lab) {
+    std::optional<whitted::ImageFile> first_file(std::in_place, path_of(frames.empty() ? 0 : frames.front()));
+    const double first_time = time_of(frames.empty() ? 0 : frames.front());
+
+    return whitted::scenes::with_lab_scene_builder<T>(o.common.scene, [&](auto build) {
+        auto lab = build(first_time);
         const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
-        whitted::Image image(o.common.width, o.common.height);
-        auto render_and_write = [&](const auto& scene, const char* accel, double build_ms) {
+        whitted::Image image(width, height);
+
+        // One image: renders the scene as it is now into `file`; 0, or the signal's exit status.
+        auto render_one = [&](const auto& scene, whitted::ImageFile& file, const char* accel, double build_ms,
+                              const std::string& label) {
             const auto start = Clock::now();
-            const bool complete = whitted::render(scene, camera, o.common.settings, image,
-                                                  {.threads = o.common.threads, .cancel = CancelOnSignal::flag()});
-            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            bool complete = false;
+            {
+                Progress progress(show_progress, label, long(width) * height, o.common.settings.samples_per_pixel);
+                whitted::RenderOptions options{.threads = o.common.threads,
+                                               .on_tile_done = [&](int x0, int y0, int x1, int y1) {
+                                                   progress.tile_done(x0, y0, x1, y1);
+                                               },
+                                               .cancel = CancelOnSignal::flag(),
+                                               .window = window};
+                complete = whitted::render(scene, camera, o.common.settings, image, options);
+            }
+            const double ms = milliseconds_since(start);
             try {
                 if (!complete) throw whitted::WriteCancelled("cancelled");
-                file.write(image, CancelOnSignal::flag());
+                file.write(image, CancelOnSignal::flag(), window);
             } catch (const whitted::WriteCancelled&) {
-                std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, o.out.string().c_str());
+                std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program,
+                             file.path().string().c_str());
                 return CancelOnSignal::exit_status();
             }
             std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s\n", program, o.common.scene.c_str(),
-                        o.common.width, o.common.height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
-                        o.out.string().c_str());
+                        width, height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
+                        file.path().string().c_str());
+            std::fflush(stdout);
             return 0;
         };
+
+        // Each image in turn, the scene moved to its time in place (rebuilt behind Embree, whose
+        // BVH owns the objects).
+        auto render_all = [&](auto&& render_scene) {
+            if (frames.empty()) return render_scene(*first_file, "");
+            for (std::size_t n = 0; n < frames.size(); ++n) {
+                const int frame = frames[n];
+                const std::string path = path_of(frame);
+                if (o.skip_existing && std::filesystem::exists(path)) {
+                    std::printf("%s: frame %d: %s exists, skipped\n", program, frame, path.c_str());
+                    if (n == 0) first_file.reset();
+                    continue;
+                }
+                std::optional<whitted::ImageFile> opened;
+                whitted::ImageFile& file = n == 0 ? *first_file : opened.emplace(path);
+                if (n > 0) lab.set_time(time_of(frame));
+                const std::string label = " frame " + std::to_string(frame);
+                if (const int status = render_scene(file, label); status != 0) return status;
+                if (CancelOnSignal::raised()) return CancelOnSignal::exit_status();
+            }
+            return 0;
+        };
+
         if (whitted::cli::use_embree(o.common, lab.scene.object_count())) {
 #if defined(WHITTED_HAVE_EMBREE)
-            const auto start = Clock::now();
-            const typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type embree(std::move(lab.scene));
-            return render_and_write(embree, "embree", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+            using Embree = typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type;
+            return render_all([&](whitted::ImageFile& file, const std::string& label) {
+                const auto start = Clock::now();
+                // Embree takes the objects: a copy when later frames need the scene again.
+                const Embree embree(frames.size() > 1 ? decltype(lab.scene)(lab.scene) : std::move(lab.scene));
+                return render_one(embree, file, "embree", milliseconds_since(start), label);
+            });
 #endif
         }
-        return render_and_write(lab.scene, "brute force", 0.0);
+        return render_all([&](whitted::ImageFile& file, const std::string& label) {
+            return render_one(lab.scene, file, "brute force", 0.0, label);
+        });
     });
 }
 
@@ -118,6 +259,6 @@ int main(int argc, char** argv) {
             std::printf("%s %s\n", program, WHITTED_VERSION_STRING);
             return 0;
         }
-        return o.common.double_precision ? render_to_file<double>(o) : render_to_file<float>(o);
+        return o.common.double_precision ? render_to_files<double>(o) : render_to_files<float>(o);
     });
 }

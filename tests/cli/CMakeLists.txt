@@ -36,16 +36,29 @@ foreach(test IN ITEMS "a missing output directory is reported before rendering" 
     set_tests_properties("cli: ${test}" PROPERTIES TIMEOUT 60)
 endforeach()
 
-add_test(NAME "cli: --version prints the package version" COMMAND ${render} --version)
-set_tests_properties("cli: --version prints the package version" PROPERTIES
-    PASS_REGULAR_EXPRESSION "^whitted-render ${PROJECT_VERSION}\n$")
-add_test(NAME "cli: --help shows the balanced preset's defaults, which the renderer starts from" COMMAND ${render} --help)
-set_tests_properties("cli: --help shows the balanced preset's defaults, which the renderer starts from" PROPERTIES
-    PASS_REGULAR_EXPRESSION "--spp N [^\n]*\\(default 4\\).*--fresnel [^\n]*\\(default exact\\)")
+whitted_program_says_who_it_is(cli whitted-render ${render} balanced 4 exact)
+
+expect_failure("a frame range needs a frame number field in --out" 2 "--out: with --frame-range the file name needs a frame number field" ${render} --frame-range 0:3 --out ${scratch}/never.png)
+expect_failure("a frame number field may appear only once" 2 "needs exactly one frame number field" ${render} --frame-range 0:3 --out ${scratch}/never%d-%d.png)
+expect_failure("a frame range must run forwards" 2 "--frame-range: need 0 <= A <= B" ${render} --frame-range 5:2 --out ${scratch}/never%d.png)
+expect_failure("a frame range step must be positive" 2 "--frame-range: STEP must be at least 1" ${render} --frame-range 0:5:0 --out ${scratch}/never%d.png)
+expect_failure("a malformed frame range is rejected" 2 "--frame-range: '1-5' is not A:B or A:B:STEP" ${render} --frame-range 1-5 --out ${scratch}/never%d.png)
+expect_failure("--time and --frame-range exclude each other" 2 "--time: not with --frame-range" ${render} --time 1 --frame-range 0:1 --out ${scratch}/never%d.png)
+expect_failure("--skip-existing needs a frame range" 2 "--skip-existing: only with --frame-range" ${render} --skip-existing --out ${scratch}/never.png)
+expect_failure("a region must lie inside the image" 2 "--region: 600,0,50,10 does not lie inside the 640x480 image" ${render} --region 600,0,50,10 --out ${scratch}/never.exr)
+expect_failure("a region needs an EXR output" 2 "--region: the output must be an .exr file" ${render} --region 0,0,8,8 --out ${scratch}/never.png)
+expect_failure("a malformed region is rejected" 2 "--region: '1,2,3' is not X,Y,W,H" ${render} --region 1,2,3 --out ${scratch}/never.exr)
+
+find_program(OIIOTOOL oiiotool REQUIRED)
+find_program(IINFO iinfo REQUIRED)
+find_program(IDIFF idiff REQUIRED)
+add_test(NAME "cli: frame ranges, regions and progress (tests/cli/frames_and_regions.sh)"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_and_regions.sh ${render} ${IDIFF} ${OIIOTOOL} ${IINFO}
+        ${CMAKE_CURRENT_BINARY_DIR}/frames-and-regions)
+set_tests_properties("cli: frame ranges, regions and progress (tests/cli/frames_and_regions.sh)" PROPERTIES TIMEOUT 300)
 
 # Writes that cannot lie (tests/cli/safe_writes.sh): a full disk, a signal, concurrent writers,
 # a symbolic link, a user's file with the old temporary name.
-find_program(IDIFF idiff REQUIRED)
 add_test(NAME "cli: writes are complete or absent (full disk, signals, concurrent writers, links)"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/safe_writes.sh ${render} ${IDIFF} ${CMAKE_CURRENT_BINARY_DIR}/safe-writes)
 set_tests_properties("cli: writes are complete or absent (full disk, signals, concurrent writers, links)" PROPERTIES

@@ -38,12 +38,7 @@ expect_viewer_failure("no display without the dummy driver is a clear error" 1 "
 expect_viewer_failure("a screenshot into a missing directory is refused before the window opens" 2
     "--screenshot: cannot write '${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png': directory"
     ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=dummy ${viewer} --width 16 --height 16 --frames 2 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/missing-dir/never.png)
-add_test(NAME "viewer: --version prints the package version" COMMAND ${viewer} --version)
-set_tests_properties("viewer: --version prints the package version" PROPERTIES
-    PASS_REGULAR_EXPRESSION "^whitted-viewer ${PROJECT_VERSION}\n$")
-add_test(NAME "viewer: --help shows the realtime preset's defaults" COMMAND ${viewer} --help)
-set_tests_properties("viewer: --help shows the realtime preset's defaults" PROPERTIES
-    PASS_REGULAR_EXPRESSION "--spp N [^\n]*\\(default 1\\).*--fresnel [^\n]*\\(default none\\)")
+whitted_program_says_who_it_is(viewer whitted-viewer ${viewer} realtime 1 none)
 
 # A running viewer allocates nothing per frame: the animated lab scenes move their objects in
 # place, the title is formatted on the stack (counted by the replaced operator new, in builds

@@ -343,12 +343,23 @@ private:
         PacketQuery(const Ray<P>& ray, const MaskOf<P>& mask, Mode mode, T caller_tmax)
             : active(lane_flags(mask)),
               rays(each_lane([&](int i) { return QueryRay<T>(lane(ray, i)); })),
-              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })) {
+              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })),
+              query_rays(gathered_query_rays()) {
             static_assert(Lanes<P>::size == W);
-            for (int i = 0; i < W; ++i) {
-                set_lane(query_rays.origin, i, rays[std::size_t(i)].ray().origin);
-                set_lane(query_rays.direction, i, rays[std::size_t(i)].ray().direction);
-            }
+        }
+        /// Lane i of each coordinate is rays[i]'s, gathered by the packets' generator
+        /// constructors (writing lanes one by one into a packet makes GCC 12 warn falsely of
+        /// uninitialised reads in SSE builds).
+        Ray<Packet<T>> gathered_query_rays() const {
+            using P = Packet<T>;
+            static_assert(Lanes<P>::size == W, "the query rays are one packet of the scene's lane type");
+            auto gather = [&](auto coordinate) {
+                return P([&](auto i) { return coordinate(rays[std::size_t(i)].ray()); });
+            };
+            return {{gather([](const Ray<T>& r) { return r.origin.x; }), gather([](const Ray<T>& r) { return r.origin.y; }),
+                     gather([](const Ray<T>& r) { return r.origin.z; })},
+                    {gather([](const Ray<T>& r) { return r.direction.x; }), gather([](const Ray<T>& r) { return r.direction.y; }),
+                     gather([](const Ray<T>& r) { return r.direction.z; })}};
         }
         PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`
         PacketQuery& operator=(const PacketQuery&) = delete;

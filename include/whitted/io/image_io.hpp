@@ -53,8 +53,18 @@ inline std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path
 
 }  // namespace image_io_detail
 
-/// The image file's bytes in `path`'s format (chosen by its extension), in memory.
-inline std::vector<std::byte> encode_image(const Image& image, const std::filesystem::path& path) {
+/// Whether files of `path`'s format record where their pixels lie in a larger picture (a data
+/// window inside a display window: OpenEXR, TIFF).
+inline bool format_has_windows(const std::filesystem::path& path) {
+    const auto output = image_io_detail::writer_for(path);
+    return output->supports("displaywindow") && output->supports("origin");
+}
+
+/// The image file's bytes in `path`'s format (chosen by its extension), in memory. An image that
+/// is a window of a larger picture is written as that data window inside the picture's display
+/// window (formats with windows only).
+inline std::vector<std::byte> encode_image(const Image& image, const std::filesystem::path& path,
+                                           const PictureWindow& window = {}) {
     using namespace image_io_detail;
     if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
     auto output = writer_for(path);
@@ -62,6 +72,16 @@ inline std::vector<std::byte> encode_image(const Image& image, const std::filesy
     const bool linear_float = is_float_format(path);
     const OIIO::TypeDesc type = linear_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
+    if (!window.whole()) {
+        if (!output->supports("displaywindow") || !output->supports("origin"))
+            fail(path, std::string("format '") + output->format_name() + "' has no data window for a region (use .exr)");
+        spec.x = window.x;
+        spec.y = window.y;
+        spec.full_x = 0;
+        spec.full_y = 0;
+        spec.full_width = window.full_width;
+        spec.full_height = window.full_height;
+    }
     if (!linear_float) spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("tiff:write_exif", 0);  // OpenImageIO 2.4 cannot write TIFF's Exif block to memory
 
@@ -101,10 +121,11 @@ class ImageFile {
 public:
     explicit ImageFile(const std::filesystem::path& path) : path_(checked_format(path)), file_(path) {}
 
-    /// Writes `image` and replaces the destination with it. Throws ImageIoError, or
-    /// WriteCancelled when `cancel` is raised before the file is complete.
-    void write(const Image& image, const std::atomic<bool>* cancel = nullptr) {
-        const std::vector<std::byte> bytes = encode_image(image, path_);
+    /// Writes `image` (the `window` of a larger picture, if given) and replaces the destination
+    /// with it. Throws ImageIoError, or WriteCancelled when `cancel` is raised before the file
+    /// is complete.
+    void write(const Image& image, const std::atomic<bool>* cancel = nullptr, const PictureWindow& window = {}) {
+        const std::vector<std::byte> bytes = encode_image(image, path_, window);
         file_.write(std::span<const std::byte>(bytes), cancel);
         file_.commit(cancel);
     }

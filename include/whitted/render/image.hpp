@@ -28,6 +28,16 @@ struct CacheAlignedAllocator {
     }
 };
 
+/// Where an image lies in a larger picture: image pixel (i, j) is pixel (x + i, y + j) of a
+/// full_width × full_height picture, traced with the same rays and samples as in a render of
+/// the whole (a region of a render farm). Zero sizes: the image is the whole picture.
+struct PictureWindow {
+    int x = 0, y = 0;
+    int full_width = 0, full_height = 0;
+
+    bool whole() const { return full_width == 0 && full_height == 0; }
+};
+
 class Image {
 public:
     Image() = default;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -37,6 +38,8 @@ struct RenderOptions {
     /// When given and raised (a signal handler may raise it: it is lock-free), workers take no
     /// further tile and render() returns false, the image only partly rendered.
     const std::atomic<bool>* cancel = nullptr;
+    /// The image is this window of a larger picture (default: the whole picture).
+    PictureWindow window{};
 
     /// Position inside the pixel of this frame's sample s of spp.
     std::pair<double, double> sample_position(unsigned s, unsigned spp) const {
@@ -105,7 +108,8 @@ inline constexpr int packet_block_width = 4;
 /// one ray at a time, sample_position(s) for s < spp, averaged the same way).
 template <class SceneT, class Recorder, bool Transmission, class SamplePosition>
 void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
-                         Image& image, int x0, int y0, int x1, int y1, Recorder& recorder, SamplePosition&& sample_position) {
+                         Image& image, const PictureWindow& window, int x0, int y0, int x1, int y1, Recorder& recorder,
+                         SamplePosition&& sample_position) {
     using T = typename SceneT::Scalar;
     using P = Packet<T>;
     constexpr int width = Lanes<P>::size;
@@ -114,8 +118,9 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
     const P lane_x([](int i) { return T(i % block_w); });
     const P lane_y([](int i) { return T(i / block_w); });
     const unsigned spp = unsigned(settings.samples_per_pixel);
-    const T inv_w = T(1) / T(image.width());
-    const T inv_h = T(1) / T(image.height());
+    const T inv_w = T(1) / T(window.full_width);
+    const T inv_h = T(1) / T(window.full_height);
+    const P offset_x(T(window.x)), offset_y(T(window.y));
     Integrator<SceneT, P, Recorder, Transmission> integrator(scene, settings, recorder);
     for (int by = y0; by < y1; by += block_h)
         for (int bx = x0; bx < x1; bx += block_w) {
@@ -124,7 +129,7 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
             Rgb<P> sum(P(T(0)));
             for (unsigned s = 0; s < spp; ++s) {
                 const auto [dx, dy] = sample_position(s);
-                sum += integrator.trace(camera.ray((px + T(dx)) * inv_w, (py + T(dy)) * inv_h), inside);
+                sum += integrator.trace(camera.ray((px + offset_x + T(dx)) * inv_w, (py + offset_y + T(dy)) * inv_h), inside);
             }
             const Rgb<P> mean = sum * P(T(1) / T(spp));
             // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
@@ -148,8 +153,13 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const int threads = resolve_thread_count(options.threads);
     if (recorders) recorders->assign(std::size_t(threads), Recorder{});
     const unsigned spp = unsigned(settings.samples_per_pixel);
-    const T inv_w = T(1) / T(image.width());
-    const T inv_h = T(1) / T(image.height());
+    PictureWindow window = options.window;
+    if (window.whole()) window.full_width = image.width(), window.full_height = image.height();
+    if (window.x < 0 || window.y < 0 || window.full_width < 1 || window.full_height < 1 ||
+        window.x + image.width() > window.full_width || window.y + image.height() > window.full_height)
+        throw std::invalid_argument("whitted::render: the image does not lie inside its picture window");
+    const T inv_w = T(1) / T(window.full_width);
+    const T inv_h = T(1) / T(window.full_height);
     return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
                        [&](int x0, int y0, int x1, int y1, int thread_index) {
                            Recorder local;
@@ -160,7 +170,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            if constexpr (PacketScene<SceneT> && PacketRecorder<Recorder>) {
                                if (options.packets) {
                                    render_tile_packets<SceneT, Recorder, Transmission>(
-                                       scene, camera, settings, image, x0, y0, x1, y1, recorder,
+                                       scene, camera, settings, image, window, x0, y0, x1, y1, recorder,
                                        [&](unsigned s) { return options.sample_position(s, spp); });
                                    if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                                    return;
@@ -172,7 +182,8 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    Rgb<T> sum{T(0)};
                                    for (unsigned s = 0; s < spp; ++s) {
                                        const auto [dx, dy] = options.sample_position(s, spp);
-                                       const Ray<T> ray = camera.ray((T(x) + T(dx)) * inv_w, (T(y) + T(dy)) * inv_h);
+                                       const Ray<T> ray = camera.ray((T(window.x + x) + T(dx)) * inv_w,
+                                                                     (T(window.y + y) + T(dy)) * inv_h);
                                        sum += integrator.trace(ray);
                                    }
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
