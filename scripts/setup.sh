@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev           # bench/
   xvfb x11-apps imagemagick xdotool  # headless window tests
   gnuplot-nox python3-venv   # plots and the FLIP study in docs/
+  parallel slurm-wlm munge   # the render-farm recipes (docs/farm.md) and their test
 )
 
 missing=()

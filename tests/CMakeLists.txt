@@ -57,6 +57,13 @@ endfunction()
 
 if(TARGET whitted-render)
     add_subdirectory(cli)
+    # docs/farm.md's recipes end to end: GNU parallel, and a Slurm cluster the test starts itself.
+    find_program(IDIFF idiff REQUIRED)
+    add_test(NAME "farm: frames and regions through GNU parallel and a local Slurm cluster equal single renders"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/farm.sh $<TARGET_FILE:whitted-render> ${IDIFF} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/farm)
+    set_tests_properties("farm: frames and regions through GNU parallel and a local Slurm cluster equal single renders"
+        PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
 endif()
 if(TARGET whitted-viewer AND TARGET whitted-render)
     add_subdirectory(viewer)
