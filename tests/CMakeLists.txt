@@ -133,6 +133,12 @@ endif()
 whitted_package_test("asking for an unknown component fails, naming it" consumer
     COMPONENTS sparkles EXPECT_FAILURE "Unknown component 'sparkles'")
 
+if(CMAKE_GENERATOR STREQUAL "Ninja" AND TARGET whitted-render)
+    add_test(NAME "demo: scripts/demo.sh builds only the program it runs"
+        COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DNINJA=${CMAKE_MAKE_PROGRAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_demo_targets.cmake)
+endif()
+
 add_test(NAME "readme: the library example is examples/hello/hello.cpp verbatim"
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)

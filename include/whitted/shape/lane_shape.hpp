@@ -45,8 +45,9 @@ WHITTED_LANE_INLINE auto lane_spans_of(const S& shape, const Ray<U>& ray) {
 template <class U>
 WHITTED_LANE_INLINE LaneHit<U> first_hit_lanes(const LaneSpan<U>& s, const U& tmax) {
     using T = ScalarOf<U>;
-    const MaskOf<U> at_enter = s.enter > T(0) && s.enter <= tmax && s.enter <= s.exit;
-    const MaskOf<U> at_exit = !at_enter && s.exit > T(0) && s.exit <= tmax && s.enter <= s.exit;
+    const MaskOf<U> ordered = s.enter <= s.exit;  // false for empty spans (enter = +inf, exit = -inf)
+    const MaskOf<U> at_enter = ordered && s.enter > T(0) && s.enter <= tmax;
+    const MaskOf<U> at_exit = ordered && !at_enter && s.exit > T(0) && s.exit <= tmax;
     return {select(at_enter, s.enter, select(at_exit, s.exit, U(infinity<T>()))),
             select(at_enter, s.enter_surface, select(at_exit, s.exit_surface, U(T(no_surface))))};
 }

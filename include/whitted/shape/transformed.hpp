@@ -126,7 +126,6 @@ public:
     /// its own scale. The distances returned are the caller's: shift + t.
     template <class U>
     WHITTED_LANE_INLINE Approach<U> approach(const Ray<U>& ray) const {
-        using std::sqrt;
         if (!(radius_ > T(0))) return {ray};
         const Vec3<U> to_centre = Vec3<U>(centre_) - ray.origin;
         const MaskOf<U> far = dot(to_centre, to_centre) > T(64) * radius_ * radius_;

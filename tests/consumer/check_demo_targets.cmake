@@ -1,0 +1,26 @@
+# scripts/demo.sh builds only the program it runs: every `cmake --build` in it names a --target,
+# and nothing those targets are built from (ninja -t inputs, recursively) is a test or a
+# benchmark source, or Catch2 or Google Benchmark.
+file(STRINGS ${SOURCE_DIR}/scripts/demo.sh builds REGEX "cmake --build")
+if(NOT builds)
+    message(FATAL_ERROR "scripts/demo.sh builds nothing")
+endif()
+set(targets "")
+foreach(line IN LISTS builds)
+    if(NOT line MATCHES "--target +([A-Za-z0-9_-]+)")
+        message(FATAL_ERROR "scripts/demo.sh builds everything: '${line}' names no --target")
+    endif()
+    list(APPEND targets ${CMAKE_MATCH_1})
+endforeach()
+foreach(target IN LISTS targets)
+    execute_process(COMMAND ${NINJA} -C ${BUILD_DIR} -t inputs ${target}
+        RESULT_VARIABLE rc OUTPUT_VARIABLE inputs ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "ninja -t inputs ${target} failed: ${err}")
+    endif()
+    string(REGEX MATCHALL "[^\n]*(/tests/|/bench/|[Cc]atch2|libbenchmark)[^\n]*" extra "${inputs}")
+    if(extra)
+        message(FATAL_ERROR "the demo's target ${target} is built from test or benchmark inputs: ${extra}")
+    endif()
+    message(STATUS "${target}: built from its own sources and the libraries it needs only")
+endforeach()
