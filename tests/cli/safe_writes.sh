@@ -60,6 +60,19 @@ for signal in TERM INT HUP; do
   elif ! grep -q "was not written" err.txt; then fail "SIG$signal: stderr does not say so: $(cat err.txt)"
   else pass "SIG$signal: exit $status, '$(cat err.txt)'"; fi
 done
+# While the image is encoded and written (a 3840x2160 EXR renders in about 0.5 s at the
+# realtime preset and takes seconds to encode and write): the same outcome.
+echo "an older picture" > big.exr
+"$render" --preset realtime --width 3840 --height 2160 --out big.exr >/dev/null 2>err.txt &
+pid=$!
+sleep 1.5
+kill -s TERM $pid
+wait $pid
+status=$?
+if [ $status -eq 0 ]; then echo "note: the write finished before SIGTERM arrived; nothing to check"
+elif [ $status -ne 143 ]; then fail "SIGTERM while writing: exit $status (expected 143): $(cat err.txt)"
+elif [ "$(cat big.exr)" != "an older picture" ]; then fail "SIGTERM while writing: the previous file was changed"
+else pass "SIGTERM while writing: exit 143, the previous file intact, '$(cat err.txt)'"; fi
 no_temporaries . "signals"
 
 # --- Two renderers, one --out: both succeed, the file is one whole image of the two. ------------
