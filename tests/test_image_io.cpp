@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -133,6 +135,20 @@ TEST_CASE("writers of one destination use distinct temporaries, and the last com
     const Image back = read_image(path);
     CHECK(back.pixels() == read_image_via(image_b, dir / "expected-b.png").pixels());
     CHECK(temporaries_in(dir).empty());
+}
+
+TEST_CASE("a new file gets the mode the umask gives, a replaced file keeps its own", "[io]") {
+    const fs::path dir = scratch("modes");
+    fs::create_directories(dir);
+    const mode_t saved = ::umask(027);
+    write_image(Image(2, 2), dir / "new.png");
+    ::umask(saved);
+    CHECK((fs::status(dir / "new.png").permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+    fs::permissions(dir / "new.png", fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+    write_image(Image(3, 3), dir / "new.png");
+    CHECK((fs::status(dir / "new.png").permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read));
 }
 
 TEST_CASE("a write through a symbolic link replaces the link's target and keeps the link", "[io]") {

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <span>
@@ -57,6 +58,23 @@ inline std::filesystem::path resolve_links(std::filesystem::path path) {
     fail(path, "too many levels of symbolic links");
 }
 
+/// The process's umask, read without changing it where Linux tells it (/proc/self/status,
+/// since 4.7): setting it to read it back would, for a moment, apply to every other thread's
+/// new files too.
+inline mode_t process_umask() {
+    if (std::FILE* status = std::fopen("/proc/self/status", "r")) {
+        char line[256];
+        unsigned mask = 0;
+        bool found = false;
+        while (!found && std::fgets(line, sizeof line, status)) found = std::sscanf(line, "Umask: %o", &mask) == 1;
+        std::fclose(status);
+        if (found) return mode_t(mask);
+    }
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return mask;
+}
+
 }  // namespace atomic_file_detail
 
 /// The file at `destination`, being written. Constructing it checks that the destination can
@@ -93,13 +111,8 @@ public:
         // a new file would get (0666 less the umask).
         struct stat existing {};
         mode_t mode = 0;
-        if (::stat(target_.c_str(), &existing) == 0) {
-            mode = existing.st_mode & 07777;
-        } else {
-            const mode_t mask = ::umask(0);
-            ::umask(mask);
-            mode = 0666 & ~mask;
-        }
+        if (::stat(target_.c_str(), &existing) == 0) mode = existing.st_mode & 07777;
+        else mode = 0666 & ~atomic_file_detail::process_umask();
         if (::fchmod(fd_, mode) != 0) {
             const int error = errno;
             discard();
