@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build pkg-config
   catch2                     # tests (Catch2 v2)
+  libcli11-dev               # the programs' command line
   libopenimageio-dev         # whitted::image_io (EXR/PNG)
   openimageio-tools          # idiff/iinfo, used by tests
   libembree-dev              # whitted::embree

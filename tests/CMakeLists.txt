@@ -52,7 +52,7 @@ function(whitted_program_says_who_it_is prefix name program preset spp fresnel)
     set(help "${prefix}: --help shows the defaults of the ${preset} preset, which the program starts from")
     add_test(NAME "${help}" COMMAND ${program} --help)
     set_tests_properties("${help}" PROPERTIES
-        PASS_REGULAR_EXPRESSION "--spp N [^\n]*\\(default ${spp}\\).*--fresnel [^\n]*\\(default ${fresnel}\\)")
+        PASS_REGULAR_EXPRESSION "--spp INT=${spp} .*--fresnel TEXT:.none,schlick,exact.=${fresnel}\n")
 endfunction()
 
 if(TARGET whitted-render)

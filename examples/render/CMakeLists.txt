@@ -1,5 +1,5 @@
 add_executable(whitted-render main.cpp)
-target_link_libraries(whitted-render PRIVATE whitted::image_io whitted_scenes whitted_project_options)
+target_link_libraries(whitted-render PRIVATE whitted::image_io whitted_scenes whitted_command_line whitted_project_options)
 if(TARGET whitted::embree)
     target_link_libraries(whitted-render PRIVATE whitted::embree)
     target_compile_definitions(whitted-render PRIVATE WHITTED_HAVE_EMBREE)

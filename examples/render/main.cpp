@@ -16,12 +16,11 @@
 #include <whitted/embree/embree_scene.hpp>
 #endif
 #include <whitted/io/image_io.hpp>
-#include <whitted/version.hpp>
 #include <whitted/whitted.hpp>
 
 #include "common/cancel_on_signal.hpp"
+#include "common/command_line.hpp"
 #include "common/frames_and_regions.hpp"
-#include "common/options.hpp"
 #include "scenes/lab_scenes.hpp"
 
 namespace {
@@ -35,28 +34,6 @@ constexpr const char* program = "whitted-render";
 constexpr std::string_view starting_preset = "balanced";
 constexpr double default_fps = 24.0;
 
-void print_help() {
-    std::printf("usage: %s --out FILE [options]\n\nRenders a scene to FILE: .exr is written as linear float RGB,\n"
-                ".png (and other 8-bit formats) as sRGB.\n\noptions:\n"
-                "  --out FILE              output image (required; its directory and format are checked\n"
-                "                          before rendering, and it is replaced only by a complete file)\n%s"
-                "  --frame-range A:B[:STEP]  render frames A, A+STEP, ... B (both ends included); frame k is\n"
-                "                          the scene at time k / fps, written to --out with its %%d or %%0Nd\n"
-                "                          field replaced by k (e.g. --out frame-%%04d.exr)\n"
-                "  --fps F                 frames per second of --frame-range (default %g)\n"
-                "  --skip-existing         with --frame-range: leave frames whose file exists (resumable)\n"
-                "  --region X,Y,W,H        render only W x H pixels from (X, Y) of the --width x --height\n"
-                "                          image, the same pixels as a full render, to an EXR whose data\n"
-                "                          window is the region inside the full display window\n"
-                "  --quiet                 no progress line (there is none when stderr is not a terminal)\n"
-                "  --version               the version\n"
-                "  --help                  this text\n\nscenes:\n",
-                program, whitted::cli::common_flags_help(whitted::preset(starting_preset)).c_str(), default_fps);
-    for (const auto& info : whitted::scenes::lab_scene_list())
-        std::printf("  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(), int(info.summary.size()),
-                    info.summary.data());
-}
-
 struct Options {
     whitted::cli::CommonOptions common;
     std::string out;
@@ -65,51 +42,43 @@ struct Options {
     bool skip_existing = false;
     std::optional<whitted::cli::Region> region;
     bool quiet = false;
-    bool help = false;
-    bool version = false;
 };
 
-Options parse(int argc, char** argv) {
-    std::vector<std::string_view> args(argv + 1, argv + argc);
-    Options o;
-    o.common.settings = whitted::preset(starting_preset);
-    bool time_given = false, fps_given = false;
-    std::optional<std::string_view> region_text;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view flag = args[i];
-        if (flag == "--time") time_given = true;
-        if (whitted::cli::parse_common_flag(args, i, o.common)) continue;
-        auto value = [&]() -> std::string_view {
-            if (i + 1 >= args.size()) throw UsageError(std::string(flag) + ": missing value");
-            return args[++i];
-        };
-        if (flag == "--help" || flag == "-h") o.help = true;
-        else if (flag == "--version") o.version = true;
-        else if (flag == "--out") o.out = std::string(value());
-        else if (flag == "--frame-range") o.frames = whitted::cli::parse_frame_range(value());
-        else if (flag == "--fps") {
-            o.fps = whitted::cli::parse_number<double>(flag, value());
-            fps_given = true;
-        } else if (flag == "--skip-existing") o.skip_existing = true;
-        else if (flag == "--region") region_text = value();
-        else if (flag == "--quiet") o.quiet = true;
-        else throw UsageError("unknown flag '" + std::string(flag) + "' (see --help)");
-    }
-    if (o.help || o.version) return o;
+/// The renderer's flags: the shared table and its own, writing into `o`.
+void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string& region) {
+    whitted::cli::configure(app);
+    whitted::cli::add_common_flags(app, o.common);
+    app.add_option("--out", o.out, "output image, required (.exr: linear float RGB; .png ...: 8-bit sRGB)");
+    app.add_option("--frame-range", frame_range, "A:B[:STEP]: frames A, A+STEP, ... B, both included");
+    app.add_option("--fps", o.fps, "frames per second of --frame-range")->check(whitted::cli::finite_number)->capture_default_str();
+    app.add_flag("--skip-existing", o.skip_existing, "with --frame-range: leave frames whose file exists (resumable)");
+    app.add_option("--region", region, "X,Y,W,H: only W x H pixels from (X, Y), to an EXR data window");
+    app.add_flag("--quiet", o.quiet, "no progress line (there is none when stderr is not a terminal)");
+    app.footer(
+        "The output's directory and format are checked before rendering, and it is replaced only by a\n"
+        "complete file. Frame k of --frame-range is the scene at time k / fps, written to --out with its\n"
+        "%d or %0Nd field replaced by k (--out frame-%04d.exr). --region renders the same pixels as a\n"
+        "full render of --width x --height, into an EXR whose data window is the region inside the full\n"
+        "display window (docs/farm.md).\n\n" +
+        whitted::cli::scene_list());
+}
+
+/// What the table cannot check one flag at a time: required flags, ranges, combinations.
+void check(const CLI::App& app, Options& o, const std::string& frame_range, const std::string& region) {
     if (o.out.empty()) throw UsageError("--out FILE is required (see --help)");
     whitted::cli::validate(o.common);
-    if (region_text) o.region = whitted::cli::parse_region(*region_text, o.common.width, o.common.height);
+    if (!frame_range.empty()) o.frames = whitted::cli::parse_frame_range(frame_range);
+    if (!region.empty()) o.region = whitted::cli::parse_region(region, o.common.width, o.common.height);
     if (!(o.fps > 0.0 && o.fps <= 1e6)) throw UsageError("--fps: must lie in (0, 1000000]");
     if (o.frames) {
-        if (time_given) throw UsageError("--time: not with --frame-range (frame k is at time k / fps)");
+        if (app.count("--time") > 0) throw UsageError("--time: not with --frame-range (frame k is at time k / fps)");
         whitted::cli::frame_path(o.out, 0);  // throws unless --out has one frame number field
     } else {
-        if (fps_given) throw UsageError("--fps: only with --frame-range");
+        if (app.count("--fps") > 0) throw UsageError("--fps: only with --frame-range");
         if (o.skip_existing) throw UsageError("--skip-existing: only with --frame-range");
     }
     if (o.region && !whitted::format_has_windows(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out))
         throw UsageError("--region: the output must be an .exr file (its data window holds the region)");
-    return o;
 }
 
 /// A single updating line on a terminal: percentage, primary rays per second, time left.
@@ -249,16 +218,13 @@ int render_to_files(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return whitted::cli::guarded_main(program, [&] {
-        const Options o = parse(argc, argv);
-        if (o.help) {
-            print_help();
-            return 0;
-        }
-        if (o.version) {
-            std::printf("%s %s\n", program, WHITTED_VERSION_STRING);
-            return 0;
-        }
+    Options o;
+    o.common.settings = whitted::preset(starting_preset);
+    std::string frame_range, region;
+    CLI::App app("Renders a scene to an image file, a region of it, or a range of animation frames.", program);
+    add_flags(app, o, frame_range, region);
+    return whitted::cli::run_program(program, app, argc, argv, [&] {
+        check(app, o, frame_range, region);
         return o.common.double_precision ? render_to_files<double>(o) : render_to_files<float>(o);
     });
 }

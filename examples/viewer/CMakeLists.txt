@@ -4,7 +4,7 @@ if(NOT SDL2_FOUND)
     return()
 endif()
 add_executable(whitted-viewer main.cpp)
-target_link_libraries(whitted-viewer PRIVATE SDL2::SDL2 whitted::image_io whitted_scenes whitted_project_options)
+target_link_libraries(whitted-viewer PRIVATE SDL2::SDL2 whitted::image_io whitted_scenes whitted_command_line whitted_project_options)
 if(TARGET whitted_allocation_counter)
     target_link_libraries(whitted-viewer PRIVATE whitted_allocation_counter)  # --frames reports the count
 endif()

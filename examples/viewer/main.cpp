@@ -22,11 +22,10 @@
 #include <whitted/embree/embree_scene.hpp>
 #endif
 #include <whitted/io/image_io.hpp>
-#include <whitted/version.hpp>
 #include <whitted/whitted.hpp>
 
 #include "common/frame_budget.hpp"
-#include "common/options.hpp"
+#include "common/command_line.hpp"
 #if defined(WHITTED_COUNT_ALLOCATIONS)
 #include "allocation_counter.hpp"
 #endif
@@ -38,65 +37,46 @@ using namespace whitted;
 using Clock = std::chrono::steady_clock;
 constexpr const char* program = "whitted-viewer";
 
-void print_help() {
-    std::printf(
-        "usage: %s [options]\n\nRay traces a scene in real time in a window.\n\noptions:\n%s"
-        "  --scale S               internal resolution as a fraction of the window (default 1)\n"
-        "  --budget MS             adaptive quality: hold MS per frame while the view moves, refine\n"
-        "                          and accumulate 64 anti-aliasing samples while it stands still\n"
-        "  --paused                start with the animation paused at --time\n"
-        "  --frames N              render N frames, print frame-time statistics and exit\n"
-        "  --screenshot FILE       save the last frame to FILE (.exr or .png) on exit\n"
-        "  --stats                 print frame statistics once per second\n"
-        "  --version               the version\n"
-        "  --help                  this text\n\n"
-        "mouse: drag (left button) orbits, wheel zooms, click prints the ray tree of that pixel\n"
-        "keys:  space pause   s shadows   r reflections   t refraction   h tinted shadows\n"
-        "       f Fresnel model   [ ] max depth   - = min contribution   o noise octaves\n"
-        "       b frame budget on/off (--budget, or 16.7 ms)\n"
-        "       n next scene   p screenshot (EXR and PNG)   escape quit\n\nscenes:\n",
-        program, cli::common_flags_help(preset("realtime")).c_str());
-    for (const auto& info : scenes::lab_scene_list())
-        std::printf("  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(), int(info.summary.size()), info.summary.data());
-}
-
 struct Options {
     cli::CommonOptions common;
     double scale = 1.0;
     std::optional<double> budget_ms;
     bool paused = false;
     std::optional<int> frames;
-    std::filesystem::path screenshot;
+    std::string screenshot;
     bool stats = false;
-    bool help = false;
-    bool version = false;
 };
 
-Options parse(int argc, char** argv) {
-    std::vector<std::string_view> args(argv + 1, argv + argc);
-    Options o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (cli::parse_common_flag(args, i, o.common)) continue;
-        const std::string_view flag = args[i];
-        auto value = [&]() -> std::string_view {
-            if (i + 1 >= args.size()) throw cli::UsageError(std::string(flag) + ": missing value");
-            return args[++i];
-        };
-        if (flag == "--help" || flag == "-h") o.help = true;
-        else if (flag == "--version") o.version = true;
-        else if (flag == "--scale") o.scale = cli::parse_number<double>(flag, value());
-        else if (flag == "--budget") o.budget_ms = cli::parse_number<double>(flag, value());
-        else if (flag == "--paused") o.paused = true;
-        else if (flag == "--frames") o.frames = cli::parse_number<int>(flag, value());
-        else if (flag == "--screenshot") o.screenshot = std::string(value());
-        else if (flag == "--stats") o.stats = true;
-        else throw cli::UsageError("unknown flag '" + std::string(flag) + "' (see --help)");
-    }
-    if (o.help || o.version) return o;
+/// The viewer's flags: the shared table and its own, writing into `o`.
+void add_flags(CLI::App& app, Options& o) {
+    cli::configure(app);
+    cli::add_common_flags(app, o.common);
+    app.add_option("--scale", o.scale, "internal resolution as a fraction of the window")
+        ->check(cli::finite_number)
+        ->capture_default_str();
+    app.add_option_function<double>("--budget", [&o](double ms) { o.budget_ms = ms; },
+                                    "hold this many ms per frame while moving; refine to 64 samples when still")
+        ->check(cli::finite_number);
+    app.add_flag("--paused", o.paused, "start with the animation paused at --time");
+    app.add_option_function<int>("--frames", [&o](int n) { o.frames = n; },
+                                 "render N frames, print frame-time statistics and exit");
+    app.add_option("--screenshot", o.screenshot, "save the last frame to FILE (.exr or .png) on exit");
+    app.add_flag("--stats", o.stats, "print frame statistics once per second");
+    app.footer(
+        "mouse: drag (left button) orbits, wheel zooms, click prints the ray tree of that pixel\n"
+        "keys:  space pause   s shadows   r reflections   t refraction   h tinted shadows\n"
+        "       f Fresnel model   [ ] max depth   - = min contribution   o noise octaves\n"
+        "       b frame budget on/off (--budget, or 16.7 ms)\n"
+        "       n next scene   p screenshot (EXR and PNG)   escape quit\n\n" +
+        cli::scene_list());
+}
+
+/// What the table cannot check one flag at a time: ranges, and the screenshot's path.
+void check(const Options& o) {
     cli::validate(o.common);
     if (!o.screenshot.empty()) {
         try {  // the format and the directory, before a window opens (the file is written on exit)
-            const ImageFile check(o.screenshot);
+            const ImageFile probe(o.screenshot);
         } catch (const ImageIoError& e) {
             throw cli::UsageError(std::string("--screenshot: ") + e.what());
         }
@@ -105,7 +85,6 @@ Options parse(int argc, char** argv) {
     if (o.frames && *o.frames < 1) throw cli::UsageError("--frames: must be at least 1");
     if (o.budget_ms && !(*o.budget_ms >= 1.0 && *o.budget_ms <= 10000.0))
         throw cli::UsageError("--budget: the frame time must lie in [1, 10000] ms");
-    return o;
 }
 
 /// Median, minimum and maximum of a list of durations in milliseconds.
@@ -566,16 +545,11 @@ bool run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return cli::guarded_main(program, [&] {
-        const Options o = parse(argc, argv);
-        if (o.help) {
-            print_help();
-            return 0;
-        }
-        if (o.version) {
-            std::printf("%s %s\n", program, WHITTED_VERSION_STRING);
-            return 0;
-        }
+    Options o;
+    CLI::App app("Ray traces a scene in real time in a window.", program);
+    add_flags(app, o);
+    return cli::run_program(program, app, argc, argv, [&] {
+        check(o);
         const bool ok = o.common.double_precision ? run<double>(o) : run<float>(o);
         return ok ? 0 : 1;
     });

@@ -6,14 +6,11 @@
 # Usage: frames_and_regions.sh WHITTED_RENDER IDIFF OIIOTOOL IINFO WORK_DIR
 set -uo pipefail
 render=$1
-idiff=$2
+IDIFF=$2
+source "$(dirname "$0")/../lib/checks.sh"
 oiiotool=$3
 iinfo=$4
 work=$5
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
-same_image() { "$idiff" -q -fail 0 -failpercent 0 "$1" "$2" >/dev/null 2>&1; }
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -79,7 +76,15 @@ fi
 # Disjoint data windows added: each pixel is its region's value plus zeros, exactly.
 "$oiiotool" region-0.exr region-1.exr --add region-2.exr --add region-3.exr --add -o merged.exr 2>err.txt || fail "oiiotool: $(cat err.txt)"
 if same_image merged.exr full.exr; then pass "four regions merged equal the full render bit for bit"
-else fail "the merged regions differ from the full render: $("$idiff" merged.exr full.exr | tail -2)"; fi
+else fail "the merged regions differ from the full render: $("$IDIFF" merged.exr full.exr | tail -2)"; fi
+
+# --- Flags take effect in command-line order: --preset replaces what came before it. -----------
+"$render" --width 64 --height 48 --preset realtime --out order-preset.png >/dev/null 2>&1
+"$render" --width 64 --height 48 --spp 16 --fresnel exact --preset realtime --out order-before.png >/dev/null 2>&1
+"$render" --width 64 --height 48 --preset realtime --spp 16 --out order-after.png >/dev/null 2>&1
+if ! same_image order-before.png order-preset.png; then fail "flags before --preset were not replaced by it"
+elif same_image order-after.png order-preset.png; then fail "a flag after --preset did not adjust it"
+else pass "--preset replaces the flags before it; flags after it adjust it"; fi
 
 # --- Progress: a line on a terminal (script(1) gives one), nothing otherwise or with --quiet. ---
 slow=(--preset reference --width 400 --height 300 --scene lab-demo)
@@ -96,5 +101,4 @@ else
   echo "SKIPPED (progress on a terminal): script(1) is missing"
 fi
 
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+finish

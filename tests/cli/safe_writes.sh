@@ -5,11 +5,9 @@
 # Usage: safe_writes.sh WHITTED_RENDER IDIFF WORK_DIR
 set -uo pipefail
 render=$1
-idiff=$2
+IDIFF=$2
+source "$(dirname "$0")/../lib/checks.sh"
 work=$3
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -22,7 +20,6 @@ no_temporaries() {
   left=$(find "$1" -name '.*.??????' -o -name '*.partial' -newer "$work/started" | grep -v '/mine\.png\.partial$' || true)
   if [ -n "$left" ]; then fail "$2: temporary files left: $left"; else pass "$2: no temporary file"; fi
 }
-same_image() { "$idiff" -q -fail 0 -failpercent 0 "$1" "$2" >/dev/null 2>&1; }
 touch "$work/started"
 
 "$render" "${small[@]}" --scene lab-demo --out ref-a.png >/dev/null || fail "reference render a"
@@ -116,5 +113,4 @@ echo "the user's own data" > mine.png.partial
 if [ "$(cat mine.png.partial)" = "the user's own data" ]; then pass "mine.png.partial untouched"
 else fail "mine.png.partial was clobbered"; fi
 
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+finish

@@ -7,13 +7,10 @@
 # Usage: farm.sh WHITTED_RENDER IDIFF SOURCE_DIR WORK_DIR
 set -uo pipefail
 export WHITTED_RENDER=$1
-idiff=$2
+IDIFF=$2
+source "$(dirname "$0")/../lib/checks.sh"
 farm=$3/scripts/farm
 work=$4
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
-same_image() { "$idiff" -q -fail 0 -failpercent 0 "$1" "$2" >/dev/null 2>&1; }
 
 rm -rf "$work"
 mkdir -p "$work/ref"
@@ -139,5 +136,4 @@ else
   fi
 fi
 
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+finish

@@ -31,7 +31,7 @@ function(expect_viewer_failure name status pattern)
 endfunction()
 expect_viewer_failure("unknown scene is a usage error naming the flag" 2 "--scene: unknown scene 'nope'" ${viewer} --scene nope)
 expect_viewer_failure("a malformed spheres:N is a usage error" 2 "--scene: scene 'spheres:abc': N must be" ${viewer} --scene spheres:abc)
-expect_viewer_failure("unknown flag is rejected" 2 "unknown flag '--bogus'" ${viewer} --bogus)
+expect_viewer_failure("unknown flag is rejected" 2 "The following argument was not expected: --bogus" ${viewer} --bogus)
 expect_viewer_failure("a non-finite yaw is a usage error naming the flag" 2 "--yaw: 'nan' is not a finite number" ${viewer} --yaw nan)
 expect_viewer_failure("no display without the dummy driver is a clear error" 1 "no display found"
     ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${viewer} --frames 1)

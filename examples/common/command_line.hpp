@@ -1,0 +1,154 @@
+#pragma once
+// The flags whitted-render and whitted-viewer share, as one table of CLI11 options: each
+// program adds its own, and the help is generated from the table (defaults shown are the
+// values the program starts from). Every option takes effect when it is parsed, in command-line
+// order, so `--preset` sets all settings and flags after it adjust them; a flag given twice
+// takes its last value. Bad input is a UsageError or a CLI11 parse error naming the flag, one
+// line, exit 2 (run_program).
+
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <whitted/version.hpp>
+
+#include "options.hpp"
+
+namespace whitted::cli {
+
+/// The names of an enum flag's values: the one list its parsing, validation and help use.
+template <class E, std::size_t N>
+struct Choices {
+    std::array<std::pair<std::string_view, E>, N> entries;
+
+    std::vector<std::string> names() const {
+        std::vector<std::string> all;
+        for (const auto& [name, value] : entries) all.emplace_back(name);
+        return all;
+    }
+    E value_of(std::string_view name) const {
+        for (const auto& [n, value] : entries)
+            if (n == name) return value;
+        throw UsageError("'" + std::string(name) + "' is not a choice");  // IsMember checked it first
+    }
+    std::string name_of(E value) const {
+        for (const auto& [name, v] : entries)
+            if (v == value) return std::string(name);
+        return {};
+    }
+};
+
+inline constexpr Choices<FresnelModel, 3> fresnel_choices{
+    {{{"none", FresnelModel::none}, {"schlick", FresnelModel::schlick}, {"exact", FresnelModel::exact}}}};
+inline constexpr Choices<RayOffset, 2> offset_choices{
+    {{{"error-bound", RayOffset::error_bound}, {"fixed", RayOffset::fixed_epsilon}}}};
+inline constexpr Choices<Accel, 3> accel_choices{
+    {{{"auto", Accel::automatic}, {"brute", Accel::brute}, {"embree", Accel::embree}}}};
+inline constexpr Choices<bool, 2> precision_choices{{{{"float", false}, {"double", true}}}};
+inline constexpr std::array<std::string_view, 3> preset_names{"realtime", "balanced", "reference"};
+
+/// Rejects NaN and infinities (CLI11 converts "nan" and "inf" like any other number).
+inline const CLI::Validator finite_number{[](std::string& text) -> std::string {
+                                              const double value = std::strtod(text.c_str(), nullptr);
+                                              return std::isfinite(value) ? std::string() : "'" + text + "' is not a finite number";
+                                          },
+                                          "FINITE"};
+
+/// Sets up `app` so that every option added afterwards takes the last of repeated values; the
+/// help flag and the layout of the help. (run_program makes every option take effect as parsed.)
+inline void configure(CLI::App& app) {
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app.set_help_flag("-h,--help", "this text");
+    app.get_formatter()->column_width(34);
+}
+
+/// An enum flag: parsed and checked against its own list of names, shown with its default.
+template <class E, std::size_t N>
+CLI::Option* add_choice(CLI::App& app, const std::string& flag, E& target, const Choices<E, N>& choices,
+                        const std::string& what) {
+    return app
+        .add_option_function<std::string>(flag, [&target, &choices](const std::string& name) { target = choices.value_of(name); },
+                                          what)
+        ->check(CLI::IsMember(choices.names()))
+        ->default_str(choices.name_of(target));
+}
+
+/// The shared flags, writing into `o`; the defaults shown are o's values now.
+inline void add_common_flags(CLI::App& app, CommonOptions& o) {
+    Settings& s = o.settings;
+    app.add_option("--scene", o.scene, "scene to render (see the list below)")->capture_default_str();
+    app.add_option_function<std::string>("--preset", [&s](const std::string& name) { s = preset(name); },
+                                         "realtime, balanced or reference settings; flags after it adjust them")
+        ->check(CLI::IsMember(std::vector<std::string>(preset_names.begin(), preset_names.end())));
+    app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
+    app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
+    app.add_option("--time", o.time, "animation time in seconds")->check(finite_number)->capture_default_str();
+    app.add_option("--max-depth", s.max_depth, "reflection bounces")->capture_default_str();
+    app.add_option("--min-contribution", s.min_contribution, "smallest weight of a secondary ray")
+        ->check(finite_number)
+        ->capture_default_str();
+    app.add_option("--octaves", s.material.noise_octaves, "noise octaves of procedural materials")->capture_default_str();
+    app.add_option("--spp", s.samples_per_pixel, "stratified samples per pixel, averaged")->capture_default_str();
+    app.add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "light every point as if unblocked");
+    app.add_flag_callback("--no-reflections", [&s] { s.reflections = false; }, "cast no reflected rays");
+    app.add_flag_callback("--no-refraction", [&s] { s.refraction = false; }, "cast no transmitted rays through glass");
+    app.add_flag_callback("--opaque-shadows", [&s] { s.tinted_shadows = false; },
+                          "transparent objects cast black shadows (default: tinted)");
+    add_choice(app, "--fresnel", s.fresnel, fresnel_choices, "split of reflected and transmitted light");
+    add_choice(app, "--offset", s.ray_offset, offset_choices, "where secondary rays start");
+    add_choice(app, "--precision", o.double_precision, precision_choices, "scalar type of the tracer");
+    app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+    add_choice(app, "--accel", o.accel, accel_choices,
+               "traversal: Embree's BVH or a loop over objects (auto: Embree from " +
+                   std::to_string(embree_crossover_objects) + " objects on)");
+    app.add_option_function<double>("--yaw", [&o](double v) { o.yaw = v; }, "camera orbit around the scene's target (radians)")
+        ->check(finite_number);
+    app.add_option_function<double>("--pitch", [&o](double v) { o.pitch = v; }, "camera elevation (radians)")
+        ->check(finite_number);
+    app.add_option_function<double>("--distance", [&o](double v) { o.distance = v; }, "camera distance to the target")
+        ->check(finite_number);
+}
+
+/// The scene list, for a help text's footer.
+inline std::string scene_list() {
+    std::string text = "scenes:\n";
+    for (const auto& info : scenes::lab_scene_list()) {
+        char line[256];
+        std::snprintf(line, sizeof line, "  %-22.*s  %.*s\n", int(info.name.size()), info.name.data(),
+                      int(info.summary.size()), info.summary.data());
+        text += line;
+    }
+    return text;
+}
+
+/// Parses the command line into the options app's table writes, then runs body() and returns
+/// its exit status; --help prints the generated help and --version "PROGRAM VERSION" (exit 0),
+/// bad usage is one line (exit 2), a failure at run time one line (exit 1).
+template <class Body>
+int run_program(const char* program, CLI::App& app, int argc, char** argv, Body&& body) {
+    return guarded_main(program, [&] {
+        // In command-line order, not the table's: --preset replaces the settings it finds.
+        app.set_version_flag("--version", std::string(program) + " " + WHITTED_VERSION_STRING, "the version");
+        for (CLI::Option* option : app.get_options()) option->trigger_on_parse();
+        try {
+            app.parse(argc, argv);
+        } catch (const CLI::CallForHelp&) {
+            std::fputs(app.help().c_str(), stdout);
+            return 0;
+        } catch (const CLI::CallForVersion& version) {
+            std::puts(version.what());
+            return 0;
+        } catch (const CLI::ParseError& e) {
+            throw UsageError(std::string(e.what()) + " (see --help)");
+        }
+        return body();
+    });
+}
+
+}  // namespace whitted::cli
