@@ -48,13 +48,3 @@ TEST_CASE("an animated frame in packets allocates nothing: the scene moves in pl
     CHECK(first.pixels() != image.pixels());
 }
 
-TEST_CASE("the thread pool runs every index once, and repeatedly", "[render][threads]") {
-    ThreadPool pool(3);
-    for (int round = 0; round < 200; ++round) {
-        std::atomic<int> seen[4] = {0, 0, 0, 0};
-        const int count = 1 + round % 4;
-        auto job = [&](int i) { seen[i].fetch_add(1); };
-        pool.run(count, job);
-        for (int i = 0; i < 4; ++i) CHECK(seen[i].load() == (i < count ? 1 : 0));
-    }
-}

@@ -320,3 +320,16 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
         CHECK(result.second < 0.5 / 255.0);
     }
 }
+
+// In the core binary, which the sanitizer build runs too (ThreadSanitizer-like races show there
+// as ASan reports only if memory goes wrong, but the counts must hold under every build).
+TEST_CASE("the thread pool runs every index once, and repeatedly", "[render][threads]") {
+    ThreadPool pool(3);
+    for (int round = 0; round < 200; ++round) {
+        std::atomic<int> seen[4] = {0, 0, 0, 0};
+        const int count = 1 + round % 4;
+        auto job = [&](int i) { seen[i].fetch_add(1); };
+        pool.run(count, job);
+        for (int i = 0; i < 4; ++i) CHECK(seen[i].load() == (i < count ? 1 : 0));
+    }
+}

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include <whitted/render/image.hpp>
 #include <whitted/render/settings.hpp>
 
 #include "scenes/lab_scenes.hpp"
@@ -71,8 +72,8 @@ inline bool use_embree(const CommonOptions& o, std::size_t object_count) {
 
 /// Checks what a single flag cannot: ranges and combinations.
 inline void validate(const CommonOptions& o) {
-    if (o.width < 1 || o.width > 16384 || o.height < 1 || o.height > 16384)
-        throw UsageError("--width/--height: image size must lie in [1, 16384]");
+    if (o.width < 1 || o.width > Image::max_side || o.height < 1 || o.height > Image::max_side)
+        throw UsageError("--width/--height: image size must lie in [1, " + std::to_string(Image::max_side) + "]");
     if (o.threads < 0 || o.threads > 1024) throw UsageError("--threads: must lie in [0, 1024]");
     if (!(o.time == o.time) || o.time > 1e9 || o.time < -1e9) throw UsageError("--time: must be a finite number");
     if (o.distance && !(*o.distance > 0.0)) throw UsageError("--distance: must be positive");

@@ -298,10 +298,13 @@ private:
         bool in_range(T t) const { return query_ray->to_caller(t, caller_tmax) < infinity<T>(); }
         /// The distance Embree may prune beyond, in its ray's parameter: never less than the
         /// query's, measured from the shifted start.
+        /// Relative widening of the prune distance: far above float's rounding of Embree's own
+        /// traversal (2^-24), far below any gap between two objects' hits that matters.
+        static constexpr float prune_margin = 0x1p-20f;
         float prune_distance(T t) const {
             if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
             const float f = round_up(t - shift);
-            return f + std::fabs(f) * 0x1p-20f + slack;
+            return f + std::fabs(f) * prune_margin + slack;
         }
     };
 

@@ -63,7 +63,7 @@ public:
         requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
     WHITTED_LANE_INLINE V operator()(const V& x, const V& y, const V& z) const {
         using std::fabs;
-        const V limit(T(1 << 30));  // false for NaN and ±∞ as well
+        const V limit = V(T(direct_limit));  // false for NaN and ±∞ as well
         if (all((fabs(x) < limit) && (fabs(y) < limit) && (fabs(z) < limit))) return lattice3(x, y, z);
         V result;
         for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]), T(y[i]), T(z[i]));
@@ -75,7 +75,7 @@ public:
         requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
     V operator()(const V& x) const {
         using std::fabs;
-        if (all(fabs(x) < T(1 << 30))) return lattice1(x);
+        if (all(fabs(x) < T(direct_limit))) return lattice1(x);
         V result;
         for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]));
         return result;
@@ -87,6 +87,9 @@ public:
     }
 
 private:
+    /// Coordinates below this magnitude go straight to the lattice (their floor fits the int32
+    /// lattice arithmetic); larger ones are first reduced modulo the 256-cell period.
+    static constexpr std::int32_t direct_limit = std::int32_t(1) << 30;
     // Odd multipliers that spread the 256 lattice indices of each axis over all 32 bits.
     static constexpr std::uint32_t step_x = 0x9E3779B1u, step_y = 0x85EBCA77u, step_z = 0xC2B2AE3Du;
 
@@ -94,7 +97,7 @@ private:
     static T reduce(T x) {
         using std::fabs;
         using std::fmod;
-        if (fabs(x) < T(1 << 30)) return x;
+        if (fabs(x) < T(direct_limit)) return x;
         x = fmod(x, T(256));  // in (−256, 256)
         return x < T(0) ? x + T(256) : x;
     }

@@ -1,5 +1,5 @@
 #pragma once
-// Scalar helpers shared by every numeric variant (float, double, and later SIMD packets).
+// Scalar helpers shared by every numeric variant (float, double, and SIMD packets of either).
 //
 // Branch-light code calls `select(mask, a, b)` instead of `mask ? a : b`, so that the same
 // template body can be instantiated with a packet type whose comparisons return lane masks.
@@ -10,9 +10,6 @@
 #include <limits>
 
 namespace whitted {
-
-template <class T>
-concept Scalar = std::floating_point<T>;
 
 template <class T>
 constexpr T select(bool mask, T if_true, T if_false) {

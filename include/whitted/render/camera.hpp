@@ -28,7 +28,10 @@ public:
         if (!(length(view) > T(0))) throw std::invalid_argument("whitted::Camera: position equals target");
         forward_ = normalize(view);
         Vec3<T> right = cross(forward_, Vec3<T>{0, 0, 1});
-        if (!(length(right) > T(1e-6))) right = cross(forward_, Vec3<T>{0, 1, 0});  // looking straight up/down
+        // Looking (almost) straight up or down, "right" is taken against +y instead: below this
+        // sine of the angle to +z, forward × up has lost most of its digits.
+        constexpr T min_sine_to_up = T(1e-6);
+        if (!(length(right) > min_sine_to_up)) right = cross(forward_, Vec3<T>{0, 1, 0});
         const T half_height = tan(vertical_fov / T(2));
         right_ = normalize(right) * (half_height * aspect);
         up_ = normalize(cross(right_, forward_)) * half_height;

@@ -40,11 +40,14 @@ struct PictureWindow {
 
 class Image {
 public:
+    /// The largest width or height: 32768² pixels are 12 GiB of RGB floats.
+    static constexpr int max_side = 1 << 15;
+
     Image() = default;
     Image(int width, int height) { resize(width, height); }
 
     void resize(int width, int height) {
-        if (width <= 0 || height <= 0 || width > 1 << 15 || height > 1 << 15)
+        if (width <= 0 || height <= 0 || width > max_side || height > max_side)
             throw std::invalid_argument("whitted::Image: size must lie in [1, 32768] x [1, 32768]");
         width_ = width;
         height_ = height;

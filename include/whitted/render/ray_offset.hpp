@@ -11,6 +11,7 @@
 //   absolute floor makes it scale-dependent; it is kept for the speed/accuracy study.
 
 #include <cmath>
+#include <numbers>
 
 #include "../math/lanes.hpp"
 #include "../math/vec3.hpp"
@@ -36,7 +37,7 @@ WHITTED_LANE_INLINE Vec3<T> offset_ray_origin(const Vec3<T>& point, const Vec3<T
 template <class T>
 WHITTED_LANE_INLINE Vec3<T> offset_ray_origin(const SurfacePosition<T>& hit, const Vec3<T>& normal, const Vec3<T>& direction) {
     using S = typename Lanes<T>::Scalar;
-    const T offset = S(2) * S(1.7320508075688772) * hit.error + gamma<S>(3) * max_abs(hit.point);
+    const T offset = S(2) * std::numbers::sqrt3_v<S> * hit.error + gamma<S>(3) * max_abs(hit.point);
     return push_along_normal(hit.point, normal, direction, offset);
 }
 
