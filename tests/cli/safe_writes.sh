@@ -66,7 +66,11 @@ sleep 1.5
 kill -s TERM $pid
 wait $pid
 status=$?
-if [ $status -eq 0 ]; then echo "note: the write finished before SIGTERM arrived; nothing to check"
+if [ $status -eq 0 ]; then
+  # The write won the race: then the file must be the whole new image.
+  if "$IDIFF" -q big.exr big.exr >/dev/null 2>&1 && [ "$(head -c 16 big.exr)" != "an older picture" ]; then
+    pass "SIGTERM after the write: exit 0 and a complete new image"
+  else fail "SIGTERM after the write: exit 0 but big.exr is not a readable new image"; fi
 elif [ $status -ne 143 ]; then fail "SIGTERM while writing: exit $status (expected 143): $(cat err.txt)"
 elif [ "$(cat big.exr)" != "an older picture" ]; then fail "SIGTERM while writing: the previous file was changed"
 else pass "SIGTERM while writing: exit 143, the previous file intact, '$(cat err.txt)'"; fi

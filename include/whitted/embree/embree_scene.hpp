@@ -296,11 +296,11 @@ private:
         /// Whether a hit at query distance t lies within the caller's (0, tmax] (the scaling to
         /// the query ray may have widened tmax to +∞).
         bool in_range(T t) const { return query_ray->to_caller(t, caller_tmax) < infinity<T>(); }
-        /// The distance Embree may prune beyond, in its ray's parameter: never less than the
-        /// query's, measured from the shifted start.
         /// Relative widening of the prune distance: far above float's rounding of Embree's own
         /// traversal (2^-24), far below any gap between two objects' hits that matters.
         static constexpr float prune_margin = 0x1p-20f;
+        /// The distance Embree may prune beyond, in its ray's parameter: never less than the
+        /// query's, measured from the shifted start.
         float prune_distance(T t) const {
             if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
             const float f = round_up(t - shift);
@@ -347,22 +347,8 @@ private:
             : active(lane_flags(mask)),
               rays(each_lane([&](int i) { return QueryRay<T>(lane(ray, i)); })),
               lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })),
-              query_rays(gathered_query_rays()) {
-            static_assert(Lanes<P>::size == W);
-        }
-        /// Lane i of each coordinate is rays[i]'s, gathered by the packets' generator
-        /// constructors (writing lanes one by one into a packet makes GCC 12 warn falsely of
-        /// uninitialised reads in SSE builds).
-        Ray<Packet<T>> gathered_query_rays() const {
-            using P = Packet<T>;
-            static_assert(Lanes<P>::size == W, "the query rays are one packet of the scene's lane type");
-            auto gather = [&](auto coordinate) {
-                return P([&](auto i) { return coordinate(rays[std::size_t(i)].ray()); });
-            };
-            return {{gather([](const Ray<T>& r) { return r.origin.x; }), gather([](const Ray<T>& r) { return r.origin.y; }),
-                     gather([](const Ray<T>& r) { return r.origin.z; })},
-                    {gather([](const Ray<T>& r) { return r.direction.x; }), gather([](const Ray<T>& r) { return r.direction.y; }),
-                     gather([](const Ray<T>& r) { return r.direction.z; })}};
+              query_rays(gather_ray<Packet<T>>([&](int i) { return rays[std::size_t(i)].ray(); })) {
+            static_assert(Lanes<P>::size == W && Lanes<Packet<T>>::size == W);
         }
         PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`
         PacketQuery& operator=(const PacketQuery&) = delete;

@@ -90,7 +90,7 @@ public:
         using namespace atomic_file_detail;
         if (destination.empty() || !destination.has_filename()) fail(destination, "no file name");
         target_ = resolve_links(destination);
-        const fs::path directory = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+        const fs::path directory = directory_of(target_);
         std::error_code ec;
         const fs::file_status directory_status = fs::status(directory, ec);
         if (!fs::exists(directory_status)) fail(destination, "directory '" + directory.string() + "' does not exist");
@@ -113,11 +113,7 @@ public:
         mode_t mode = 0;
         if (::stat(target_.c_str(), &existing) == 0) mode = existing.st_mode & 07777;
         else mode = 0666 & ~atomic_file_detail::process_umask();
-        if (::fchmod(fd_, mode) != 0) {
-            const int error = errno;
-            discard();
-            fail_errno(destination, "cannot set the file mode", error);
-        }
+        if (::fchmod(fd_, mode) != 0) abandon("cannot set the file mode");
     }
 
     AtomicFile(const AtomicFile&) = delete;
@@ -133,9 +129,7 @@ public:
             const ssize_t n = ::write(fd_, bytes.data(), std::min(bytes.size(), chunk));
             if (n < 0) {
                 if (errno == EINTR) continue;  // a signal: the flag is checked on the next turn
-                const int error = errno;
-                discard();
-                fail_errno(target_, "write failed", error);
+                abandon("write failed");
             }
             bytes = bytes.subspan(std::size_t(n));
         }
@@ -147,27 +141,14 @@ public:
     void commit(const std::atomic<bool>* cancel = nullptr) {
         using namespace atomic_file_detail;
         check_cancel(cancel);
-        if (::fsync(fd_) != 0) {
-            const int error = errno;
-            discard();
-            fail_errno(target_, "fsync failed", error);
-        }
+        if (::fsync(fd_) != 0) abandon("fsync failed");
         const int fd = fd_;
         fd_ = -1;
-        if (::close(fd) != 0) {
-            const int error = errno;
-            discard();
-            fail_errno(target_, "close failed", error);
-        }
+        if (::close(fd) != 0) abandon("close failed");
         check_cancel(cancel);
-        if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
-            const int error = errno;
-            discard();
-            fail_errno(target_, "rename failed", error);
-        }
+        if (::rename(temporary_.c_str(), target_.c_str()) != 0) abandon("rename failed");
         temporary_.clear();
-        const std::filesystem::path directory = target_.has_parent_path() ? target_.parent_path() : ".";
-        const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        const int dir = ::open(directory_of(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
         if (dir >= 0) {
             ::fsync(dir);  // best effort: some file systems refuse fsync on directories
             ::close(dir);
@@ -180,6 +161,17 @@ public:
     const std::filesystem::path& temporary() const { return temporary_; }
 
 private:
+    static std::filesystem::path directory_of(const std::filesystem::path& file) {
+        return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    }
+
+    /// Removes the temporary and throws IoError for the failed `step`, with errno's reason.
+    [[noreturn]] void abandon(const char* step) {
+        const int error = errno;  // before discard() can change it
+        discard();
+        atomic_file_detail::fail_errno(target_, step, error);
+    }
+
     void check_cancel(const std::atomic<bool>* cancel) {
         if (cancel && cancel->load(std::memory_order_relaxed)) {
             discard();

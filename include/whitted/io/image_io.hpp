@@ -35,9 +35,7 @@ inline bool is_float_format(const std::filesystem::path& path) {
     return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff";
 }
 
-[[noreturn]] inline void fail(const std::filesystem::path& path, const std::string& why) {
-    throw ImageIoError("cannot write '" + path.string() + "': " + why);
-}
+using atomic_file_detail::fail;  // "cannot write 'PATH': WHY", as an ImageIoError
 
 /// OpenImageIO's writer for the path's extension, if it can encode into memory (every common
 /// format can: PNG, EXR, JPEG, TIFF, BMP, GIF, WebP, HDR, TGA, PNM, DPX, JPEG 2000).
@@ -54,7 +52,7 @@ inline std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path
 }  // namespace image_io_detail
 
 /// Whether files of `path`'s format record where their pixels lie in a larger picture (a data
-/// window inside a display window: OpenEXR, TIFF).
+/// window inside a display window: OpenEXR; TIFF has an origin but no display window).
 inline bool format_has_windows(const std::filesystem::path& path) {
     const auto output = image_io_detail::writer_for(path);
     return output->supports("displaywindow") && output->supports("origin");

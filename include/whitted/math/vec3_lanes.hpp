@@ -18,6 +18,21 @@ Ray<ScalarOf<P>> lane(const Ray<P>& r, int i) {
     return {lane(r.origin, i), lane(r.direction, i)};
 }
 
+/// The packet whose lane i is vec_of_lane(i), built by the packets' generator constructors
+/// (writing lanes one by one into a default packet makes GCC 12 warn falsely of uninitialised
+/// reads in SSE builds).
+template <class P, class F>
+Vec3<P> gather_vec3(F&& vec_of_lane) {
+    return {P([&](auto i) { return vec_of_lane(int(i)).x; }), P([&](auto i) { return vec_of_lane(int(i)).y; }),
+            P([&](auto i) { return vec_of_lane(int(i)).z; })};
+}
+/// The packet of rays whose lane i is ray_of_lane(i).
+template <class P, class F>
+Ray<P> gather_ray(F&& ray_of_lane) {
+    return {gather_vec3<P>([&](int i) { return ray_of_lane(i).origin; }),
+            gather_vec3<P>([&](int i) { return ray_of_lane(i).direction; })};
+}
+
 template <class P>
 void set_lane(Vec3<P>& v, int i, const Vec3<ScalarOf<P>>& s) {
     v.x[i] = s.x;

@@ -36,6 +36,16 @@ struct PictureWindow {
     int full_width = 0, full_height = 0;
 
     bool whole() const { return full_width == 0 && full_height == 0; }
+
+    /// This window with the whole picture's size filled in for an image of width × height;
+    /// throws std::invalid_argument when that image does not lie inside the picture.
+    PictureWindow of(int width, int height) const {
+        PictureWindow w = whole() ? PictureWindow{0, 0, width, height} : *this;
+        if (w.x < 0 || w.y < 0 || w.full_width < 1 || w.full_height < 1 || w.x + width > w.full_width ||
+            w.y + height > w.full_height)
+            throw std::invalid_argument("whitted::render: the image does not lie inside its picture window");
+        return w;
+    }
 };
 
 class Image {

@@ -120,16 +120,17 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
     const unsigned spp = unsigned(settings.samples_per_pixel);
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
-    const P offset_x(T(window.x)), offset_y(T(window.y));
     Integrator<SceneT, P, Recorder, Transmission> integrator(scene, settings, recorder);
     for (int by = y0; by < y1; by += block_h)
         for (int bx = x0; bx < x1; bx += block_w) {
             const P px = P(T(bx)) + lane_x, py = P(T(by)) + lane_y;
             const MaskOf<P> inside = px < T(x1) && py < T(y1);
+            // The lanes' pixels in the whole picture (integers, so exact).
+            const P picture_x = px + T(window.x), picture_y = py + T(window.y);
             Rgb<P> sum(P(T(0)));
             for (unsigned s = 0; s < spp; ++s) {
                 const auto [dx, dy] = sample_position(s);
-                sum += integrator.trace(camera.ray((px + offset_x + T(dx)) * inv_w, (py + offset_y + T(dy)) * inv_h), inside);
+                sum += integrator.trace(camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h), inside);
             }
             const Rgb<P> mean = sum * P(T(1) / T(spp));
             // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
@@ -153,11 +154,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const int threads = resolve_thread_count(options.threads);
     if (recorders) recorders->assign(std::size_t(threads), Recorder{});
     const unsigned spp = unsigned(settings.samples_per_pixel);
-    PictureWindow window = options.window;
-    if (window.whole()) window.full_width = image.width(), window.full_height = image.height();
-    if (window.x < 0 || window.y < 0 || window.full_width < 1 || window.full_height < 1 ||
-        window.x + image.width() > window.full_width || window.y + image.height() > window.full_height)
-        throw std::invalid_argument("whitted::render: the image does not lie inside its picture window");
+    const PictureWindow window = options.window.of(image.width(), image.height());
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
     return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
@@ -179,11 +176,11 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            Integrator<SceneT, T, Recorder, Transmission> integrator(scene, settings, recorder);
                            for (int y = y0; y < y1; ++y)
                                for (int x = x0; x < x1; ++x) {
+                                   const T picture_x = T(window.x + x), picture_y = T(window.y + y);
                                    Rgb<T> sum{T(0)};
                                    for (unsigned s = 0; s < spp; ++s) {
                                        const auto [dx, dy] = options.sample_position(s, spp);
-                                       const Ray<T> ray = camera.ray((T(window.x + x) + T(dx)) * inv_w,
-                                                                     (T(window.y + y) + T(dy)) * inv_h);
+                                       const Ray<T> ray = camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h);
                                        sum += integrator.trace(ray);
                                    }
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
