@@ -4,10 +4,12 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <sstream>
 
 #include <whitted/whitted.hpp>
 
 #include "scenes/lab_scenes.hpp"
+#include "json_reader.hpp"
 #include "test_main_helpers.hpp"
 
 using namespace whitted;
@@ -184,12 +186,56 @@ TEST_CASE("invalid settings are rejected before rendering", "[render]") {
     CHECK_THROWS_WITH(render(lab.scene, lab.rig.camera(1.0f), bad, image), Catch::Contains("max_depth"));
 }
 
-TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
+namespace {
+
+/// Largest per-channel difference of two colours.
+template <class T>
+double channel_gap(const Rgb<T>& a, const Rgb<T>& b) {
+    return std::max({std::abs(double(a.r) - double(b.r)), std::abs(double(a.g) - double(b.g)), std::abs(double(a.b) - double(b.b))});
+}
+
+/// Whether a ray tree adds up: at every ray, colour = local + Σ children weight · colour, and at
+/// every hit, local = ambient + Σ lights (diffuse + specular), one entry per light of the scene.
+template <class T>
+void check_sums(const typename RayTree<T>::Node& n, std::size_t light_count, int& rays) {
+    ++rays;
+    const double tolerance = std::is_same_v<T, float> ? 2e-6 : 1e-12;
+    Rgb<T> sum = n.local;
+    for (const auto& c : n.children) {
+        CHECK(c->depth == n.depth + 1);
+        CHECK(c->kind != RayKind::primary);
+        sum += c->weight * c->color;
+        // The path weight is the product of the weights from the pixel.
+        CHECK(channel_gap(c->path_weight, n.path_weight * c->weight) <= tolerance);
+        check_sums<T>(*c, light_count, rays);
+    }
+    CHECK(channel_gap(sum, n.color) <= tolerance * (1 + double(max_channel(n.color))));
+    if (!n.hit) {
+        CHECK(n.lights.empty());
+        return;
+    }
+    CHECK(n.lights.size() == light_count);
+    Rgb<T> local = n.hit->surface.ambient;
+    for (const auto& l : n.lights) {
+        local += l.record.diffuse + l.record.specular;
+        if (!(l.record.n_dot_l > T(0))) {  // behind the surface: no shadow ray, no light
+            CHECK_FALSE(l.record.shadow_ray_cast);
+            CHECK(max_channel(l.record.diffuse + l.record.specular) == T(0));
+        }
+        if (light_status(l.record) == std::string_view("blocked")) CHECK_FALSE(l.blocker.empty());
+    }
+    CHECK(channel_gap(local, n.local) <= tolerance);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes, ray by ray", "[render][ray_tree]",
+                   WHITTED_TEST_SCALARS) {
     using T = TestType;
     const auto lab = scenes::make_lab_glass<T>(0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     test::Rng rng(40);
-    int with_children = 0;
+    int with_children = 0, internal_hits = 0, behind = 0;
     for (int i = 0; i < 200; ++i) {
         const Ray<T> ray = cam.ray(T(rng.uniform()), T(rng.uniform()));
         RayTree<T> tree;
@@ -199,23 +245,119 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel explains the colour trace computes",
         REQUIRE(tree.root() != nullptr);
         CHECK(tree.root()->color == traced);
         CHECK(tree.root()->kind == RayKind::primary);
-        // One node per ray the counter counts, children one level deeper than their parent.
-        std::size_t nodes = 0;
-        auto walk = [&](auto&& self, const typename RayTree<T>::Node& n) -> void {
-            ++nodes;
-            for (const auto& c : n.children) {
-                CHECK(c->depth == n.depth + 1);
-                self(self, *c);
-            }
-        };
-        walk(walk, *tree.root());
-        CHECK(nodes == counter.primary + counter.reflection + counter.transmission);
+        CHECK(tree.root()->weight == Rgb<T>(T(1)));
+        int rays = 0;
+        check_sums<T>(*tree.root(), lab.scene.lights().size(), rays);
+        // One node per ray the counter counts.
+        CHECK(std::uint64_t(rays) == counter.primary + counter.reflection + counter.transmission);
         with_children += !tree.root()->children.empty();
-        const std::string text = tree.format();
+        auto count = [&](auto&& self, const typename RayTree<T>::Node& n) -> void {
+            if (n.hit && !n.hit->surface.entering) ++internal_hits;
+            for (const auto& l : n.lights) behind += !(l.record.n_dot_l > T(0));
+            for (const auto& c : n.children) self(self, *c);
+        };
+        count(count, *tree.root());
+
+        // The text: a ray's line indented by its depth, its details deeper, its colour last at
+        // its own indentation.
+        const std::string text = format_text(tree);
         CHECK(text.rfind("primary ray", 0) == 0);
-        if (tree.root()->hit) CHECK(text.find("-> hit \"" + tree.root()->object + "\"") != std::string::npos);
+        std::istringstream lines(text);
+        std::vector<int> open;  // indentation of the rays whose colour line has not come yet
+        int ray_lines = 0;
+        for (std::string line; std::getline(lines, line);) {
+            const int indent = int(line.find_first_not_of(' '));
+            const std::string_view body = std::string_view(line).substr(std::size_t(indent));
+            if (body.find(" ray  origin ") != std::string_view::npos) {
+                CHECK(indent == 4 * int(open.size()));
+                open.push_back(indent);
+                ++ray_lines;
+            } else if (body.rfind("= colour ", 0) == 0) {
+                REQUIRE_FALSE(open.empty());
+                CHECK(indent == open.back());
+                open.pop_back();
+            } else {
+                REQUIRE_FALSE(open.empty());
+                CHECK(indent == open.back() + 2);  // a detail of the innermost open ray
+            }
+        }
+        CHECK(open.empty());
+        CHECK(ray_lines == rays);
+        if (tree.root()->hit) CHECK(text.find("hit \"" + tree.root()->hit->object + "\"") != std::string::npos);
     }
     CHECK(with_children > 50);
+    CHECK(internal_hits > 10);  // rays inside the glass ball
+    CHECK(behind > 10);         // lights behind a surface seen from inside are reported, not dropped
+}
+
+TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    for (const auto& [name, time] : {std::pair{"lab-glass", 0.3}, std::pair{"lab-full", 0.7}, std::pair{"csg", 0.0}}) {
+        scenes::with_lab_scene<T>(name, time, [&](const auto& lab) {
+            const int w = 48, h = 36;
+            const Camera<T> cam = lab.rig.camera(T(w) / T(h));
+            Settings settings;  // one sample per pixel, at its centre
+            for (const bool packets : {false, true}) {
+                Image image(w, h);
+                render(lab.scene, cam, settings, image, RenderOptions{.packets = packets});
+                int off = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {
+                        const RayTree<T> tree = explain_pixel(lab.scene, cam, settings, w, h, x, y);
+                        const Rgb<float> explained(tree.root()->color);
+                        const double d = channel_gap(explained, image.at(x, y));
+                        // One ray at a time the explanation is the render's own computation; packets
+                        // differ by rounding (and, rarely, a ray grazing a silhouette).
+                        if (!packets) CHECK(d == 0.0);
+                        off += d > 1e-5;
+                    }
+                INFO(name << (packets ? " packets" : " one ray at a time") << ": " << off << " pixels off by more than 1e-5");
+                CHECK(off <= (packets ? w * h / 200 : 0));
+            }
+        });
+    }
+    const auto lab = scenes::make_lab_demo<T>(0.0);
+    CHECK_THROWS_WITH(explain_pixel(lab.scene, lab.rig.camera(T(1)), Settings{}, 10, 10, 10, 3), Catch::Contains("outside the 10x10"));
+}
+
+TEMPLATE_TEST_CASE("the ray tree's JSON reads back as the same tree", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    const auto lab = scenes::make_lab_glass<T>(0.3);
+    const Camera<T> cam = lab.rig.camera(T(4) / T(3));
+    test::Rng rng(41);
+    auto triple = [](const test::Json& j) {
+        REQUIRE(j.array().size() == 3);
+        return Rgb<T>(T(j[0].number()), T(j[1].number()), T(j[2].number()));
+    };
+    for (int i = 0; i < 60; ++i) {
+        RayTree<T> tree;
+        trace(lab.scene, cam.ray(T(rng.uniform()), T(rng.uniform())), Settings{}, tree);
+        const test::Json root = test::Json::parse(format_json(tree));
+        CHECK(root["kind"].string() == "primary");
+        // Every number is written to read back exactly; colours add up as in the tree.
+        auto walk = [&](auto&& self, const test::Json& j, const typename RayTree<T>::Node& n) -> void {
+            for (const char* key : {"kind", "origin", "direction", "weight", "hit", "lights", "children", "colour", "local"})
+                REQUIRE(j.has(key));
+            CHECK(triple(j["colour"]) == n.color);
+            CHECK(triple(j["weight"]) == n.weight);
+            CHECK(j["hit"].is_null() == !n.hit);
+            if (n.hit) {
+                CHECK(j["hit"]["object"].string() == n.hit->object);
+                CHECK(T(j["hit"]["distance"].number()) == n.hit->surface.distance);
+            }
+            REQUIRE(j["lights"].array().size() == n.lights.size());
+            for (std::size_t l = 0; l < n.lights.size(); ++l)
+                CHECK(j["lights"][l]["status"].string() == light_status(n.lights[l].record));
+            REQUIRE(j["children"].array().size() == n.children.size());
+            Rgb<T> sum = triple(j["local"]);
+            for (std::size_t c = 0; c < n.children.size(); ++c) {
+                sum += triple(j["children"][c]["weight"]) * triple(j["children"][c]["colour"]);
+                self(self, j["children"][c], *n.children[c]);
+            }
+            CHECK(channel_gap(sum, triple(j["colour"])) <= 2e-6);
+        };
+        walk(walk, root, *tree.root());
+    }
 }
 
 TEST_CASE("pixel samples are stratified, deterministic and centred for one sample", "[render][spp]") {

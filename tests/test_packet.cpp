@@ -123,13 +123,10 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
     auto check_shape = [&](const auto& shape) {
         for (int n = 0; n < 500; ++n) {
             std::vector<Ray<T>> rays;
-            Ray<P> packet;
-            for (int i = 0; i < Lanes<P>::size; ++i) {
-                const Ray<T> r{rng.in_box<T>(3), rng.unit_vector<T>()};
-                rays.push_back(r);
-                set_lane(packet.origin, i, r.origin);
-                set_lane(packet.direction, i, r.direction);
-            }
+            for (int i = 0; i < Lanes<P>::size; ++i) rays.push_back(Ray<T>{rng.in_box<T>(3), rng.unit_vector<T>()});
+            // Gathered whole (lane-by-lane stores into a default packet trip GCC 12's
+            // -Wmaybe-uninitialized with AVX2 double packets).
+            const Ray<P> packet = gather_ray<P>([&](int i) { return rays[std::size_t(i)]; });
             const PacketHit<P> hits = intersect_packet(shape, packet, P(infinity<T>()), MaskOf<P>(true));
             for (int i = 0; i < Lanes<P>::size; ++i) {
                 const ShapeHit<T> h = shape.intersect(rays[std::size_t(i)], infinity<T>());
@@ -258,13 +255,8 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
         const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200 * Lanes<P>::size / 8);
         int hits = 0;
         for (std::size_t first = 0; first + std::size_t(Lanes<P>::size) <= rays.size(); first += std::size_t(Lanes<P>::size)) {
-            Ray<P> packet;
-            P tmax;
-            for (int i = 0; i < Lanes<P>::size; ++i) {
-                set_lane(packet.origin, i, rays[first + std::size_t(i)].origin);
-                set_lane(packet.direction, i, rays[first + std::size_t(i)].direction);
-                tmax[i] = i % 4 == 3 ? T(2) : infinity<T>();  // some lanes bounded
-            }
+            const Ray<P> packet = gather_ray<P>([&](int i) { return rays[first + std::size_t(i)]; });
+            const P tmax([](int i) { return i % 4 == 3 ? T(2) : infinity<T>(); });  // some lanes bounded
             const PacketHit<P> h = intersect_packet(shape, packet, tmax, MaskOf<P>(true));
             const MaskOf<P> found = h.t < infinity<T>();
             const PacketSurface<P> s = surface_packet(shape, packet, h, true, found);

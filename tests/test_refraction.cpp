@@ -14,25 +14,17 @@ namespace {
 
 /// Records every ray and every refraction event, in the order the integrator casts them.
 template <class T>
-struct RayLog {
+struct RayLog : NoRecorder {
     struct Event {
         RayKind kind;
         Ray<T> ray;
         int depth;
     };
-    struct Boundary {
-        T eta_from, eta_to;
-        bool total_internal;
-    };
     std::vector<Event> rays;
-    std::vector<Boundary> boundaries;
+    std::vector<BoundaryRecord<T>> boundaries;
 
-    void begin_ray(RayKind kind, const Ray<T>& ray, int depth, const Rgb<T>&) { rays.push_back({kind, ray, depth}); }
-    template <class O> void surface(const SurfaceRecord<T>&, const O&) {}
-    void shadow_ray(const Ray<T>&) {}
-    void light(int, const Rgb<T>&, const Rgb<T>&) {}
-    void refraction(T from, T to, bool tir) { boundaries.push_back({from, to, tir}); }
-    void end_ray(const Rgb<T>&) {}
+    void begin_ray(RayKind kind, const Ray<T>& ray, int depth, const Rgb<T>&, const Rgb<T>&) { rays.push_back({kind, ray, depth}); }
+    void refraction(const BoundaryRecord<T>& b) { boundaries.push_back(b); }
 
     std::vector<Event> of_kind(RayKind kind) const {
         std::vector<Event> out;

@@ -1,6 +1,6 @@
 #pragma once
 // What whitted-render renders beyond one whole image: a range of animation frames written to a
-// numbered file pattern, and a region of the picture (a render farm's share).
+// numbered file pattern, a region of the picture (a render farm's share), one pixel explained.
 
 #include <charconv>
 #include <cstdio>
@@ -106,6 +106,22 @@ inline Region parse_region(std::string_view text, int width, int height) {
         throw UsageError("--region: " + std::string(text) + " does not lie inside the " + std::to_string(width) + "x" +
                          std::to_string(height) + " image");
     return {w, h, PictureWindow{x, y, width, height}};
+}
+
+/// A pixel of the picture, from (0, 0) at the top left.
+struct Pixel {
+    int x = 0, y = 0;
+};
+
+/// "X,Y" inside a width × height picture; `flag` names the option in errors.
+inline Pixel parse_pixel(std::string_view flag, std::string_view text, int width, int height) {
+    const auto parts = frames_detail::split(text, ',');
+    if (parts.size() != 2) throw UsageError(std::string(flag) + ": '" + std::string(text) + "' is not X,Y");
+    const Pixel p{parse_number<int>(flag, parts[0]), parse_number<int>(flag, parts[1])};
+    if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
+        throw UsageError(std::string(flag) + ": pixel " + std::string(text) + " does not lie inside the " + std::to_string(width) +
+                         "x" + std::to_string(height) + " image");
+    return p;
 }
 
 }  // namespace whitted::cli

@@ -34,6 +34,10 @@ constexpr const char* program = "whitted-render";
 constexpr std::string_view starting_preset = "balanced";
 constexpr double default_fps = 24.0;
 
+enum class ExplainFormat { text, json };
+inline constexpr whitted::cli::Choices<ExplainFormat, 2> explain_format_choices{
+    {{{"text", ExplainFormat::text}, {"json", ExplainFormat::json}}}};
+
 struct Options {
     whitted::cli::CommonOptions common;
     std::string out;
@@ -42,10 +46,12 @@ struct Options {
     bool skip_existing = false;
     std::optional<whitted::cli::Region> region;
     bool quiet = false;
+    std::optional<whitted::cli::Pixel> explain;
+    ExplainFormat explain_format = ExplainFormat::text;
 };
 
 /// The renderer's flags: the shared table and its own, writing into `o`.
-void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string& region) {
+void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string& region, std::string& explain) {
     whitted::cli::configure(app);
     whitted::cli::add_common_flags(app, o.common);
     app.add_option("--out", o.out, "output image, required (.exr: linear float RGB; .png ...: 8-bit sRGB)");
@@ -54,6 +60,9 @@ void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string&
     app.add_flag("--skip-existing", o.skip_existing, "with --frame-range: leave frames whose file exists (resumable)");
     app.add_option("--region", region, "X,Y,W,H: only W x H pixels from (X, Y), to an EXR data window");
     app.add_flag("--quiet", o.quiet, "no progress line (there is none when stderr is not a terminal)");
+    app.add_option("--explain", explain, "X,Y: print how that pixel's colour came about (its ray tree); no image");
+    whitted::cli::add_choice(app, "--explain-format", o.explain_format, explain_format_choices,
+                             "the ray tree as indented text or as JSON");
     app.footer(
         "The output's directory and format are checked before rendering, and it is replaced only by a\n"
         "complete file. Frame k of --frame-range is the scene at time k / fps, written to --out with its\n"
@@ -64,9 +73,18 @@ void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string&
 }
 
 /// What the table cannot check one flag at a time: required flags, ranges, combinations.
-void check(const CLI::App& app, Options& o, const std::string& frame_range, const std::string& region) {
-    if (o.out.empty()) throw UsageError("--out FILE is required (see --help)");
+void check(const CLI::App& app, Options& o, const std::string& frame_range, const std::string& region,
+           const std::string& explain) {
     whitted::cli::validate(o.common);
+    if (!explain.empty()) {
+        o.explain = whitted::cli::parse_pixel("--explain", explain, o.common.width, o.common.height);
+        for (const char* flag : {"--out", "--frame-range", "--region", "--skip-existing", "--fps"})
+            if (app.count(flag) > 0)
+                throw UsageError(std::string("--explain: prints one pixel's ray tree and renders no image; not with ") + flag);
+        return;
+    }
+    if (app.count("--explain-format") > 0) throw UsageError("--explain-format: only with --explain");
+    if (o.out.empty()) throw UsageError("--out FILE is required (see --help)");
     if (!frame_range.empty()) o.frames = whitted::cli::parse_frame_range(frame_range);
     if (!region.empty()) o.region = whitted::cli::parse_region(region, o.common.width, o.common.height);
     if (!(o.fps > 0.0 && o.fps <= 1e6)) throw UsageError("--fps: must lie in (0, 1000000]");
@@ -120,6 +138,36 @@ private:
 
 double milliseconds_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Prints the ray tree of the pixel `o.explain` (its centre sample, as the viewer's click does),
+/// traced through the same scene (Embree's or the object loop) as a render would be.
+template <class T>
+int explain_pixel(const Options& o) {
+    return whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](auto lab) {
+        const auto camera = whitted::cli::apply_camera_overrides(lab.rig, o.common).camera(T(o.common.width) / T(o.common.height));
+        const whitted::cli::Pixel p = *o.explain;
+        auto print = [&](const auto& scene) {
+            const auto tree = whitted::explain_pixel(scene, camera, o.common.settings, o.common.width, o.common.height, p.x, p.y);
+            if (o.explain_format == ExplainFormat::json) {
+                std::printf("%s\n", whitted::format_json(tree).c_str());
+                return 0;
+            }
+            std::printf("pixel (%d, %d) of %dx%d, scene %s, time %g, %s", p.x, p.y, o.common.width, o.common.height,
+                        o.common.scene.c_str(), o.common.time, sizeof(T) == 4 ? "float" : "double");
+            if (o.common.settings.samples_per_pixel > 1)
+                std::printf(", its centre sample (the image averages %d)", o.common.settings.samples_per_pixel);
+            std::printf(":\n%s", whitted::format_text(tree).c_str());
+            return 0;
+        };
+        if (whitted::cli::use_embree(o.common, lab.scene.object_count())) {
+#if defined(WHITTED_HAVE_EMBREE)
+            const typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type embree(std::move(lab.scene));
+            return print(embree);
+#endif
+        }
+        return print(lab.scene);
+    });
 }
 
 /// Renders every requested image of the scene (one, a region, or each frame of the range) and
@@ -220,11 +268,12 @@ int render_to_files(const Options& o) {
 int main(int argc, char** argv) {
     Options o;
     o.common.settings = whitted::preset(starting_preset);
-    std::string frame_range, region;
+    std::string frame_range, region, explain;
     CLI::App app("Renders a scene to an image file, a region of it, or a range of animation frames.", program);
-    add_flags(app, o, frame_range, region);
+    add_flags(app, o, frame_range, region, explain);
     return whitted::cli::run_program(program, app, argc, argv, [&] {
-        check(app, o, frame_range, region);
+        check(app, o, frame_range, region, explain);
+        if (o.explain) return o.common.double_precision ? explain_pixel<double>(o) : explain_pixel<float>(o);
         return o.common.double_precision ? render_to_files<double>(o) : render_to_files<float>(o);
     });
 }

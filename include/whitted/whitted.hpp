@@ -34,6 +34,7 @@
 #include "render/image.hpp"
 #include "render/integrator.hpp"
 #include "render/ray_offset.hpp"
+#include "render/explain.hpp"
 #include "render/ray_tree.hpp"
 #include "render/recorder.hpp"
 #include "render/render.hpp"

@@ -123,14 +123,15 @@ private:
     /// One ray: its local colour, then its children's colours weighted into it (transmitted
     /// first, as they were spawned), each ray reported to the recorder.
     Rgb<T> trace_one(const Branch& b) {
-        recorder_.begin_ray(b.kind, b.ray, b.depth, b.weight);
+        recorder_.begin_ray(b.kind, b.ray, b.depth, b.weight, b.factor);
         LocalSink sink;
-        Rgb<T> color = shade(b, sink);
+        const Rgb<T> local = shade(b, sink);
+        Rgb<T> color = local;
         for (int i = 0; i < sink.count; ++i) {
             const Branch& child = sink.children[std::size_t(i)];
             color += child.factor * trace_one(child);
         }
-        recorder_.end_ray(color);
+        recorder_.end_ray(local, color);
         return color;
     }
 
@@ -163,8 +164,12 @@ private:
                 const PacketSurface<V> s = surface_at(object.shape, ray, hit.t, hit.surface, error_bound, same);
                 const LightingProperties<V> p =
                     properties_at(object.material, SurfacePoint<V>{s.at.point, s.local, s.outward}, settings_.material, same);
-                if constexpr (!packets)
-                    recorder_.surface(SurfaceRecord<T>{object.name, hit.t, s.at.point, facing(s.outward, ray), p}, object);
+                if constexpr (!packets) {
+                    const bool entering = dot(s.outward, ray.direction) < T(0);
+                    recorder_.surface(SurfaceRecord<T>{object.name, hit.t, s.at.point, entering ? s.outward : -s.outward,
+                                                       entering, p, p.ambient * scene_.ambient_light},
+                                      object);
+                }
                 if (whole) {
                     surface = s;
                     props = p;
@@ -190,17 +195,26 @@ private:
             const Vec3<V> light_dir = normalize(light_position - point);
             const V n_dot_l = dot(normal, light_dir);
             Mask lit = active && n_dot_l > T(0);
-            if (none(lit)) continue;  // the light is behind the surface
+            if (none(lit)) {  // the light is behind the surface
+                if constexpr (!packets) recorder_.light(LightRecord<T>{int(i), lights[i].position, lights[i].color, n_dot_l, false, zero, zero, zero});
+                continue;
+            }
             const Rgb<V> through = light_through(surface.at, normal, light_position, lit, error_bound);
             lit = lit && max_channel(through) > T(0);
             Rgb<V> contribution = zero;
+            V specular(T(0));
             if (any(lit)) {
                 const V r_dot_v = dot(reflect(-light_dir, normal), -view);
                 const Mask facing_viewer = r_dot_v > T(0);
-                const V specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
+                specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
                 contribution = select(lit, (props.diffuse * n_dot_l + props.specular * specular) * Rgb<V>(lights[i].color) * through, zero);
             }
-            if constexpr (!packets) recorder_.light(int(i), through, contribution);
+            if constexpr (!packets) {
+                // The two terms apart, for the explanation only (the colour sums them as above).
+                const Rgb<T> arriving = lit ? lights[i].color * through : zero;
+                recorder_.light(LightRecord<T>{int(i), lights[i].position, lights[i].color, n_dot_l, settings_.shadows, through,
+                                               props.diffuse * n_dot_l * arriving, props.specular * specular * arriving});
+            }
             local += contribution;
         }
 
@@ -227,7 +241,7 @@ private:
                 }
                 const Refracted<V> refracted = refract(view, normal, eta_from, eta_to);
                 const V reflectance = select(transmits, fresnel_reflectance(settings_.fresnel, refracted, eta_from, eta_to), V(T(0)));
-                if constexpr (!packets) recorder_.refraction(eta_from, eta_to, refracted.total_internal);
+                if constexpr (!packets) recorder_.refraction(BoundaryRecord<T>{eta_from, eta_to, refracted.total_internal, reflectance});
                 reflected_weight += props.transparency * reflectance;
                 const Rgb<V> transmitted_weight = props.transparency * (V(T(1)) - reflectance);
                 const Rgb<V> path_weight = b.weight * transmitted_weight;
@@ -291,10 +305,6 @@ private:
         return through;
     }
 
-    static Vec3<V> facing(const Vec3<V>& outward, const Ray<V>& ray) {
-        return select(dot(outward, ray.direction) < T(0), outward, -outward);
-    }
-
     static PacketSurface<V> merged(const Mask& m, const PacketSurface<V>& from, const PacketSurface<V>& into) {
         return {{select(m, from.at.point, into.at.point), select(m, from.at.error, into.at.error)},
                 select(m, from.outward, into.outward),
@@ -311,9 +321,9 @@ private:
         if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, std::uint64_t(lane_count(lanes)));
     }
 
-    // Each level of the tree leaves at most one sibling waiting: max_depth (<= 64) + 2 entries.
+    // Each level of the tree leaves at most one sibling waiting: max_depth + 2 entries.
     // With their media that is tens of KiB: one stack per thread, made once, never allocated.
-    using Stack = std::array<Branch, 66>;
+    using Stack = std::array<Branch, Settings::max_depth_limit + 2>;
     static Stack& stack_storage() {
         thread_local Stack stack;
         return stack;

@@ -31,36 +31,59 @@ struct SurfaceRecord {
     T distance;
     Vec3<T> point;
     Vec3<T> normal;  ///< shading normal, facing the incoming ray
+    bool entering;   ///< the ray arrives from the outward side of the surface
     LightingProperties<T> properties;
+    Rgb<T> ambient;  ///< the ambient term: the material's ambient times the scene's ambient light
 };
 
+/// What one light gives a hit point (`light(...)` reports it for every light, skipped or not).
+template <class T>
+struct LightRecord {
+    int index;
+    Vec3<T> position;
+    Rgb<T> color;
+    T n_dot_l;             ///< <= 0: the light is behind the surface, and no shadow ray is cast
+    bool shadow_ray_cast;  ///< false: behind the surface, or shadows are off
+    Rgb<T> through;        ///< light let through to the point (0: blocked, tinted: transparent blockers)
+    Rgb<T> diffuse;        ///< diffuse term: diffuse · N·L · colour · through
+    Rgb<T> specular;       ///< specular term: specular · (R·V)^shininess · colour · through
+};
+
+/// Where a transmitting material's boundary was crossed.
+template <class T>
+struct BoundaryRecord {
+    T eta_from, eta_to;  ///< indices of refraction on the incoming and the far side
+    bool total_internal;
+    T reflectance;       ///< the Fresnel model's share of the transparency that is reflected
+};
+
+/// The hooks, all empty. A recorder derives from it and hides the hooks it needs.
+/// `begin_ray`'s `path_weight` is the product of the weights from the pixel to this ray;
+/// `weight` is this ray's factor in its parent's colour (1 for a camera ray), so that
+///     colour = local + Σ_children weight · colour(child)
+/// where `local` (given to `end_ray`) is the ambient term plus every light's diffuse and specular.
 struct NoRecorder {
-    template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, const Rgb<T>& /*weight*/) {}
+    template <class T> void begin_ray(RayKind, const Ray<T>&, int /*depth*/, const Rgb<T>& /*path_weight*/, const Rgb<T>& /*weight*/) {}
     template <class T, class O> void surface(const SurfaceRecord<T>&, const O& /*object*/) {}
     template <class T> void shadow_ray(const Ray<T>&) {}
-    /// `through` is the light's colour let through to the point (0 if blocked).
-    template <class T> void light(int /*index*/, const Rgb<T>& /*through*/, const Rgb<T>& /*contribution*/) {}
-    template <class T> void refraction(T /*eta_from*/, T /*eta_to*/, bool /*total_internal*/) {}
-    template <class T> void end_ray(const Rgb<T>&) {}
+    template <class T> void light(const LightRecord<T>&) {}
+    template <class T> void refraction(const BoundaryRecord<T>&) {}
+    template <class T> void end_ray(const Rgb<T>& /*local*/, const Rgb<T>& /*color*/) {}
 };
 
 /// Counts rays by kind; cheap enough to leave on in benchmarks.
-struct alignas(64) RayCounter {  // one cache line per thread: no false sharing
+struct alignas(64) RayCounter : NoRecorder {  // one cache line per thread: no false sharing
     std::uint64_t primary = 0, reflection = 0, transmission = 0, shadow = 0;
     /// Packets traced by kind (the packet path only): rays / (packets · width) is the lane
     /// occupancy of that kind.
     std::uint64_t primary_packets = 0, reflection_packets = 0, transmission_packets = 0, shadow_packets = 0;
 
-    template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, const Rgb<T>&) {
+    template <class T> void begin_ray(RayKind kind, const Ray<T>&, int, const Rgb<T>&, const Rgb<T>&) {
         if (kind == RayKind::primary) ++primary;
         else if (kind == RayKind::reflection) ++reflection;
         else ++transmission;
     }
-    template <class T, class O> void surface(const SurfaceRecord<T>&, const O&) {}
     template <class T> void shadow_ray(const Ray<T>&) { ++shadow; }
-    template <class T> void light(int, const Rgb<T>&, const Rgb<T>&) {}
-    template <class T> void refraction(T, T, bool) {}
-    template <class T> void end_ray(const Rgb<T>&) {}
     /// `n` rays of one kind at once (the packet path counts a packet's live lanes).
     void count(RayKind kind, std::uint64_t n) {
         if (kind == RayKind::primary) { primary += n; ++primary_packets; }

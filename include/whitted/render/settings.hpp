@@ -20,6 +20,9 @@ enum class RayOffset : std::uint8_t {
 constexpr std::string_view to_string(RayOffset r) { return r == RayOffset::error_bound ? "error-bound" : "fixed"; }
 
 struct Settings {
+    /// The deepest ray tree a render may ask for (the packet walk's stack is sized by it).
+    static constexpr int max_depth_limit = 64;
+
     int max_depth = 5;              ///< reflection bounces after the primary ray
     double min_contribution = 0.01; ///< a secondary ray is cast only if its weight is at least this
     bool shadows = true;
@@ -32,7 +35,8 @@ struct Settings {
     MaterialOptions material{};
 
     void validate() const {
-        if (max_depth < 0 || max_depth > 64) throw std::invalid_argument("settings: max_depth must lie in [0, 64]");
+        if (max_depth < 0 || max_depth > max_depth_limit)
+            throw std::invalid_argument("settings: max_depth must lie in [0, " + std::to_string(max_depth_limit) + "]");
         if (!(min_contribution >= 0.0 && min_contribution <= 1.0))
             throw std::invalid_argument("settings: min_contribution must lie in [0, 1]");
         if (samples_per_pixel < 1 || samples_per_pixel > 1024)

@@ -1,6 +1,7 @@
 #pragma once
-// The viewer's adaptive quality: hold a target frame time while the view changes, refine to
-// full quality and accumulate anti-aliasing samples while it stands still.
+// The viewer's adaptive quality: hold a target frame time while the view changes, refine at
+// the user's settings and accumulate anti-aliasing samples while it stands still. The user's
+// settings are the ceiling: the budget only ever lowers them, and only while the view moves.
 //
 // Quality moves along a ladder ordered by the measured speed/accuracy front (docs/tradeoff.md:
 // for the lab scenes resolution and noise octaves buy the most time per unit of error lost,
@@ -19,7 +20,7 @@
 
 #include <whitted/render/settings.hpp>
 
-namespace whitted::cli {
+namespace whitted::viewer {
 
 struct QualityLevel {
     double scale;        ///< internal resolution as a fraction of the window
@@ -28,8 +29,9 @@ struct QualityLevel {
     double min_contribution;
 };
 
-/// Cheapest first; the last is the viewer's full (realtime preset) quality.
-inline constexpr std::array<QualityLevel, 8> quality_ladder{{
+/// Caps on the user's settings, cheapest first. The level above the last, `full_level`, is the
+/// user's settings themselves.
+inline constexpr std::array<QualityLevel, 7> reduced_levels{{
     {0.35, 1, 2, 0.05},
     {0.5, 1, 2, 0.05},
     {0.5, 2, 3, 0.03},
@@ -37,8 +39,9 @@ inline constexpr std::array<QualityLevel, 8> quality_ladder{{
     {0.7, 4, 5, 0.01},
     {0.85, 4, 5, 0.01},
     {1.0, 2, 5, 0.01},
-    {1.0, 4, 5, 0.01},
 }};
+inline constexpr std::size_t full_level = reduced_levels.size();
+inline constexpr std::size_t level_count = reduced_levels.size() + 1;
 
 class FrameBudget {
 public:
@@ -50,39 +53,61 @@ public:
         bool done;               ///< every sample of the pattern is averaged: nothing left to render
     };
 
-    /// `budget_ms` the target frame time; `still_after_ms` how long the view must stand still
-    /// before refining; `pattern` samples per pixel of the refined image.
     /// The viewer's refinement pattern: 64 samples per pixel.
     static constexpr unsigned pattern_samples = 64;
 
-    explicit FrameBudget(double budget_ms, double still_after_ms = 250.0, unsigned pattern = pattern_samples)
-        : budget_ms_(budget_ms), still_after_ms_(still_after_ms), pattern_(pattern) {
+    /// `budget_ms` the target frame time; `user` the settings the user chose (the ceiling) and
+    /// `scale` their internal resolution; `still_after_ms` how long the view must stand still
+    /// before refining; `pattern` samples per pixel of the refined image.
+    explicit FrameBudget(double budget_ms, const Settings& user, double scale = 1.0, double still_after_ms = 250.0,
+                         unsigned pattern = pattern_samples)
+        : budget_ms_(budget_ms), still_after_ms_(still_after_ms), pattern_(pattern), user_(user), user_scale_(scale) {
         if (!(budget_ms > 0.0)) throw std::invalid_argument("frame budget: the target frame time must be positive");
         if (pattern == 0) throw std::invalid_argument("frame budget: the sample pattern needs at least one sample");
-        level_ = quality_ladder.size() - 1;
-        for (std::size_t i = 0; i < quality_ladder.size(); ++i) measured_ms_[i] = 0.0;
+        if (!(scale > 0.0 && scale <= 1.0)) throw std::invalid_argument("frame budget: the scale must lie in (0, 1]");
     }
 
     double budget_ms() const { return budget_ms_; }
     std::size_t level() const { return level_; }
     const Plan& plan() const { return plan_; }
+    const Settings& user_settings() const { return user_; }
 
-    /// Settings of the plan's level, starting from the user's.
-    Settings settings(Settings base) const {
-        const QualityLevel& q = quality_ladder[plan_.level];
-        base.material.noise_octaves = std::min(base.material.noise_octaves, q.noise_octaves);
-        base.max_depth = std::min(base.max_depth, q.max_depth);
-        base.min_contribution = std::max(base.min_contribution, q.min_contribution);
-        base.samples_per_pixel = 1;
-        return base;
+    /// Settings of the planned frame: the user's, capped by the plan's level while moving.
+    Settings settings() const {
+        Settings s = user_;
+        s.samples_per_pixel = 1;
+        if (plan_.level == full_level) return s;
+        const QualityLevel& q = reduced_levels[plan_.level];
+        s.material.noise_octaves = std::min(s.material.noise_octaves, q.noise_octaves);
+        s.max_depth = std::min(s.max_depth, q.max_depth);
+        s.min_contribution = std::max(s.min_contribution, q.min_contribution);
+        return s;
     }
-    double scale() const { return quality_ladder[plan_.level].scale; }
+    /// Internal resolution of the planned frame, as a fraction of the window.
+    double scale() const { return plan_.level == full_level ? user_scale_ : std::min(user_scale_, reduced_levels[plan_.level].scale); }
 
-    /// Reports the frame just rendered (its time, at the plan's level) and whether the view
-    /// changed since, and plans the next frame.
+    /// Reports the frame just rendered (its time, at the plan's level), and plans the next one.
     const Plan& frame_done(double frame_ms, bool view_changed, double elapsed_ms) {
         rendered(frame_ms);
         return plan_frame(view_changed, elapsed_ms);
+    }
+
+    /// A level as it applies to the user's settings (the full level is those settings).
+    QualityLevel quality(std::size_t i) const {
+        const QualityLevel user{user_scale_, user_.material.noise_octaves, user_.max_depth, user_.min_contribution};
+        if (i == full_level) return user;
+        const QualityLevel& q = reduced_levels[i];
+        return {std::min(q.scale, user.scale), std::min(q.noise_octaves, user.noise_octaves), std::min(q.max_depth, user.max_depth),
+                std::max(q.min_contribution, user.min_contribution)};
+    }
+
+
+    /// The user chose other settings: they are the new ceiling, at once. Measured frame times
+    /// no longer hold, and a refinement under way starts again.
+    void set_user_settings(const Settings& user) {
+        user_ = user;
+        measured_ms_.fill(0.0);
+        if (plan_.accumulating) plan_ = {full_level, true, 0, false};
     }
 
     /// The render time of the frame just planned.
@@ -96,7 +121,8 @@ public:
         }
     }
 
-    /// Plans the next frame: whether the view changed since the last one, and the time since.
+    /// Plans the next frame: whether the view (camera, window, animation) changed since the last
+    /// one, and the time since. (A changed setting is `set_user_settings`, not a moving view.)
     const Plan& plan_frame(bool view_changed, double elapsed_ms) {
         if (view_changed) {
             still_ms_ = 0.0;
@@ -106,9 +132,9 @@ public:
         }
 
         if (!view_changed && still_ms_ >= still_after_ms_) {
-            // Refine: full quality, one pattern sample per frame, until the pattern is complete.
+            // Refine: the user's settings, one pattern sample per frame, until the pattern is complete.
             if (!plan_.accumulating) {
-                plan_ = {quality_ladder.size() - 1, true, 0, false};
+                plan_ = {full_level, true, 0, false};
             } else if (!plan_.done) {
                 if (plan_.sample + 1 >= pattern_) plan_.done = true;  // every sample is in the average
                 else plan_.sample += 1;
@@ -121,7 +147,7 @@ public:
         const double now_ms = measured_ms_[level_];
         if (now_ms > budget_ms_ && level_ > 0) {
             --level_;
-        } else if (level_ + 1 < quality_ladder.size()) {
+        } else if (level_ < full_level) {
             // A measurement of the level above goes stale as the scene changes (balls move, the
             // camera turns): after a while the estimate from this level is trusted instead.
             const bool fresh = measured_ms_[level_ + 1] > 0.0 && frame_ - measured_at_[level_ + 1] < stale_after_frames;
@@ -134,9 +160,8 @@ public:
 
 private:
     /// Expected cost of level i + 1 relative to level i: pixels times (roughly) octaves.
-    static double cost_ratio(std::size_t i) {
-        const QualityLevel& a = quality_ladder[i];
-        const QualityLevel& b = quality_ladder[i + 1];
+    double cost_ratio(std::size_t i) const {
+        const QualityLevel a = quality(i), b = quality(i + 1);
         const double pixels = (b.scale * b.scale) / (a.scale * a.scale);
         const double octaves = (1.0 + 0.15 * b.noise_octaves) / (1.0 + 0.15 * a.noise_octaves);
         return pixels * octaves;
@@ -145,13 +170,15 @@ private:
     double budget_ms_;
     double still_after_ms_;
     unsigned pattern_;
-    std::size_t level_;
+    Settings user_;
+    double user_scale_;
+    std::size_t level_ = full_level;
     static constexpr unsigned long stale_after_frames = 30;
-    std::array<double, quality_ladder.size()> measured_ms_{};
-    std::array<unsigned long, quality_ladder.size()> measured_at_{};
+    std::array<double, level_count> measured_ms_{};
+    std::array<unsigned long, level_count> measured_at_{};
     unsigned long frame_ = 0;
     double still_ms_ = 0.0;
-    Plan plan_{quality_ladder.size() - 1, false, 0, false};
+    Plan plan_{full_level, false, 0, false};
 };
 
-}  // namespace whitted::cli
+}  // namespace whitted::viewer

@@ -1,0 +1,266 @@
+#pragma once
+// How a pixel's colour came about: the ray tree behind it (ray_tree.hpp), traced exactly as the
+// renderer traces the pixel's centre sample, and written out as text a student can follow or as
+// JSON a program can check.
+//
+// The text is a tree whose indentation is its depth: a ray's line, its details two spaces in
+// (what it hit, the material there, each light's N·L, fate, diffuse and specular terms, the
+// boundary it crossed, its local colour), its children four spaces in, and last, at the ray's
+// own indentation, its colour. The JSON holds the same tree; each ray is an object with `kind`,
+// `depth`, `origin`, `direction`, `weight`, `path_weight`, `hit` (null on a miss), `lights`,
+// `boundary` (null where none was crossed), `local`, `children` and `colour`; colours and
+// vectors are arrays of three numbers. For every ray, colour = local + Σ children weight·colour.
+
+#include <charconv>
+#include <limits>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+#include "camera.hpp"
+#include "integrator.hpp"
+#include "ray_tree.hpp"
+
+namespace whitted {
+
+/// The ray tree behind pixel (x, y) of a width × height picture, for its centre sample: the
+/// camera ray `render` traces for it at one sample per pixel.
+template <class SceneT>
+RayTree<typename SceneT::Scalar> explain_pixel(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera,
+                                               const Settings& settings, int width, int height, int x, int y) {
+    using T = typename SceneT::Scalar;
+    settings.validate();
+    if (width < 1 || height < 1 || x < 0 || y < 0 || x >= width || y >= height)
+        throw std::invalid_argument("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") lies outside the " +
+                                    std::to_string(width) + "x" + std::to_string(height) + " picture");
+    const T inv_w = T(1) / T(width), inv_h = T(1) / T(height);
+    const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);
+    RayTree<T> tree;
+    trace(scene, ray, settings, tree);
+    return tree;
+}
+
+/// What became of a light at a hit point, in a word (the JSON's `status`).
+template <class T>
+std::string_view light_status(const LightRecord<T>& l) {
+    if (!(l.n_dot_l > T(0))) return "behind_surface";
+    if (!l.shadow_ray_cast) return "shadows_off";
+    if (max_channel(l.through) <= T(0)) return "blocked";
+    if (max_channel(l.through) < T(1)) return "tinted";
+    return "unblocked";
+}
+
+namespace detail {
+
+template <class... Args>
+std::string printf_string(const char* format, Args... args) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, format, args...);
+    return buffer;
+}
+
+template <class T>
+std::string text_vec(const Vec3<T>& v) {
+    return printf_string("(%.4g, %.4g, %.4g)", double(v.x), double(v.y), double(v.z));
+}
+template <class T>
+std::string text_rgb(const Rgb<T>& c) {
+    return printf_string("(%.4g, %.4g, %.4g)", double(c.r), double(c.g), double(c.b));
+}
+
+template <class T>
+void text_node(const typename RayTree<T>::Node& n, std::string& out) {
+    const std::string pad(std::size_t(n.depth) * 4, ' ');
+    const std::string detail = pad + "  ";
+    out += pad + std::string(to_string(n.kind)) + " ray  origin " + text_vec(n.ray.origin) + "  direction " +
+           text_vec(normalize(n.ray.direction)) + "  weight " + text_rgb(n.weight);
+    if (n.depth > 0) out += "  path weight " + text_rgb(n.path_weight);
+    out += "\n";
+    if (!n.hit) {
+        out += detail + "miss: background " + text_rgb(n.local) + "\n";
+    } else {
+        const SurfaceRecord<T>& s = n.hit->surface;
+        out += detail + "hit \"" + n.hit->object + "\" (" + n.hit->shape_type + ", " + n.hit->material_type +
+               ") at distance " + printf_string("%.6g", double(s.distance)) +
+               (s.entering ? ", from outside" : ", from inside") + "\n";
+        out += detail + "point " + text_vec(s.point) + "  normal " + text_vec(s.normal) + "\n";
+        const LightingProperties<T>& p = s.properties;
+        out += detail + "material: ambient " + text_rgb(p.ambient) + "  diffuse " + text_rgb(p.diffuse) + "  specular " +
+               text_rgb(p.specular) + printf_string("  shininess %.4g  reflectivity %.4g", double(p.shininess), double(p.reflectivity));
+        if (max_channel(p.transparency) > T(0))
+            out += "  transparency " + text_rgb(p.transparency) + printf_string("  index %.4g", double(p.index_of_refraction));
+        out += "\n";
+        out += detail + "ambient " + text_rgb(s.ambient) + "\n";
+        for (const auto& light : n.lights) {
+            const LightRecord<T>& l = light.record;
+            out += detail + printf_string("light %d at ", l.index) + text_vec(l.position) +
+                   printf_string(": N.L %.4g, ", double(l.n_dot_l));
+            const std::string_view status = light_status(l);
+            if (status == "behind_surface") out += "behind the surface: no shadow ray, no light\n";
+            else if (status == "shadows_off") out += "not tested (shadows off)";
+            else if (status == "blocked") out += "blocked by \"" + light.blocker + "\": no light\n";
+            else if (status == "tinted") out += "tinted " + text_rgb(l.through) + " by \"" + light.blocker + "\"";
+            else out += "unblocked";
+            if (status != "behind_surface" && status != "blocked")
+                out += ": diffuse " + text_rgb(l.diffuse) + " + specular " + text_rgb(l.specular) + "\n";
+        }
+        if (n.boundary)
+            out += detail + printf_string("boundary: index %.4g -> %.4g, ", double(n.boundary->eta_from), double(n.boundary->eta_to)) +
+                   (n.boundary->total_internal ? std::string("total internal reflection")
+                                               : printf_string("Fresnel reflectance %.4g", double(n.boundary->reflectance))) +
+                   "\n";
+        out += detail + "local " + text_rgb(n.local) + "\n";
+    }
+    for (const auto& child : n.children) text_node<T>(*child, out);
+    out += pad + "= colour " + text_rgb(n.color) + "\n";
+}
+
+/// Shortest text that reads back as the same value; JSON has no infinities or NaNs: null.
+template <class T>
+void json_number(T value, std::string& out) {
+    if (!(value == value) || value == std::numeric_limits<T>::infinity() || value == -std::numeric_limits<T>::infinity()) {
+        out += "null";
+        return;
+    }
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, result.ptr);
+}
+template <class T>
+void json_triple(T a, T b, T c, std::string& out) {
+    out += '[';
+    json_number(a, out);
+    out += ',';
+    json_number(b, out);
+    out += ',';
+    json_number(c, out);
+    out += ']';
+}
+template <class T>
+void json_value(const Vec3<T>& v, std::string& out) { json_triple(v.x, v.y, v.z, out); }
+template <class T>
+void json_value(const Rgb<T>& c, std::string& out) { json_triple(c.r, c.g, c.b, out); }
+inline void json_value(bool b, std::string& out) { out += b ? "true" : "false"; }
+inline void json_value(int i, std::string& out) { out += std::to_string(i); }
+inline void json_value(std::string_view text, std::string& out) {
+    out += '"';
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"') out += "\\\"";
+        else if (c == '\\') out += "\\\\";
+        else if (c < 0x20) out += printf_string("\\u%04x", unsigned(c));
+        else out += ch;
+    }
+    out += '"';
+}
+template <class T>
+    requires std::is_floating_point_v<T>
+void json_value(T value, std::string& out) { json_number(value, out); }
+
+/// `"key":value`, with a comma before every key but an object's first.
+template <class Value>
+void json_field(std::string_view key, const Value& value, std::string& out) {
+    if (out.back() != '{') out += ',';
+    json_value(key, out);
+    out += ':';
+    json_value(value, out);
+}
+
+template <class T>
+void json_node(const typename RayTree<T>::Node& n, std::string& out) {
+    out += '{';
+    json_field("kind", to_string(n.kind), out);
+    json_field("depth", n.depth, out);
+    json_field("origin", n.ray.origin, out);
+    json_field("direction", normalize(n.ray.direction), out);
+    json_field("weight", n.weight, out);
+    json_field("path_weight", n.path_weight, out);
+    out += ",\"hit\":";
+    if (!n.hit) {
+        out += "null";
+    } else {
+        const SurfaceRecord<T>& s = n.hit->surface;
+        const LightingProperties<T>& p = s.properties;
+        out += '{';
+        json_field("object", std::string_view(n.hit->object), out);
+        json_field("shape", std::string_view(n.hit->shape_type), out);
+        json_field("material", std::string_view(n.hit->material_type), out);
+        json_field("distance", s.distance, out);
+        json_field("point", s.point, out);
+        json_field("normal", s.normal, out);
+        json_field("entering", s.entering, out);
+        out += ",\"properties\":{";
+        json_field("ambient", p.ambient, out);
+        json_field("diffuse", p.diffuse, out);
+        json_field("specular", p.specular, out);
+        json_field("shininess", p.shininess, out);
+        json_field("reflectivity", p.reflectivity, out);
+        json_field("transparency", p.transparency, out);
+        json_field("index_of_refraction", p.index_of_refraction, out);
+        out += "}";
+        json_field("ambient", s.ambient, out);
+        out += '}';
+    }
+    out += ",\"lights\":[";
+    for (std::size_t i = 0; i < n.lights.size(); ++i) {
+        const LightRecord<T>& l = n.lights[i].record;
+        if (i > 0) out += ',';
+        out += '{';
+        json_field("index", l.index, out);
+        json_field("position", l.position, out);
+        json_field("colour", l.color, out);
+        json_field("n_dot_l", l.n_dot_l, out);
+        json_field("shadow_ray", l.shadow_ray_cast, out);
+        json_field("status", light_status(l), out);
+        out += ",\"blocker\":";
+        if (n.lights[i].blocker.empty()) out += "null";
+        else json_value(std::string_view(n.lights[i].blocker), out);
+        json_field("through", l.through, out);
+        json_field("diffuse", l.diffuse, out);
+        json_field("specular", l.specular, out);
+        out += '}';
+    }
+    out += "],\"boundary\":";
+    if (!n.boundary) {
+        out += "null";
+    } else {
+        out += '{';
+        json_field("eta_from", n.boundary->eta_from, out);
+        json_field("eta_to", n.boundary->eta_to, out);
+        json_field("total_internal", n.boundary->total_internal, out);
+        json_field("reflectance", n.boundary->reflectance, out);
+        out += '}';
+    }
+    json_field("local", n.local, out);
+    out += ",\"children\":[";
+    for (std::size_t i = 0; i < n.children.size(); ++i) {
+        if (i > 0) out += ',';
+        json_node<T>(*n.children[i], out);
+    }
+    out += ']';
+    json_field("colour", n.color, out);
+    out += '}';
+}
+
+}  // namespace detail
+
+/// The tree as indented text (see the top of this file); empty if nothing was recorded.
+template <class T>
+std::string format_text(const RayTree<T>& tree) {
+    std::string out;
+    if (tree.root()) detail::text_node<T>(*tree.root(), out);
+    return out;
+}
+
+/// The tree as one JSON object, the camera ray at its root (`null` if nothing was recorded).
+template <class T>
+std::string format_json(const RayTree<T>& tree) {
+    std::string out;
+    if (tree.root()) detail::json_node<T>(*tree.root(), out);
+    else out = "null";
+    return out;
+}
+
+}  // namespace whitted
