@@ -28,6 +28,11 @@ target_link_libraries(whitted INTERFACE Threads::Threads)
 # into Scene::intersect, Scene::occluded and an Embree callback could differ by an ulp, and
 # occluded(ray, t) could miss the very t intersect found. Fusing stays explicit (std::fma).
 target_compile_options(whitted INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
+# GCC's SLP vectorizer fuses anyway: packing scalar Vec3 arithmetic into vectors it emits FMAs
+# despite -ffp-contract=off (seen with GCC 12 on an AVX2 target: a sphere's refined hit point
+# one ulp off the packet code's, tests/test_packet.cpp; -mno-fma or no SLP and they agree). The
+# packet code is explicit SIMD and loses nothing.
+target_compile_options(whitted INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-fno-tree-slp-vectorize>)
 
 # --- whitted::native: opt-in code generation for the building machine's CPU -----------------
 # The packet width follows the compiler's target: default flags give SSE (4 floats), this CPU's

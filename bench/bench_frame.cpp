@@ -115,13 +115,12 @@ void BM_LabGlassFrame(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_LabGlassFrame, float)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// One 640×480 realtime frame of each lab scene (0 lab-demo, 1 lab-cone, 2 csg, 3 lab-glass,
-/// 4 lab-full), packets (1) or one ray at a time (0), all cores: the table of docs/performance.md.
-/// Rays are counted in one frame before the timed ones.
+/// One 640×480 realtime frame of each fixed scene of the registry (0 lab-demo, 1 lab-cone,
+/// 2 lab-glass, 3 lab-full, 4 csg), packets (1) or one ray at a time (0), all cores: the table of
+/// docs/performance.md. Rays are counted in one frame before the timed ones.
 void BM_SceneFrame(benchmark::State& state) {
-    static constexpr const char* names[] = {"lab-demo", "lab-cone", "csg", "lab-glass", "lab-full"};
-    const char* name = names[state.range(0)];
-    state.SetLabel(name);
+    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
+    state.SetLabel(std::string(name));
     scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
         const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
         Image image(640, 480);
@@ -141,7 +140,9 @@ void BM_SceneFrame(benchmark::State& state) {
         }
     });
 }
-BENCHMARK(BM_SceneFrame)->ArgNames({"scene", "packets"})->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneFrame)
+    ->ArgNames({"scene", "packets"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)
     ->ArgNames({"w", "h", "packets", "threads"})

@@ -15,7 +15,7 @@ tachyon_ms=() whitted_ms=()
 for _ in $(seq "$repeats"); do
     t=$(tachyon "$work/lab-full.dat" -numthreads "$threads" -nosave 2>&1 | sed -n 's/.*Ray Tracing Time: *\([0-9.]*\).*/\1/p')
     tachyon_ms+=("$(awk -v s="$t" 'BEGIN { printf "%.1f", s * 1000 }')")
-    w=$("$build/bench/whitted-bench" --benchmark_filter='BM_SceneFrame/scene:4/packets:1' --benchmark_min_time=0.5 \
+    w=$("$build/bench/whitted-bench" --benchmark_filter='BM_SceneFrame/scene:3/packets:1' --benchmark_min_time=0.5 \
         --benchmark_format=csv 2>/dev/null | awk -F, '/BM_SceneFrame/ { print $3 }')
     whitted_ms+=("$(awk -v v="$w" 'BEGIN { printf "%.1f", v }')")
 done

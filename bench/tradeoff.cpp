@@ -96,16 +96,8 @@ struct Errors {
 };
 
 Errors compare(const Image& a, const Image& reference) {
-    double sum = 0, worst = 0;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-        const Rgb<float> d = a.pixels()[i] - reference.pixels()[i];
-        for (float c : {d.r, d.g, d.b}) {
-            sum += double(c) * double(c);
-            worst = std::max(worst, std::fabs(double(c)));
-        }
-    }
-    const double rmse = std::sqrt(sum / double(3 * a.pixels().size()));
-    return {rmse, rmse > 0 ? 20 * std::log10(1.0 / rmse) : 999.0, worst};
+    const ImageDifference d = difference(a, reference);
+    return {d.rms, d.psnr(), d.max};
 }
 
 template <class T, class Lab>
@@ -132,7 +124,13 @@ Image render_scene(const std::string& name, const Settings& settings, int width,
     });
 }
 
-bool scene_has_glass(const std::string& name) { return name == "lab-glass" || name == "lab-full"; }
+bool scene_has_glass(const std::string& name) {
+    bool glass = false;
+    scenes::for_each_fixed_scene([&](auto entry) {
+        if (entry.name == name) glass = scenes::has_glass<decltype(entry)>;
+    });
+    return glass;
+}
 
 }  // namespace
 
@@ -141,7 +139,11 @@ int main(int argc, char** argv) {
         if (argc < 2) throw cli::UsageError("usage: whitted-tradeoff OUT_DIR [--width W --height H --repeats N --scenes a,b]");
         const fs::path out = argv[1];
         int width = 160, height = 120, repeats = 5;
-        std::vector<std::string> scene_names = {"lab-demo", "lab-cone", "lab-glass", "lab-full"};
+        // The lab's four scenes of the registry (csg is a gallery of solids, not the lab's picture).
+        std::vector<std::string> scene_names;
+        scenes::for_each_fixed_scene([&](auto entry) {
+            if (entry.name != scenes::CsgEntry::name) scene_names.emplace_back(entry.name);
+        });
         for (int i = 2; i + 1 < argc; i += 2) {
             const std::string_view flag = argv[i], value = argv[i + 1];
             if (flag == "--width") width = cli::parse_number<int>(flag, value);

@@ -238,26 +238,18 @@ Image render_scaled(T scale, RayOffset strategy) {
     return image;
 }
 
-double max_difference(const Image& a, const Image& b) {
-    double worst = 0;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-        const Rgb<float> x = a.pixels()[i], y = b.pixels()[i];
-        worst = std::max({worst, std::fabs(double(x.r - y.r)), std::fabs(double(x.g - y.g)), std::fabs(double(x.b - y.b))});
-    }
-    return worst;
-}
 }  // namespace
 
 TEMPLATE_TEST_CASE("with error-bound offsets a scene renders the same at 1e-3 and at 1e6", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Image unit = render_scaled<T>(T(1), RayOffset::error_bound);
     // Powers of two scale every coordinate exactly, so any difference is the offsets' doing.
-    CHECK(max_difference(unit, render_scaled<T>(T(0x1p-10), RayOffset::error_bound)) <= 1e-5);
-    CHECK(max_difference(unit, render_scaled<T>(T(0x1p20), RayOffset::error_bound)) <= 1e-5);
+    CHECK(difference(unit, render_scaled<T>(T(0x1p-10), RayOffset::error_bound)).max <= 1e-5);
+    CHECK(difference(unit, render_scaled<T>(T(0x1p20), RayOffset::error_bound)).max <= 1e-5);
     // The fixed strategy's absolute floor is larger than a 2⁻¹⁰-sized scene's features allow:
     // it pushes secondary rays visibly off (that is what the knob trades).
     if constexpr (std::is_same_v<T, float>)
-        CHECK(max_difference(unit, render_scaled<T>(T(0x1p-10), RayOffset::fixed_epsilon)) > 1e-3);
+        CHECK(difference(unit, render_scaled<T>(T(0x1p-10), RayOffset::fixed_epsilon)).max > 1e-3);
 }
 
 TEMPLATE_TEST_CASE("degenerate rays: parallel, grazing, on the surface, tiny and huge directions", "[accuracy]", WHITTED_TEST_SCALARS) {

@@ -25,12 +25,7 @@ int differing_pixels(Lab lab, int width = 64, int height = 48) {
     const EmbreeScene accelerated(std::move(lab.scene));
     render(accelerated, cam, Settings{}, embree_one, one);
     render(accelerated, cam, Settings{}, embree_packets, packets);
-    int differing = 0;
-    for (std::size_t i = 0; i < brute_one.pixels().size(); ++i) {
-        differing += !(brute_one.pixels()[i] == embree_one.pixels()[i]);
-        differing += !(brute_packets.pixels()[i] == embree_packets.pixels()[i]);
-    }
-    return differing;
+    return int(difference(brute_one, embree_one).above + difference(brute_packets, embree_packets).above);
 }
 
 template <class SceneT, class EmbreeT>

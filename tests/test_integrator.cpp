@@ -360,6 +360,22 @@ TEMPLATE_TEST_CASE("the ray tree's JSON reads back as the same tree", "[render][
     }
 }
 
+TEST_CASE("the image difference gives the largest, mean and RMS channel difference and counts pixels over a threshold",
+          "[render][image]") {
+    Image a(2, 1), b(2, 1);
+    b.at(0, 0) = Rgb<float>(0.25f, 0.0f, 0.0f);
+    b.at(1, 0) = Rgb<float>(0.0f, -0.125f, 0.0625f);
+    const ImageDifference d = difference(a, b, 0.2);
+    CHECK(d.max == 0.25);
+    CHECK(d.mean == Approx((0.25 + 0.125) / 2));
+    CHECK(d.rms == Approx(std::sqrt((0.0625 + 0.015625 + 0.00390625) / 6)));
+    CHECK(d.above == 1);
+    CHECK(difference(a, a).rms == 0.0);
+    CHECK(difference(a, a).psnr() == 999.0);
+    CHECK(difference(a, b).above == 2);
+    CHECK_THROWS_WITH(difference(a, Image(1, 2)), Catch::Contains("a 2x1 image against a 1x2 one"));
+}
+
 TEST_CASE("pixel samples are stratified, deterministic and centred for one sample", "[render][spp]") {
     CHECK(pixel_sample(0, 1) == std::pair{0.5, 0.5});
     for (unsigned n : {4u, 16u, 64u}) {
@@ -390,14 +406,7 @@ TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample imag
         return image;
     };
     const Image reference = image_with(256);
-    auto rmse = [&](const Image& a) {
-        double sum = 0;
-        for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-            const Rgb<float> d = a.pixels()[i] - reference.pixels()[i];
-            sum += double(d.r * d.r + d.g * d.g + d.b * d.b) / 3;
-        }
-        return std::sqrt(sum / double(a.pixels().size()));
-    };
+    auto rmse = [&](const Image& a) { return difference(a, reference).rms; };
     const double e1 = rmse(image_with(1)), e4 = rmse(image_with(4)), e16 = rmse(image_with(16));
     CHECK(e4 < 0.8 * e1);
     CHECK(e16 < 0.8 * e4);

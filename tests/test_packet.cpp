@@ -23,24 +23,6 @@ P packet_of(const std::vector<typename Lanes<P>::Scalar>& values, std::size_t fi
     return P([&](auto i) { return values[first + std::size_t(i)]; });
 }
 
-/// Largest per-channel difference between two images, and how many pixels differ by more than
-/// `threshold` in some channel.
-struct ImageDifference {
-    double max = 0, mean = 0;
-    std::size_t above = 0;
-};
-ImageDifference compare(const Image& a, const Image& b, double threshold) {
-    ImageDifference d;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-        const Rgb<float> x = a.pixels()[i], y = b.pixels()[i];
-        const double e = std::max({std::fabs(double(x.r) - double(y.r)), std::fabs(double(x.g) - double(y.g)), std::fabs(double(x.b) - double(y.b))});
-        d.max = std::max(d.max, e);
-        d.mean += e / double(a.pixels().size());
-        d.above += e > threshold;
-    }
-    return d;
-}
-
 }  // namespace
 
 TEST_CASE("packet pow is as accurate as float evaluation of y·log2 x allows", "[packet]") {
@@ -162,7 +144,7 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         render(lab.scene, camera, settings, scalar, options);
         options.packets = true;
         render(lab.scene, camera, settings, packets, options);
-        const ImageDifference d = compare(scalar, packets, 1e-3);
+        const ImageDifference d = difference(scalar, packets, 1e-3);
         INFO(name << " " << what << ": max difference " << d.max << ", mean " << d.mean << ", " << d.above << " pixels above 1e-3");
         // Same arithmetic, but the packet's sin and pow are polynomials and the tree's colours
         // are summed in another order: colours agree to ~1e-6, and a ray grazing a silhouette
@@ -170,27 +152,29 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         CHECK(d.mean < 2e-5);
         CHECK(d.above <= scalar.pixels().size() / 2000);
     };
-    for (const char* name : {"lab-demo", "lab-cone", "csg", "spheres:40", "lab-glass", "lab-full"}) {
+    std::vector<std::string> names;  // every scene of the registry, spheres:N with N = 40
+    for (const auto& info : scenes::lab_scene_list()) names.emplace_back(info.name == scenes::spheres_name ? "spheres:40" : info.name);
+    for (const std::string& name : names) {
         with_lab_scene<T>(name, 0.35, [&](const auto& lab) {
             for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
                 Settings settings = preset("realtime");
                 settings.ray_offset = offset;
-                check(name, lab, settings, offset == RayOffset::error_bound ? "error-bound offsets" : "fixed offsets");
+                check(name.c_str(), lab, settings, offset == RayOffset::error_bound ? "error-bound offsets" : "fixed offsets");
             }
             if constexpr (std::remove_cvref_t<decltype(lab.scene)>::may_transmit) {
                 // Every Fresnel model, opaque shadows, and the reference's deep, barely cut tree.
                 for (FresnelModel model : {FresnelModel::schlick, FresnelModel::exact}) {
                     Settings settings = preset("realtime");
                     settings.fresnel = model;
-                    check(name, lab, settings, to_string(model).data());
+                    check(name.c_str(), lab, settings, to_string(model).data());
                 }
                 Settings opaque = preset("realtime");
                 opaque.tinted_shadows = false;
-                check(name, lab, opaque, "opaque shadows");
+                check(name.c_str(), lab, opaque, "opaque shadows");
                 Settings deep = preset("realtime");
                 deep.max_depth = 24;
                 deep.min_contribution = 1e-5;
-                check(name, lab, deep, "depth 24, min 1e-5");
+                check(name.c_str(), lab, deep, "depth 24, min 1e-5");
             }
         });
     }

@@ -186,19 +186,13 @@ TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transp
     const Camera<T> cam = lab.rig.camera(T(48) / T(36));
     render(lab.scene, cam, settings, plain);
     render(with, cam, settings, clear);
-    double worst = 0;
-    int differing = 0;
-    for (std::size_t i = 0; i < plain.pixels().size(); ++i) {
-        const Rgb<float> a = plain.pixels()[i], b = clear.pixels()[i];
-        const double d = std::max({std::fabs(double(a.r - b.r)), std::fabs(double(a.g - b.g)), std::fabs(double(a.b - b.b))});
-        worst = std::max(worst, d);
-        differing += d > 1e-4;
-    }
-    INFO("pixels differing by more than 1e-4: " << differing);
+    const ImageDifference d = difference(plain, clear, 1e-4);
+    const double worst = d.max;
+    INFO("pixels differing by more than 1e-4: " << d.above);
     // Only the offsets of the crossing rays differ: they move grazing rays at the ball's rim,
     // which float's larger offsets make visible in a few pixels there.
     CHECK(worst < (std::is_same_v<T, float> ? 1e-2 : 2e-3));
-    CHECK(differing <= int(plain.pixels().size()) / 50);
+    CHECK(d.above <= plain.pixels().size() / 50);
 }
 
 TEMPLATE_TEST_CASE("nested media give the right pair of indices at each boundary", "[refraction]", WHITTED_TEST_SCALARS) {

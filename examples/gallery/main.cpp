@@ -205,7 +205,7 @@ double fraction_off(const Image& a, const Image& b) {
 /// Each lab scene moved 1e2 … 1e5 from the world origin, float against double at the same place.
 void lab_scenes_far_from_origin(const fs::path& dir) {
     std::printf("scene, distance: pixels of float off double by > 0.02\n");
-    auto sweep = [&](const char* name, auto make_float, auto make_double) {
+    auto sweep = [&](std::string_view name, auto make_float, auto make_double) {
         for (double distance : {0.0, 1e2, 1e3, 1e4, 1e5}) {
             const Vec3<double> origin{distance, distance * 0.5, 0};
             auto render_at = [&](auto lab) {
@@ -216,23 +216,18 @@ void lab_scenes_far_from_origin(const fs::path& dir) {
             };
             const Image f = render_at(make_float(Vec3<float>(origin)));
             const Image d = render_at(make_double(origin));
-            std::printf("%s, %g: %.2f %%\n", name, distance, 100 * fraction_off(f, d));
-            if (std::string_view(name) == "lab-demo" && distance >= 1e3) {
+            std::printf("%.*s, %g: %.2f %%\n", int(name.size()), name.data(), distance, 100 * fraction_off(f, d));
+            if (name == scenes::LabDemoEntry::name && distance >= 1e3) {
                 const std::string tag = std::to_string(int(std::lround(std::log10(distance))));
                 write_image(f, dir / ("far-lab-demo-float-1e" + tag + ".png"));
             }
         }
     };
-    sweep("lab-demo", [](Vec3<float> o) { return scenes::make_lab_demo<float>(0.2, o); },
-          [](Vec3<double> o) { return scenes::make_lab_demo<double>(0.2, o); });
-    sweep("lab-cone", [](Vec3<float> o) { return scenes::make_lab_cone<float>(0, o); },
-          [](Vec3<double> o) { return scenes::make_lab_cone<double>(0, o); });
-    sweep("lab-glass", [](Vec3<float> o) { return scenes::make_lab_glass<float>(0.2, o); },
-          [](Vec3<double> o) { return scenes::make_lab_glass<double>(0.2, o); });
-    sweep("lab-full", [](Vec3<float> o) { return scenes::make_lab_full<float>(0.2, o); },
-          [](Vec3<double> o) { return scenes::make_lab_full<double>(0.2, o); });
-    sweep("csg", [](Vec3<float> o) { return scenes::make_csg_gallery<float>(0, o); },
-          [](Vec3<double> o) { return scenes::make_csg_gallery<double>(0, o); });
+    scenes::for_each_fixed_scene([&](auto entry) {
+        using Entry = decltype(entry);
+        sweep(Entry::name, [](Vec3<float> o) { return Entry::template build<float>(0.2, o); },
+              [](Vec3<double> o) { return Entry::template build<double>(0.2, o); });
+    });
 }
 
 template <class SceneT>
@@ -260,11 +255,9 @@ int main(int argc, char** argv) {
         refraction_pictures(dir);
         accuracy_pictures(dir);
         lab_scenes_far_from_origin(dir);
-        scene_picture(scenes::make_lab_demo<T>(0.2), dir / "lab-demo.png");
-        scene_picture(scenes::make_lab_glass<T>(0.2), dir / "lab-glass.png");
-        scene_picture(scenes::make_lab_cone<T>(0.0), dir / "lab-cone.png");
-        scene_picture(scenes::make_lab_full<T>(0.2), dir / "lab-full.png");
-        scene_picture(scenes::make_csg_gallery<T>(0.0), dir / "csg.png");
+        scenes::for_each_fixed_scene([&](auto entry) {
+            scene_picture(decltype(entry)::template build<T>(0.2), dir / (std::string(entry.name) + ".png"));
+        });
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "whitted-gallery: %s\n", e.what());

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <whitted/whitted.hpp>
@@ -34,23 +36,6 @@ struct LabScene {
         if (animate) animate(scene, time, origin);
     }
 };
-
-struct SceneInfo {
-    std::string_view name;
-    std::string_view summary;
-};
-
-inline const std::vector<SceneInfo>& lab_scene_list() {
-    static const std::vector<SceneInfo> list = {
-        {"lab-demo", "two mirror balls bouncing on a glossy marble floor, a wood ball, one light"},
-        {"lab-cone", "the finite cone (an infinite cone cut by a half-space) on the marble floor"},
-        {"lab-glass", "lab-demo with a glass ball in front (the lab's Figure 4)"},
-        {"lab-full", "lab-demo with the finite cone and the glass ball"},
-        {"csg", "CSG solids: the finite cone, a lens, a sphere with a bite taken out"},
-        {"spheres:N", "N random reflective spheres over a floor, one light (e.g. spheres:100000)"},
-    };
-    return list;
-}
 
 /// Height above the floor of a ball bouncing with period `period` and peak height `peak`:
 /// free fall between bounces, z = peak·4u(1 − u) for the phase u in [0, 1).
@@ -365,6 +350,65 @@ inline std::optional<std::size_t> spheres_count(std::string_view name) {
     return n;
 }
 
+// The registry: every scene by name, the one list the programs, tests, benchmarks and gallery
+// loop over. A fixed scene is a type with its name, a line for --help and `build<T>(time,
+// origin)`; `spheres:N` is the one family with a parameter.
+struct LabDemoEntry {
+    static constexpr std::string_view name = "lab-demo";
+    static constexpr std::string_view summary = "two mirror balls bouncing on a glossy marble floor, a wood ball, one light";
+    template <class T> static auto build(double time, const Vec3<T>& origin = {}) { return make_lab_demo<T>(time, origin); }
+};
+struct LabConeEntry {
+    static constexpr std::string_view name = "lab-cone";
+    static constexpr std::string_view summary = "the finite cone (an infinite cone cut by a half-space) on the marble floor";
+    template <class T> static auto build(double time, const Vec3<T>& origin = {}) { return make_lab_cone<T>(time, origin); }
+};
+struct LabGlassEntry {
+    static constexpr std::string_view name = "lab-glass";
+    static constexpr std::string_view summary = "lab-demo with a glass ball in front (the lab's Figure 4)";
+    template <class T> static auto build(double time, const Vec3<T>& origin = {}) { return make_lab_glass<T>(time, origin); }
+};
+struct LabFullEntry {
+    static constexpr std::string_view name = "lab-full";
+    static constexpr std::string_view summary = "lab-demo with the finite cone and the glass ball";
+    template <class T> static auto build(double time, const Vec3<T>& origin = {}) { return make_lab_full<T>(time, origin); }
+};
+struct CsgEntry {
+    static constexpr std::string_view name = "csg";
+    static constexpr std::string_view summary = "CSG solids: the finite cone, a lens, a sphere with a bite taken out";
+    template <class T> static auto build(double time, const Vec3<T>& origin = {}) { return make_csg_gallery<T>(time, origin); }
+};
+using FixedScenes = std::tuple<LabDemoEntry, LabConeEntry, LabGlassEntry, LabFullEntry, CsgEntry>;
+
+inline constexpr std::string_view spheres_name = "spheres:N";
+inline constexpr std::string_view spheres_summary = "N random reflective spheres over a floor, one light (e.g. spheres:100000)";
+
+/// Calls f(Entry{}) for every fixed scene, in the registry's order.
+template <class F>
+void for_each_fixed_scene(F&& f) {
+    std::apply([&](auto... entry) { (f(entry), ...); }, FixedScenes{});
+}
+
+/// Whether the scene `Entry` has transparent objects (its scene type can transmit).
+template <class Entry>
+inline constexpr bool has_glass = decltype(Entry::template build<float>(0.0).scene)::may_transmit;
+
+struct SceneInfo {
+    std::string_view name;
+    std::string_view summary;
+};
+
+/// Every scene's name and summary, spheres:N last.
+inline const std::vector<SceneInfo>& lab_scene_list() {
+    static const std::vector<SceneInfo> list = [] {
+        std::vector<SceneInfo> all;
+        for_each_fixed_scene([&](auto entry) { all.push_back({entry.name, entry.summary}); });
+        all.push_back({spheres_name, spheres_summary});
+        return all;
+    }();
+    return list;
+}
+
 /// Names of all scenes, for --help and error messages.
 inline std::string lab_scene_names() {
     std::string names;
@@ -378,15 +422,16 @@ inline std::string lab_scene_names() {
 /// Calls f(build) with a callable `build(time) -> LabScene<...>` for the named scene, so that an
 /// animation can rebuild the same scene type at every frame. Throws std::invalid_argument for
 /// an unknown name.
-template <class T, class F>
+template <class T, std::size_t I = 0, class F>
 decltype(auto) with_lab_scene_builder(std::string_view name, F&& f) {
-    if (name == "lab-demo") return f([](double time) { return make_lab_demo<T>(time); });
-    if (name == "lab-cone") return f([](double time) { return make_lab_cone<T>(time); });
-    if (name == "lab-glass") return f([](double time) { return make_lab_glass<T>(time); });
-    if (name == "lab-full") return f([](double time) { return make_lab_full<T>(time); });
-    if (name == "csg") return f([](double time) { return make_csg_gallery<T>(time); });
-    if (const auto n = spheres_count(name)) return f([n = *n](double) { return make_spheres<T>(n); });
-    throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");
+    if constexpr (I < std::tuple_size_v<FixedScenes>) {
+        using Entry = std::tuple_element_t<I, FixedScenes>;
+        if (name == Entry::name) return f([](double time) { return Entry::template build<T>(time); });
+        return with_lab_scene_builder<T, I + 1>(name, std::forward<F>(f));
+    } else {
+        if (const auto n = spheres_count(name)) return f([n = *n](double) { return make_spheres<T>(n); });
+        throw std::invalid_argument("unknown scene '" + std::string(name) + "' (known: " + lab_scene_names() + ")");
+    }
 }
 
 /// Builds the named scene at `time` and calls f(lab) with it.

@@ -327,7 +327,7 @@ Next run_scene(viewer::Window& window, Session& session, Build build) {
         }
         const double stats_elapsed = std::chrono::duration<double>(Clock::now() - stats_start).count();
         if (session.options.stats && stats_elapsed >= 1.0) {
-            std::printf("%s: %d frames in %.2f s, mean render %.2f ms, %.1f FPS, rendered %dx%d for a %dx%d window, %s\n", program,
+            std::printf("%s: %d frames in %.2f s, mean render %.2f ms, %.1f FPS, rendered %dx%d for a %dx%d window, frame settings: %s\n", program,
                         stats_frames, stats_elapsed, stats_ms / stats_frames, stats_frames / stats_elapsed, image.width(),
                         image.height(), window.window_width(), window.window_height(), settings_summary(frame_settings).data());
             std::fflush(stdout);

@@ -32,6 +32,7 @@
 
 #include "render/camera.hpp"
 #include "render/image.hpp"
+#include "render/image_difference.hpp"
 #include "render/integrator.hpp"
 #include "render/ray_offset.hpp"
 #include "render/explain.hpp"

@@ -52,6 +52,14 @@ expect_failure("a malformed region is rejected" 2 "--region: '1,2,3' is not X,Y,
 find_program(OIIOTOOL oiiotool REQUIRED)
 find_program(IINFO iinfo REQUIRED)
 find_program(IDIFF idiff REQUIRED)
+expect_failure("an explained pixel must lie inside the image" 2 "--explain: pixel 640,0 does not lie inside the 640x480 image" ${render} --explain 640,0)
+expect_failure("a malformed explained pixel is rejected" 2 "--explain: '3' is not X,Y" ${render} --explain 3)
+expect_failure("--explain renders no image, so takes no --out" 2 "--explain: prints one pixel's ray tree and renders no image; not with --out" ${render} --explain 1,1 --out ${scratch}/never.png)
+expect_failure("--explain-format needs --explain" 2 "--explain-format: only with --explain" ${render} --explain-format json --out ${scratch}/never.png)
+expect_failure("an unknown explain format is rejected" 2 "--explain-format: xml not in {text,json}" ${render} --explain 1,1 --explain-format xml)
+add_test(NAME "cli: an explained pixel's colour is the rendered pixel's, as JSON and as text (tests/cli/explain.sh)"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/explain.sh ${render} ${IDIFF} ${OIIOTOOL} ${CMAKE_CURRENT_BINARY_DIR}/explain)
+
 add_test(NAME "cli: frame ranges, regions and progress (tests/cli/frames_and_regions.sh)"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_and_regions.sh ${render} ${IDIFF} ${OIIOTOOL} ${IINFO}
         ${CMAKE_CURRENT_BINARY_DIR}/frames-and-regions)

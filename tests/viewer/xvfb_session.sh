@@ -52,8 +52,10 @@ echo "pixels differing from whitted-render: $differing of 76800"
 # Two clicks, two ray trees, with different primary rays because the drag orbited the camera.
 trees=$(grep -c '^pixel (160, 120) of 320x240' viewer.log || true)
 [ "$trees" -eq 2 ] || { echo "expected 2 ray trees, got $trees"; cat viewer.log; exit 1; }
-grep -q 'primary ray .*-> hit "' viewer.log || { echo "no hit in the ray tree"; cat viewer.log; exit 1; }
-grep -q 'shadow ray to light 0' viewer.log || { echo "no shadow ray in the ray tree"; exit 1; }
+# The tree's format (render/explain.hpp): a camera ray at depth 0 that hit, its light, its colour last.
+grep -A1 '^primary ray  origin' viewer.log | grep -q '^  hit "' || { echo "no hit in the ray tree"; cat viewer.log; exit 1; }
+grep -q '^  light 0 at .*: N.L ' viewer.log || { echo "no light in the ray tree"; exit 1; }
+grep -q '^= colour (' viewer.log || { echo "no colour of the camera ray"; exit 1; }
 first=$(grep -m1 'primary ray' viewer.log); second=$(grep 'primary ray' viewer.log | sed -n 2p)
 [ "$first" != "$second" ] || { echo "the drag did not move the camera"; exit 1; }
 echo "ok"

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# whitted-render --explain: the explained colour of a pixel is the rendered pixel's (1 sample per
+# pixel, one ray at a time and in packets), as text and as JSON, and the text is an indented tree.
+# Usage: explain.sh WHITTED_RENDER IDIFF OIIOTOOL WORK_DIR
+set -uo pipefail
+render=$1
+IDIFF=$2
+oiiotool=$3
+work=$4
+# shellcheck source=../lib/checks.sh
+source "$(dirname "$0")/../lib/checks.sh"
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+
+picture=(--scene lab-glass --preset realtime --width 64 --height 48 --time 0.3)
+"$render" "${picture[@]}" --out rendered.exr >/dev/null || fail "render"
+
+# The pixel as the EXR holds it, "r g b" to 6 digits.
+pixel() { "$oiiotool" rendered.exr --crop "1x1+$1+$2" --printstats 2>/dev/null | awk '/Stats Avg/ { print $3, $4, $5 }'; }
+# Two colours within 1e-5 per channel.
+close() { awk -v a="$1" -v b="$2" 'BEGIN { split(a, x, " "); split(b, y, " ");
+  for (i = 1; i <= 3; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > 1e-5) exit 1 } }'; }
+
+# Pixels on the glass ball, the mirror balls, the floor and the background.
+for p in 25,30 20,30 40,28 10,40 60,5 32,24; do
+  x=${p%,*}; y=${p#*,}
+  expected=$(pixel "$x" "$y")
+  json=$("$render" "${picture[@]}" --explain "$p" --explain-format json) || { fail "--explain $p json"; continue; }
+  # The root's colour is the object's last member: ..."colour":[r,g,b]}
+  root=$(printf '%s' "$json" | sed -E 's/.*"colour":\[([^]]*)\]\}$/\1/' | tr ',' ' ')
+  case $json in '{"kind":"primary",'*) ;; *) fail "$p: the JSON's root is not the camera ray" ;; esac
+  if close "$root" "$expected"; then pass "$p: JSON root colour $root = rendered $expected"
+  else fail "$p: JSON root colour $root, rendered $expected"; fi
+
+  text=$("$render" "${picture[@]}" --explain "$p") || { fail "--explain $p text"; continue; }
+  [ "$(printf '%s\n' "$text" | sed -n 2p | cut -c1-12)" = "primary ray " ] || fail "$p: text does not start with the camera ray"
+  last=$(printf '%s\n' "$text" | tail -n 1)
+  case $last in "= colour ("*) ;; *) fail "$p: the last line is not the root's colour at depth 0: $last" ;; esac
+  colour=$(printf '%s' "$last" | sed -E 's/= colour \((.*)\)/\1/' | tr -d ',')
+  # The text rounds to 4 significant digits.
+  awk -v a="$colour" -v b="$expected" 'BEGIN { split(a, x, " "); split(b, y, " ");
+    for (i = 1; i <= 3; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > 1e-3 * (y[i] + 1e-3)) exit 1 } }' \
+    && pass "$p: text colour $colour" || fail "$p: text colour $colour, rendered $expected"
+done
+
+# A glass pixel's tree goes through the ball: a transmission ray, a boundary, a light behind
+# the surface seen from inside.
+glass=$("$render" "${picture[@]}" --explain 25,30)
+printf '%s\n' "$glass" | grep -q '^    transmission ray  origin' && pass "glass: a transmission child at depth 1" || fail "glass: no transmission child"
+printf '%s\n' "$glass" | grep -q 'boundary: index 1 -> 1.5' && pass "glass: the boundary entering the glass" || fail "glass: no boundary"
+printf '%s\n' "$glass" | grep -q 'from inside' && pass "glass: a hit from inside" || fail "glass: no internal hit"
+printf '%s\n' "$glass" | grep -q 'behind the surface: no shadow ray' && pass "glass: a light behind the surface is reported" \
+  || fail "glass: no light behind the surface reported"
+finish
