@@ -51,6 +51,7 @@ inline constexpr Choices<RayOffset, 2> offset_choices{
 inline constexpr Choices<Accel, 3> accel_choices{
     {{{"auto", Accel::automatic}, {"brute", Accel::brute}, {"embree", Accel::embree}}}};
 inline constexpr Choices<bool, 2> precision_choices{{{{"float", false}, {"double", true}}}};
+inline constexpr Choices<bool, 2> on_off_choices{{{{"on", true}, {"off", false}}}};
 inline constexpr std::array<std::string_view, 3> preset_names{"realtime", "balanced", "reference"};
 
 /// Rejects NaN and infinities (CLI11 converts "nan" and "inf" like any other number).
@@ -101,6 +102,8 @@ inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     app.add_flag_callback("--opaque-shadows", [&s] { s.tinted_shadows = false; },
                           "transparent objects cast black shadows (default: tinted)");
     add_choice(app, "--fresnel", s.fresnel, fresnel_choices, "split of reflected and transmitted light");
+    add_choice(app, "--texture-filter", s.material.texture_filter, on_off_choices,
+               "average procedural textures over each sample's ray footprint (off: point samples)");
     add_choice(app, "--offset", s.ray_offset, offset_choices, "where secondary rays start");
     add_choice(app, "--precision", o.double_precision, precision_choices, "scalar type of the tracer");
     app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();

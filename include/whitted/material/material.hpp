@@ -15,11 +15,17 @@ struct SurfacePoint {
     Vec3<T> world;   ///< position in the world
     Vec3<T> local;   ///< position in the object's own frame: patterns follow the object
     Vec3<T> normal;  ///< unit outward normal in the world
+    /// Width of the surface a sample stands for (its ray footprint), in the object's frame: the
+    /// material averages what varies faster (render/ray_cone.hpp). 0: a point.
+    T footprint{};
 };
 
 /// Quality knobs that materials honour.
 struct MaterialOptions {
     int noise_octaves = 4;  ///< fractal noise octaves (fewer is faster and smoother)
+    /// Average procedural patterns over each sample's footprint (octaves faded out at the
+    /// footprint's limit, bands and rings filtered) instead of point-sampling them.
+    bool texture_filter = true;
 };
 
 /// Whether a material type can ever return a non-zero transparency (false unless it says so).

@@ -112,7 +112,9 @@ private:
 };
 
 /// Marble veins: 0.5 + 0.5·sin(frequency·(p·direction) + distortion·turbulence(p·scale)),
-/// a value in [0, 1] whose level lines are bands along `direction` bent by turbulence.
+/// a value in [0, 1] whose level lines are bands along `direction` bent by turbulence. Filtered,
+/// the turbulence fades its octaves at the footprint's limit and the sine's swing shrinks
+/// towards its mean 0.5 as the bands' phase changes by more than about π across the footprint.
 template <class T>
 struct MarbleField {
     Vec3<T> direction{1, 0, 0};
@@ -122,12 +124,23 @@ struct MarbleField {
     T gain = T(0.5);
     PerlinNoise<T> noise{1};
 
+    /// The bands keep their full swing while their phase changes by less than this across the
+    /// footprint, and are averaged away (to 0.5) from band_fade_end on.
+    static constexpr T band_fade_start = T(1.5), band_fade_end = T(7);
+
     /// V is T or a packet of T.
     template <class V>
     V operator()(const SurfacePoint<V>& p, const MaterialOptions& o) const {
         const Fractal<T> fractal{o.noise_octaves, T(2), gain};
-        const V turb = turbulence(noise, p.local * noise_scale, fractal);
-        return T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
+        if (!o.texture_filter) {
+            const V turb = turbulence(noise, p.local * noise_scale, fractal);
+            return T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
+        }
+        const V turb = turbulence(noise, p.local * noise_scale, fractal, p.footprint * noise_scale);
+        // The phase's rate: the bands' own, plus the turbulence's first octave bending them.
+        const V phase_change = p.footprint * (frequency + distortion * noise_scale);
+        const V swing = T(1) - lane_clamp01((phase_change - T(band_fade_start)) * T(1 / (band_fade_end - band_fade_start)));
+        return T(0.5) + T(0.5) * swing * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
     }
 };
 

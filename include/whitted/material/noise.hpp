@@ -258,29 +258,84 @@ struct Fractal {
     }
 };
 
-/// Fractal Brownian motion: Σ gain^k · noise(lacunarity^k · p).
+// --- filtering: octaves faded out at the footprint's limit -------------------------------------
+//
+// A surface point stands for a pixel's footprint there: a disc `footprint` wide in the noise's
+// own units. An octave whose lattice frequency f has f · footprint beyond `fade_end` would only
+// alias (its features are smaller than the footprint): it is replaced by its mean over the
+// footprint — 0 for the noise, `mean_abs_noise` for its absolute value — and octaves in between
+// blend smoothly from the value to the mean (Perlin and Worley's clamping, "Texturing and
+// Modeling", ch. 2). Octaves past the end are not evaluated, so far and grazing surfaces cost
+// less. A footprint of 0 (or any below fade_start / f) gives the point-sampled sum exactly.
+
+/// Octaves are untouched while frequency · footprint stays below this …
+inline constexpr double octave_fade_start = 0.0;
+/// … and replaced by their mean from this on.
+inline constexpr double octave_fade_end = 0.6;
+
+/// Mean of |noise| for the 3-D noise over the lattice: what a turbulence octave averages to
+/// (0.2201–0.2204 over 2·10^6 points for three seeds; pinned by tests/test_noise.cpp).
+inline constexpr double mean_abs_noise = 0.2203;
+
+/// How many octaves past the count turbulence looks at for their faded means (beyond, all are
+/// taken as faded: 2^-12 of the first octave's amplitude at gain 1/2).
+inline constexpr int max_tail_octaves = 12;
+
+/// Weight of an octave of frequency · footprint = x: 1, fading smoothly (smoothstep) to 0.
+template <class V>
+WHITTED_LANE_INLINE V octave_weight(const V& x) {
+    using T = typename Lanes<V>::Scalar;
+    const V u = lane_clamp01((x - T(octave_fade_start)) * T(1.0 / (octave_fade_end - octave_fade_start)));
+    return T(1) - u * u * (T(3) - T(2) * u);
+}
+
+/// Fractal Brownian motion: Σ gain^k · noise(lacunarity^k · p), each octave faded out as its
+/// frequency passes the footprint's limit.
 template <class T, class V>
-V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
+V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint = V(T(0))) {
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        sum = lane_fma(V(amplitude), noise(p * frequency), sum);
+        const V weight = octave_weight(footprint * frequency);
+        if (none(weight > T(0))) break;  // this octave and every finer one average to 0
+        sum = lane_fma(V(amplitude), weight * noise(p * frequency), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }
     return sum;
 }
 
-/// Perlin's turbulence: Σ gain^k · |noise(lacunarity^k · p)|, creased where the noise is 0.
+/// Perlin's turbulence: Σ gain^k · |noise(lacunarity^k · p)|, creased where the noise is 0;
+/// octaves beyond the footprint's limit count with their mean.
 template <class T, class V>
-V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
+V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint = V(T(0))) {
     using std::fabs;
     V sum(T(0));
     T amplitude = 1, frequency = 1;
+    const V mean = V(T(mean_abs_noise));
     for (int k = 0; k < f.octaves; ++k) {
-        sum = lane_fma(V(amplitude), V(fabs(noise(p * frequency))), sum);
+        const V weight = octave_weight(footprint * frequency);
+        // Where every lane's octave is faded out, its mean is all there is to add: the noise is
+        // not evaluated. (Added octave by octave as elsewhere, so a lane's sum does not depend
+        // on its packet's other lanes.)
+        const V term = any(weight > T(0)) ? weight * V(fabs(noise(p * frequency))) + (T(1) - weight) * mean : mean;
+        sum = lane_fma(V(amplitude), term, sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
+    }
+    // Octaves beyond the count are not evaluated, but where the footprint would have faded
+    // them they add their mean: the part of them a filter keeps. It vanishes with the
+    // footprint (the point-sampled sum again) and tends to Σ_{k>=octaves} gain^k · mean as it
+    // grows, whatever the count — fewer octaves then cost detail, not brightness.
+    if (any(footprint > T(0)) && f.gain < T(1)) {
+        V faded(T(0));
+        for (int k = 0; k < max_tail_octaves; ++k) {
+            faded = lane_fma(V(amplitude), T(1) - octave_weight(footprint * frequency), faded);
+            amplitude *= f.gain;
+            frequency *= f.lacunarity;
+        }
+        faded += V(amplitude / (T(1) - f.gain));  // the rest, all faded out
+        sum = lane_fma(faded, mean, sum);
     }
     return sum;
 }

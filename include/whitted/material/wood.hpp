@@ -8,6 +8,8 @@
 // ring. The 1-D noise term makes some years wide and others narrow; it is kept small enough
 // (|jitter·noise1′| < 1) that s stays increasing in r, so the blend inside a ring always rises.
 // Optional grain perturbs r itself by turbulence, so the rings wobble as in real boards.
+// Filtered (a footprint given), the sawtooth is averaged over the footprint's span of s — exact
+// for a box filter, from the sawtooth's integral — and the grain's octaves fade at its limit.
 
 #include <cmath>
 #include <stdexcept>
@@ -60,31 +62,61 @@ public:
 
     /// The ring coordinate s at a point of the object's frame; ⌊s⌋ counts the rings.
     template <class V = T>
-    V ring_coordinate(const Vec3<V>& local, int octaves) const {
-        V r = lane_sqrt(local.x * local.x + local.y * local.y);
-        if (params_.grain_amplitude > T(0)) {
-            const Fractal<T> fractal{octaves, T(2), T(0.5)};
-            r += params_.grain_amplitude * turbulence(noise_, local * params_.grain_frequency, fractal);
-        }
-        const V base = params_.ring_constant * lane_pow(r, V(params_.ring_exponent));
-        return base + params_.year_jitter * noise_(base + T(0.5));
+    V ring_coordinate(const Vec3<V>& local, int octaves, const V& footprint = V(T(0))) const {
+        return ring(local, octaves, footprint).s;
     }
 
-    /// The sawtooth blend b in [0, 1): 0 is dark wood, towards 1 light wood.
+    /// The sawtooth blend b in [0, 1): 0 is dark wood, towards 1 light wood; with a footprint,
+    /// its mean over the footprint.
     template <class V = T>
-    V blend_weight(const Vec3<V>& local, int octaves) const {
-        const V s = ring_coordinate(local, octaves);
-        return s - lane_floor(s);
+    V blend_weight(const Vec3<V>& local, int octaves, const V& footprint = V(T(0))) const {
+        const Ring<V> at = ring(local, octaves, footprint);
+        const V point = at.s - lane_floor(at.s);
+        if (all(at.span < T(min_filtered_span))) return point;
+        // ∫₀ˢ frac = (⌊s⌋ + frac(s)²) / 2: the box average over [s − span/2, s + span/2].
+        auto integral = [](const V& s) {
+            const V whole = lane_floor(s), part = s - whole;
+            return T(0.5) * (whole + part * part);
+        };
+        const V half = T(0.5) * at.span;
+        const V mean = (integral(at.s + half) - integral(at.s - half)) / select(at.span > T(0), at.span, V(T(1)));
+        return select(at.span < T(min_filtered_span), point, mean);
     }
 
     template <class V = T>
     LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
-        return blend(splat<V>(dark_), splat<V>(light_), blend_weight(p.local, o.noise_octaves));
+        const V footprint = o.texture_filter ? p.footprint : V(T(0));
+        return blend(splat<V>(dark_), splat<V>(light_), blend_weight(p.local, o.noise_octaves, footprint));
     }
 
     const WoodParameters<T>& parameters() const { return params_; }
 
 private:
+    /// Below this span of s (a twentieth of a ring) the sawtooth is point-sampled.
+    static constexpr T min_filtered_span = T(0.05);
+
+    template <class V>
+    struct Ring {
+        V s;     ///< the ring coordinate
+        V span;  ///< how much s changes across the footprint (0 for a point)
+    };
+
+    template <class V>
+    Ring<V> ring(const Vec3<V>& local, int octaves, const V& footprint) const {
+        V r = lane_sqrt(local.x * local.x + local.y * local.y);
+        if (params_.grain_amplitude > T(0)) {
+            const Fractal<T> fractal{octaves, T(2), T(0.5)};
+            r += params_.grain_amplitude * turbulence(noise_, local * params_.grain_frequency, fractal,
+                                                      footprint * params_.grain_frequency);
+        }
+        const V r_to_p = lane_pow(r, V(params_.ring_exponent));
+        const V base = params_.ring_constant * r_to_p;
+        // ds/dr = c·p·r^(p−1) (the jitter's slope is below 1 and left out), so the footprint
+        // spans |ds/dr|·footprint of s.
+        const V slope = params_.ring_constant * params_.ring_exponent * r_to_p / select(r > T(0), r, V(T(1)));
+        return {base + params_.year_jitter * noise_(base + T(0.5)), select(r > T(0), slope * footprint, V(T(0)))};
+    }
+
     LightingProperties<T> dark_, light_;
     WoodParameters<T> params_;
     PerlinNoise<T> noise_;

@@ -136,6 +136,14 @@ WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, 
     return r;
 }
 
+/// x clamped to [0, 1] (NaN gives 0), for scalars and packets alike.
+template <class V>
+WHITTED_LANE_INLINE V lane_clamp01(const V& x) {
+    using T = typename Lanes<V>::Scalar;
+    const V low = select(x > T(0), x, V(T(0)));
+    return select(low < T(1), low, V(T(1)));
+}
+
 // --- fused multiply-add ---------------------------------------------------------------------
 //
 // whitted::whitted compiles with -ffp-contract=off (the same code must round the same way

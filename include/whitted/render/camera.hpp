@@ -15,7 +15,8 @@ template <class T>
 class Camera {
 public:
     /// Looks from `position` at `target`; `vertical_fov` in radians; aspect = width / height.
-    Camera(const Vec3<T>& position, const Vec3<T>& target, T vertical_fov, T aspect) : position_(position) {
+    Camera(const Vec3<T>& position, const Vec3<T>& target, T vertical_fov, T aspect)
+        : position_(position), vertical_fov_(vertical_fov) {
         using std::isfinite;
         using std::tan;
         if (!is_finite(position) || !is_finite(target))
@@ -47,9 +48,11 @@ public:
 
     const Vec3<T>& position() const { return position_; }
     const Vec3<T>& forward() const { return forward_; }
+    T vertical_fov() const { return vertical_fov_; }
 
 private:
     Vec3<T> position_;
+    T vertical_fov_;
     Vec3<T> forward_, right_, up_;  // right_ and up_ are scaled to the half extents of the film
 };
 

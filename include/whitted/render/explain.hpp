@@ -38,7 +38,8 @@ RayTree<typename SceneT::Scalar> explain_pixel(const SceneT& scene, const Camera
     const T inv_w = T(1) / T(width), inv_h = T(1) / T(height);
     const Ray<T> ray = camera.ray((T(x) + T(0.5)) * inv_w, (T(y) + T(0.5)) * inv_h);
     RayTree<T> tree;
-    trace(scene, ray, settings, tree);
+    Integrator<SceneT, T, RayTree<T>> integrator(scene, settings, tree);
+    integrator.trace(ray, true, pixel_spread(camera.vertical_fov(), height, settings.samples_per_pixel));
     return tree;
 }
 
@@ -85,7 +86,9 @@ void text_node(const typename RayTree<T>::Node& n, std::string& out) {
         out += detail + "hit \"" + n.hit->object + "\" (" + n.hit->shape_type + ", " + n.hit->material_type +
                ") at distance " + printf_string("%.6g", double(s.distance)) +
                (s.entering ? ", from outside" : ", from inside") + "\n";
-        out += detail + "point " + text_vec(s.point) + "  normal " + text_vec(s.normal) + "\n";
+        out += detail + "point " + text_vec(s.point) + "  normal " + text_vec(s.normal);
+        if (s.footprint > T(0)) out += printf_string("  footprint %.4g", double(s.footprint));
+        out += "\n";
         const LightingProperties<T>& p = s.properties;
         out += detail + "material: ambient " + text_rgb(p.ambient) + "  diffuse " + text_rgb(p.diffuse) + "  specular " +
                text_rgb(p.specular) + printf_string("  shininess %.4g  reflectivity %.4g", double(p.shininess), double(p.reflectivity));
@@ -191,6 +194,7 @@ void json_node(const typename RayTree<T>::Node& n, std::string& out) {
         json_field("point", s.point, out);
         json_field("normal", s.normal, out);
         json_field("entering", s.entering, out);
+        json_field("footprint", s.footprint, out);
         out += ",\"properties\":{";
         json_field("ambient", p.ambient, out);
         json_field("diffuse", p.diffuse, out);

@@ -32,6 +32,7 @@
 #include "../math/lane_pow.hpp"
 #include "../scene/lane_queries.hpp"
 #include "media.hpp"
+#include "ray_cone.hpp"
 #include "ray_offset.hpp"
 #include "recorder.hpp"
 #include "refraction.hpp"
@@ -62,13 +63,14 @@ public:
     Integrator(const Integrator&) = delete;
     Integrator& operator=(const Integrator&) = delete;
 
-    /// Colour seen along each active lane's camera ray.
-    Rgb<V> trace(const Ray<V>& camera_ray, const Mask& lanes = Mask(true)) {
+    /// Colour seen along each active lane's camera ray; `pixel_spread` the angle the ray's
+    /// sample stands for (render/ray_cone.hpp: 0 samples materials at points).
+    Rgb<V> trace(const Ray<V>& camera_ray, const Mask& lanes = Mask(true), T pixel_spread = T(0)) {
         if constexpr (packets) {
             Stack& stack = stack_storage();
             Rgb<V> color(V(T(0)));
             std::size_t pending = 0;
-            start(stack[pending++], camera_ray, lanes);
+            start(stack[pending++], camera_ray, lanes, pixel_spread);
             while (pending > 0) {
                 // The top packet's children go where it was (the transmitted one, if any, waits
                 // below the reflected one, which is traced next).
@@ -79,7 +81,7 @@ public:
             return color;
         } else {
             Branch root;
-            start(root, camera_ray, lanes);
+            start(root, camera_ray, lanes, pixel_spread);
             return trace_one(root);
         }
     }
@@ -98,11 +100,13 @@ private:
         Mask active;
         int depth;
         RayKind kind;
+        RayCone<V> cone;  ///< the rays' footprints (followed while materials filter)
         [[no_unique_address]] Media media;
     };
 
-    static void start(Branch& b, const Ray<V>& ray, const Mask& lanes) {
+    static void start(Branch& b, const Ray<V>& ray, const Mask& lanes, T pixel_spread) {
         b.ray = ray;
+        b.cone = {V(T(0)), V(pixel_spread)};
         b.weight = Rgb<V>(V(T(1)));
         if constexpr (!packets) b.factor = b.weight;
         b.active = lanes;
@@ -151,8 +155,14 @@ private:
         // Geometry and material of each object the rays hit, for the lanes that hit it: a
         // coherent packet usually hit one object, and then nothing needs merging.
         // (Value-initialised: lanes that hit nothing then hold zeros, not indeterminate values.)
+        // Filtering materials get each hit's footprint: the cone's width there (directions are
+        // unit, so t is the distance), stretched by the angle of incidence.
+        const Vec3<V> view = normalize(ray.direction);
+        const bool filter = settings_.material.texture_filter;
+        const V cone_width = filter ? b.cone.width_at(hit.t) : V(T(0));
         PacketSurface<V> surface{};
         LightingProperties<V> props{};
+        V curvature(T(0));
         for (Mask remaining = active; any(remaining);) {
             const int first = first_lane(remaining);
             const auto type = lane_value(hit.type, first);
@@ -162,28 +172,32 @@ private:
             remaining = remaining && !same;
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
                 const PacketSurface<V> s = surface_at(object.shape, ray, hit.t, hit.surface, error_bound, same);
-                const LightingProperties<V> p =
-                    properties_at(object.material, SurfacePoint<V>{s.at.point, s.local, s.outward}, settings_.material, same);
+                const V footprint = filter ? surface_footprint(cone_width, dot(s.outward, view)) : V(T(0));
+                const LightingProperties<V> p = properties_at(
+                    object.material, SurfacePoint<V>{s.at.point, s.local, s.outward, footprint}, settings_.material, same);
+                const V k = filter ? curvature_on(object.shape, s.at.point, hit.surface) : V(T(0));
                 if constexpr (!packets) {
                     const bool entering = dot(s.outward, ray.direction) < T(0);
                     recorder_.surface(SurfaceRecord<T>{object.name, hit.t, s.at.point, entering ? s.outward : -s.outward,
-                                                       entering, p, p.ambient * scene_.ambient_light},
+                                                       entering, p, p.ambient * scene_.ambient_light, footprint},
                                       object);
                 }
                 if (whole) {
                     surface = s;
                     props = p;
+                    curvature = k;
                 } else {
                     surface = merged(same, s, surface);
                     props = select(same, p, props);
+                    curvature = select(same, k, curvature);
                 }
             });
         }
 
         // The shading normal faces the incoming ray, so a surface seen from inside (or a plane
         // seen from below) is lit on the side the ray arrives from.
-        const Vec3<V> view = normalize(ray.direction);
         const Mask entering = dot(surface.outward, view) < T(0);
+        const V facing_curvature = select(entering, curvature, V(-curvature));
         const Vec3<V> normal = select(entering, surface.outward, -surface.outward);
         const Vec3<V>& point = surface.at.point;
 
@@ -253,6 +267,7 @@ private:
                     child.active = goes_on;
                     child.depth = b.depth + 1;
                     child.kind = RayKind::transmission;
+                    if (filter) child.cone = b.cone.refracted(hit.t, facing_curvature, eta_from, eta_to);
                     sink.keep();
                 }
             }
@@ -271,6 +286,7 @@ private:
                 child.active = goes_on;
                 child.depth = b.depth + 1;
                 child.kind = RayKind::reflection;
+                if (filter) child.cone = b.cone.reflected(hit.t, facing_curvature);
                 if constexpr (Transmission) child.media = b.media;
                 sink.keep();
             }

@@ -34,6 +34,7 @@ struct SurfaceRecord {
     bool entering;   ///< the ray arrives from the outward side of the surface
     LightingProperties<T> properties;
     Rgb<T> ambient;  ///< the ambient term: the material's ambient times the scene's ambient light
+    T footprint;     ///< width of surface the ray's cone covers there (0: materials point-sampled)
 };
 
 /// What one light gives a hit point (`light(...)` reports it for every light, skipped or not).

@@ -120,6 +120,7 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
     const unsigned spp = unsigned(settings.samples_per_pixel);
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
+    const T spread = pixel_spread(camera.vertical_fov(), window.full_height, settings.samples_per_pixel);
     Integrator<SceneT, P, Recorder, Transmission> integrator(scene, settings, recorder);
     for (int by = y0; by < y1; by += block_h)
         for (int bx = x0; bx < x1; bx += block_w) {
@@ -130,7 +131,7 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
             Rgb<P> sum(P(T(0)));
             for (unsigned s = 0; s < spp; ++s) {
                 const auto [dx, dy] = sample_position(s);
-                sum += integrator.trace(camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h), inside);
+                sum += integrator.trace(camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h), inside, spread);
             }
             const Rgb<P> mean = sum * P(T(1) / T(spp));
             // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
@@ -157,6 +158,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const PictureWindow window = options.window.of(image.width(), image.height());
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
+    const T spread = pixel_spread(camera.vertical_fov(), window.full_height, settings.samples_per_pixel);
     return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
                        [&](int x0, int y0, int x1, int y1, int thread_index) {
                            Recorder local;
@@ -181,7 +183,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    for (unsigned s = 0; s < spp; ++s) {
                                        const auto [dx, dy] = options.sample_position(s, spp);
                                        const Ray<T> ray = camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h);
-                                       sum += integrator.trace(ray);
+                                       sum += integrator.trace(ray, true, spread);
                                    }
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
                                }

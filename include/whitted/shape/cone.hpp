@@ -15,6 +15,7 @@
 // hull of the pieces that survive.
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -93,6 +94,15 @@ public:
     }
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+
+    /// Mean curvature: 0 along a generator, 1/(√2·ρ) around the axis at distance ρ from it
+    /// (half-angle 45°), positive since the surface bends away from its outward normal. At the
+    /// apex it is unbounded; there it is capped at that of ρ = 1e-6.
+    template <class U = T>
+    U curvature(const Vec3<U>& p, SurfaceId = 0) const {
+        const U rho = lane_sqrt(p.x * p.x + p.y * p.y);
+        return T(0.5 / std::numbers::sqrt2) / select(rho > T(1e-6), rho, U(T(1e-6)));
+    }
 
     /// ∇f/|∇f| = (x, y, −z)/|…|, pointing out of K. At the apex the gradient vanishes; the
     /// normal there is taken as −z, the direction the tip points in.

@@ -206,6 +206,16 @@ public:
         return select(on_a, normal_on(a_, p, surface), normal_b());
     }
 
+    /// The mean curvature of the surface each lane is on (U: a packet, or the scalar type),
+    /// with the sign of its normal here: a subtracted operand's is negated.
+    template <class U>
+    U curvature_lanes(const Vec3<U>& p, const U& surface) const {
+        const U offset(T(A::surface_count));
+        const MaskOf<U> on_a = surface < offset;
+        const U kb = curvature_on(b_, p, U(surface - offset));
+        return select(on_a, curvature_on(a_, p, surface), NegateB ? U(-kb) : kb);
+    }
+
 protected:
     /// The first boundary in (0, tmax] of a span that is more than rounding. Two operands whose
     /// surfaces coincide (A − A′, A′ the same sphere rotated about its centre) leave slivers as

@@ -75,4 +75,14 @@ WHITTED_LANE_INLINE Vec3<U> normal_on(const S& shape, const Vec3<U>& p, const U&
     else return shape.template normal_lanes<U>(p, surface);
 }
 
+/// Mean curvature of `shape`'s surface at p, per lane (U: a packet or the scalar type): 1/r for
+/// a sphere of radius r, positive where the surface bends away from its outward normal. Ray
+/// cones (render/ray_cone.hpp) widen and narrow by it; shapes that do not say are flat (0).
+template <class S, class U>
+WHITTED_LANE_INLINE U curvature_on(const S& shape, const Vec3<U>& p, const U& surface) {
+    if constexpr (requires { shape.template curvature_lanes<U>(p, surface); }) return shape.template curvature_lanes<U>(p, surface);
+    else if constexpr (requires { shape.template curvature<U>(p, SurfaceId{0}); }) return shape.template curvature<U>(p, SurfaceId{0});
+    else return U(ScalarOf<U>(0));
+}
+
 }  // namespace whitted

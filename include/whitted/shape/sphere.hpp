@@ -130,6 +130,9 @@ public:
         const U error(gamma<T>(8) * (max_abs(center_) + radius_));
         return {select(len > T(0), Vec3<U>(center_) + v * (radius_ / len), p), error};
     }
+    /// Mean curvature, positive: the surface bends away from its outward normal (ray cones).
+    template <class U = T>
+    U curvature(const Vec3<U>&, SurfaceId = 0) const { return U(T(1) / radius_); }
     bool contains(const Vec3<T>& p) const { return length_squared(p - center_) <= radius_ * radius_; }
     template <class U = T>
     Vec3<U> local_point(const Vec3<U>& p) const { return p - Vec3<U>(center_); }

@@ -80,6 +80,16 @@ public:
         return normalize(to_world_.normal_to_world(normal_on(shape_, to_world_.point_to_local(p), surface)));
     }
 
+    /// The inner shape's curvature, scaled by the transform (exact for a uniform scale; the
+    /// geometric mean of the scales otherwise — ray cones are isotropic).
+    template <class U>
+    U curvature_lanes(const Vec3<U>& p, const U& surface) const {
+        using std::cbrt;
+        using std::fabs;
+        const T inverse_scale = T(1) / cbrt(fabs(to_world_.linear().determinant()));
+        return curvature_on(shape_, to_world_.point_to_local(p), surface) * inverse_scale;
+    }
+
     /// The ray of each lane as the placed shape's test starts it (see `approach`): its hits are
     /// the caller's at `shift` + t, and `misses` lanes meet nothing.
     template <class U>
