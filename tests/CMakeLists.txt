@@ -19,7 +19,8 @@ add_executable(whitted-tests
     test_accuracy.cpp
     test_packet.cpp
     test_frame_budget.cpp
-    test_frames_and_regions.cpp)
+    test_frames_and_regions.cpp
+    test_ray_cone.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 

@@ -218,3 +218,27 @@ TEST_CASE("invalid wood parameters are rejected", "[materials][wood]") {
     p.ring_constant = -1;
     CHECK_THROWS_WITH(scenes::lab_wood<double>(p), Catch::Contains("ring_constant"));
 }
+
+TEMPLATE_TEST_CASE("filtered wood is the box average of the point-sampled rings over the footprint", "[materials][filter]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    WoodParameters<T> params;
+    params.grain_amplitude = T(0);  // rings alone: the footprint's span of s is then exact
+    params.year_jitter = T(0);
+    const Wood<T> wood = scenes::lab_wood<T>(params);
+    test::Rng rng(94);
+    for (int i = 0; i < 100; ++i) {
+        const T r = T(rng.uniform(0.3, 1.0)), footprint = T(rng.uniform(0.01, 0.1));
+        const Vec3<T> p{r, T(0), T(0)};
+        // The footprint along r: the average of the sawtooth over [r − f/2, r + f/2].
+        double average = 0;
+        const int n = 4000;
+        for (int k = 0; k < n; ++k) {
+            const T rk = r + footprint * (T(k) + T(0.5)) / T(n) - footprint / T(2);
+            average += double(wood.blend_weight(Vec3<T>{rk, T(0), T(0)}, 1)) / n;
+        }
+        // The filter takes s linear across the footprint (its slope at r): exact to second order.
+        CHECK(double(wood.blend_weight(p, 1, footprint)) == Approx(average).margin(0.02));
+        CHECK(wood.blend_weight(p, 1, T(0)) == wood.blend_weight(p, 1));
+    }
+}

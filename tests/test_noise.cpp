@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
+#include <algorithm>
 
 #include <whitted/material/noise.hpp>
 
@@ -148,4 +150,83 @@ TEMPLATE_TEST_CASE("fractal sums are bounded by the sum of their amplitudes", "[
     // One octave of turbulence is |noise|.
     const Vec3<T> p{T(0.3), T(1.7), T(-2.2)};
     CHECK(turbulence(noise, p, Fractal<T>{1}) == std::fabs(noise(p)));
+}
+
+TEST_CASE("the mean of |noise| is the constant filtered turbulence replaces faded octaves with", "[noise][filter]") {
+    test::Rng rng(91);
+    for (std::uint64_t seed : {1u, 4u}) {
+        const PerlinNoise<double> noise(seed);
+        double sum = 0;
+        const int n = 400000;
+        for (int i = 0; i < n; ++i) sum += std::fabs(noise(rng.in_box<double>(200)));
+        INFO("seed " << seed);
+        CHECK(sum / n == Approx(mean_abs_noise).epsilon(0.01));
+    }
+}
+
+TEMPLATE_TEST_CASE("a filtered octave sum converges to the point-sampled one as the footprint shrinks", "[noise][filter]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    const PerlinNoise<T> noise(3);
+    const Fractal<T> fractal{6, T(2), T(0.5)};
+    test::Rng rng(92);
+    std::vector<Vec3<T>> points;
+    for (int i = 0; i < 300; ++i) points.push_back(rng.in_box<T>(20));
+    for (const Vec3<T>& p : points) {  // no footprint: the point sample, exactly
+        CHECK(fractal_sum(noise, p, fractal, T(0)) == fractal_sum(noise, p, fractal));
+        CHECK(turbulence(noise, p, fractal, T(0)) == turbulence(noise, p, fractal));
+    }
+    // The largest gap over the points shrinks with the footprint, at least in proportion to it
+    // (each octave fades as a smoothstep from weight 1 at f·footprint = 0, quadratically; the
+    // faded means of the octaves past the count add up to a term linear in the footprint).
+    double previous_fbm = 1e9, previous_turb = 1e9;
+    for (const T footprint : {T(0.3), T(0.03), T(0.003), T(3e-4), T(3e-5)}) {
+        double fbm_gap = 0, turb_gap = 0;
+        for (const Vec3<T>& p : points) {
+            fbm_gap = std::max(fbm_gap, std::fabs(double(fractal_sum(noise, p, fractal, footprint) - fractal_sum(noise, p, fractal))));
+            turb_gap = std::max(turb_gap, std::fabs(double(turbulence(noise, p, fractal, footprint) - turbulence(noise, p, fractal))));
+        }
+        INFO("footprint " << footprint << ": largest gap fbm " << fbm_gap << ", turbulence " << turb_gap);
+        CHECK(fbm_gap < previous_fbm);
+        CHECK(turb_gap < previous_turb);
+        if (footprint <= T(0.003)) {
+            CHECK(fbm_gap < 0.2 * previous_fbm + 1e-6);
+            CHECK(turb_gap <= 3 * double(footprint) + 1e-6);
+        }
+        previous_fbm = fbm_gap;
+        previous_turb = turb_gap;
+    }
+    CHECK(previous_fbm < 1e-5);
+    CHECK(previous_turb < 1e-4);
+}
+
+TEMPLATE_TEST_CASE("filtered turbulence varies less over a pixel-sized patch as the footprint grows", "[noise][filter]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    const PerlinNoise<T> noise(5);
+    const Fractal<T> fractal{8, T(2), T(0.5)};
+    test::Rng rng(93);
+    std::vector<Vec3<T>> centres;
+    for (int j = 0; j < 60; ++j) centres.push_back(rng.in_box<T>(50));
+    double previous = 1e9;
+    for (const T footprint : {T(0), T(0.05), T(0.2), T(0.5), T(2), T(8)}) {
+        // The variance of the values over a patch one unit wide (a pixel), mean over patches.
+        double variance = 0;
+        const int samples = 40;
+        test::Rng offsets(94);
+        for (const Vec3<T>& centre : centres) {
+            double sum = 0, squares = 0;
+            for (int i = 0; i < samples; ++i) {
+                const Vec3<T> p = centre + Vec3<T>{T(offsets.uniform(-0.5, 0.5)), T(offsets.uniform(-0.5, 0.5)), T(0)};
+                const double v = double(turbulence(noise, p, fractal, footprint));
+                sum += v;
+                squares += v * v;
+            }
+            variance += (squares - sum * sum / samples) / (samples - 1) / double(centres.size());
+        }
+        INFO("footprint " << footprint << ": variance within a patch " << variance);
+        if (footprint < T(8)) CHECK(variance < previous);
+        else CHECK(variance < 1e-9);  // 8 widths of the first octave: everything averaged away
+        previous = variance;
+    }
 }

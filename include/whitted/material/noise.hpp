@@ -278,8 +278,8 @@ inline constexpr double octave_fade_end = 0.6;
 inline constexpr double mean_abs_noise = 0.2203;
 
 /// How many octaves past the count turbulence looks at for their faded means (beyond, all are
-/// taken as faded: 2^-12 of the first octave's amplitude at gain 1/2).
-inline constexpr int max_tail_octaves = 12;
+/// as faded as the last: 2^-6 of the first octave's amplitude at gain 1/2).
+inline constexpr int max_tail_octaves = 6;
 
 /// Weight of an octave of frequency · footprint = x: 1, fading smoothly (smoothstep) to 0.
 template <class V>
@@ -334,7 +334,8 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f,
             amplitude *= f.gain;
             frequency *= f.lacunarity;
         }
-        faded += V(amplitude / (T(1) - f.gain));  // the rest, all faded out
+        // The rest, as faded as the last octave looked at.
+        faded = lane_fma(V(amplitude / (T(1) - f.gain)), T(1) - octave_weight(footprint * frequency), faded);
         sum = lane_fma(faded, mean, sum);
     }
     return sum;

@@ -109,7 +109,7 @@ inline constexpr int packet_block_width = 4;
 template <class SceneT, class Recorder, bool Transmission, class SamplePosition>
 void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
                          Image& image, const PictureWindow& window, int x0, int y0, int x1, int y1, Recorder& recorder,
-                         SamplePosition&& sample_position) {
+                         ScalarOf<typename SceneT::Scalar> spread, SamplePosition&& sample_position) {
     using T = typename SceneT::Scalar;
     using P = Packet<T>;
     constexpr int width = Lanes<P>::size;
@@ -120,7 +120,6 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
     const unsigned spp = unsigned(settings.samples_per_pixel);
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
-    const T spread = pixel_spread(camera.vertical_fov(), window.full_height, settings.samples_per_pixel);
     Integrator<SceneT, P, Recorder, Transmission> integrator(scene, settings, recorder);
     for (int by = y0; by < y1; by += block_h)
         for (int bx = x0; bx < x1; bx += block_w) {
@@ -158,7 +157,10 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const PictureWindow window = options.window.of(image.width(), image.height());
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
-    const T spread = pixel_spread(camera.vertical_fov(), window.full_height, settings.samples_per_pixel);
+    // Each sample stands for its share of the pixel: of this frame's samples, or of the whole
+    // pattern a progressive render accumulates.
+    const int samples_shared = options.sample_pattern > 0 ? int(options.sample_pattern) : settings.samples_per_pixel;
+    const T spread = pixel_spread(camera.vertical_fov(), window.full_height, samples_shared);
     return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
                        [&](int x0, int y0, int x1, int y1, int thread_index) {
                            Recorder local;
@@ -169,7 +171,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            if constexpr (PacketScene<SceneT> && PacketRecorder<Recorder>) {
                                if (options.packets) {
                                    render_tile_packets<SceneT, Recorder, Transmission>(
-                                       scene, camera, settings, image, window, x0, y0, x1, y1, recorder,
+                                       scene, camera, settings, image, window, x0, y0, x1, y1, recorder, spread,
                                        [&](unsigned s) { return options.sample_position(s, spp); });
                                    if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
                                    return;
