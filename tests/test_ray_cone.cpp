@@ -114,7 +114,11 @@ TEMPLATE_TEST_CASE("the integrator carries footprints: a mirror ball widens what
     INFO(format_text(tree));
     REQUIRE(root->hit);
     REQUIRE(root->hit->object == "ball");
-    CHECK(double(root->hit->surface.footprint) == Approx(double(spread * root->hit->surface.distance)).epsilon(0.5));
+    // At the ball: the camera cone's width there, over √cos of the angle of incidence.
+    const auto& at_ball = root->hit->surface;
+    const double cos_incidence = std::fabs(double(dot(at_ball.normal, normalize(root->ray.direction))));
+    CHECK(double(at_ball.footprint) ==
+          Approx(double(spread) * double(at_ball.distance) / std::sqrt(cos_incidence)).epsilon(1e-4));
     REQUIRE(root->children.size() == 1);
     const auto& bounce = *root->children[0];
     REQUIRE(bounce.hit);

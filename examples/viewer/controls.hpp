@@ -36,7 +36,6 @@ struct Action {
     bool toggle_budget = false;
     bool screenshot = false;
     std::optional<std::pair<int, int>> explain;  ///< a click, in window coordinates
-    std::optional<std::pair<int, int>> resized;  ///< the window's new size
 };
 
 /// The mouse's drag-or-click state, and what each key does.
@@ -48,9 +47,7 @@ public:
         Action a;
         switch (e.type) {
             case SDL_QUIT: a.quit = true; break;
-            case SDL_WINDOWEVENT:
-                if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) a.resized = std::pair{e.window.data1, e.window.data2};
-                break;
+            // A resize needs no action here: the window reads its size back every frame.
             case SDL_MOUSEBUTTONDOWN:
                 if (e.button.button == SDL_BUTTON_LEFT) {
                     pressed_ = true;

@@ -226,8 +226,7 @@ Next run_scene(viewer::Window& window, Session& session, Build build) {
             const viewer::Action a = controls.handle(e, rig, session.settings);
             if (a.quit) return Next::quit;
             if (a.next_scene) return Next::next_scene;
-            if (a.resized) window.resize(a.resized->first, a.resized->second);
-            view_changed = view_changed || a.view_changed || a.resized.has_value();
+            view_changed = view_changed || a.view_changed;
             if (a.settings_changed) {
                 if (budget) budget->set_user_settings(session.settings);
                 title_due = true;
@@ -264,18 +263,18 @@ Next run_scene(viewer::Window& window, Session& session, Build build) {
         const auto now = Clock::now();
         const double dt = std::chrono::duration<double>(now - last_tick).count();
         last_tick = now;
-        if (!session.paused && lab.animated()) {
+        if (!session.paused) {
             session.animation_time += dt;
-            view_changed = true;
-            if (embree) {
-                // Embree's BVH owns the objects: rebuilt from the scene at the new time.
-                lab.scene = build(session.animation_time).scene;
-                commit();
-            } else {
-                lab.set_time(session.animation_time);  // in place, nothing allocated
+            if (lab.animated()) {
+                view_changed = true;
+                if (embree) {
+                    // Embree's BVH owns the objects: rebuilt from the scene at the new time.
+                    lab.scene = build(session.animation_time).scene;
+                    commit();
+                } else {
+                    lab.set_time(session.animation_time);  // in place, nothing allocated
+                }
             }
-        } else if (!session.paused) {
-            session.animation_time += dt;
         }
 
         // The frame budget picks this frame's quality, or the sample of a still view's refinement.
