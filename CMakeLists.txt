@@ -77,6 +77,25 @@ else()
                    "(install libembree-dev, or run scripts/setup.sh)")
 endif()
 
+# --- whitted::scene_file: scenes described in YAML (libyaml) ------------------------------------
+# libyaml (Debian's libyaml-dev) has no CMake package; pkg-config finds it (yaml-0.1).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+    pkg_check_modules(whitted_libyaml QUIET IMPORTED_TARGET GLOBAL yaml-0.1)
+endif()
+if(TARGET PkgConfig::whitted_libyaml)
+    add_library(whitted_scene_file INTERFACE)
+    add_library(whitted::scene_file ALIAS whitted_scene_file)
+    set_target_properties(whitted_scene_file PROPERTIES EXPORT_NAME scene_file)
+    target_link_libraries(whitted_scene_file INTERFACE whitted PkgConfig::whitted_libyaml)
+    list(APPEND whitted_components scene_file)
+    set(WHITTED_HAVE_SCENE_FILE TRUE)
+else()
+    set(WHITTED_HAVE_SCENE_FILE FALSE)
+    message(STATUS "whitted: libyaml not found; whitted::scene_file and --scene FILE.yaml are not built "
+                   "(install libyaml-dev and pkg-config, or run scripts/setup.sh)")
+endif()
+
 # --- Warnings as errors on the project's own targets ---------------------------------------
 add_library(whitted_project_options INTERFACE)
 target_compile_options(whitted_project_options INTERFACE

@@ -17,13 +17,13 @@ using namespace whitted;
 /// viewer renders): returns the rays of the counted frame.
 template <class SceneT>
 RayCounter time_frames(benchmark::State& state, const SceneT& scene, const Camera<typename SceneT::Scalar>& camera,
-                       Image& image, const RenderOptions& options) {
+                       Image& image, const RenderOptions& options, const Settings& settings = {}) {
     std::vector<RayCounter> counters;
-    render(scene, camera, Settings{}, image, options, &counters);
+    render(scene, camera, settings, image, options, &counters);
     RayCounter rays;
     for (const auto& c : counters) rays += c;
     for (auto _ : state) {
-        render(scene, camera, Settings{}, image, options);
+        render(scene, camera, settings, image, options);
         benchmark::ClobberMemory();
     }
     return rays;
@@ -143,6 +143,26 @@ void BM_SceneFrame(benchmark::State& state) {
 BENCHMARK(BM_SceneFrame)
     ->ArgNames({"scene", "packets"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// What texture filtering costs or saves: the 640×480 realtime frame of a fixed scene (index as
+/// in BM_SceneFrame), packets, all cores, with filtering off (0) and on (1). Far and grazing
+/// floor stops summing octaves the footprint fades; near floor pays for the fade weights.
+void BM_TextureFilterFrame(benchmark::State& state) {
+    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
+    state.SetLabel(std::string(name));
+    Settings settings = preset("realtime");
+    settings.material.texture_filter = state.range(1) != 0;
+    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
+        Image image(640, 480);
+        time_frames(state, lab.scene, camera, image, RenderOptions{}, settings);
+    });
+}
+BENCHMARK(BM_TextureFilterFrame)
+    ->ArgNames({"scene", "filter"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_TEMPLATE(BM_LabDemoFrame, float)
     ->ArgNames({"w", "h", "packets", "threads"})

@@ -68,6 +68,11 @@ std::vector<Config> configurations() {
     add("offset", "fixed", [](Config& c) { c.settings.ray_offset = RayOffset::fixed_epsilon; });
     add("fresnel", "schlick", [](Config& c) { c.settings.fresnel = FresnelModel::schlick; });
     add("fresnel", "exact", [](Config& c) { c.settings.fresnel = FresnelModel::exact; });
+    add("texture_filter", "off", [](Config& c) { c.settings.material.texture_filter = false; });
+    add("joint", "spp4+filter-off", [](Config& c) {
+        c.settings.samples_per_pixel = 4;
+        c.settings.material.texture_filter = false;
+    });
     // Joint settings around the most promising single knobs.
     add("joint", "depth3+min0.03+oct2", [](Config& c) {
         c.settings.max_depth = 3;
@@ -163,8 +168,10 @@ int main(int argc, char** argv) {
         std::vector<Row> rows;
         for (const std::string& scene : scene_names) {
             // The reference: double, error-bound offsets, exact Fresnel where there is glass, deep
-            // recursion, no contribution cut-off, 64 stratified samples per pixel.
+            // recursion, no contribution cut-off, 64 stratified samples per pixel, the textures
+            // point-sampled (the supersampled truth that filtering approximates).
             Settings reference_settings;
+            reference_settings.material.texture_filter = false;
             reference_settings.max_depth = 32;
             reference_settings.min_contribution = 0;
             reference_settings.samples_per_pixel = 64;

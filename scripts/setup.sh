@@ -10,6 +10,7 @@ packages=(
   libopenimageio-dev         # whitted::image_io (EXR/PNG)
   openimageio-tools          # idiff/iinfo, used by tests
   libembree-dev              # whitted::embree
+  libyaml-dev                # whitted::scene_file (YAML scenes)
   libsdl2-dev                # the viewer
   libbenchmark-dev           # bench/
   xvfb x11-apps imagemagick xdotool  # headless window tests

@@ -20,7 +20,8 @@ add_executable(whitted-tests
     test_packet.cpp
     test_frame_budget.cpp
     test_frames_and_regions.cpp
-    test_ray_cone.cpp)
+    test_ray_cone.cpp
+    test_csg_tree.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
@@ -143,3 +144,17 @@ endif()
 add_test(NAME "readme: the library example is examples/hello/hello.cpp verbatim"
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)
+
+if(TARGET whitted::scene_file)
+    add_executable(whitted-scene-file-tests test_scene_file.cpp)
+    target_link_libraries(whitted-scene-file-tests PRIVATE whitted::scene_file whitted_scenes Catch2::Catch2WithMain
+        whitted_project_options)
+    target_compile_definitions(whitted-scene-file-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
+    catch_discover_tests(whitted-scene-file-tests TEST_PREFIX "scene file: ")
+    # What the fuzzer found stays tested: its corpus through the loader, builder and tracer, in
+    # every build (the sanitizer build's run is the one that matters). tests/fuzz/run.sh fuzzes.
+    add_executable(whitted-scene-file-replay fuzz/replay.cpp fuzz/scene_file_input.hpp)
+    target_link_libraries(whitted-scene-file-replay PRIVATE whitted::scene_file whitted_project_options)
+    add_test(NAME "scene file: the fuzz corpus loads or is refused cleanly, and what loads renders without NaN"
+        COMMAND whitted-scene-file-replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+endif()

@@ -242,3 +242,42 @@ TEMPLATE_TEST_CASE("filtered wood is the box average of the point-sampled rings 
         CHECK(wood.blend_weight(p, 1, T(0)) == wood.blend_weight(p, 1));
     }
 }
+
+TEMPLATE_TEST_CASE("filtered marble fades to the spatial average of its point-sampled properties, not to the colour of the mean value",
+                   "[materials][filter]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    const Marble<T> marble = scenes::lab_marble<T>();
+    const MaterialOptions filtered{4}, point{4, false};
+    REQUIRE(filtered.texture_filter);
+    // The independent truth: the mean diffuse colour of the point-sampled floor over a patch of
+    // hundreds of bands (turbulence bends them, so their phase is spread over every value).
+    test::Rng rng(31);
+    Rgb<double> spatial(0);
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+        SurfacePoint<T> p;
+        p.local = Vec3<T>{T(rng.uniform(-400, 400)), T(rng.uniform(-400, 400)), T(0)};
+        const Rgb<T> d = marble.properties(p, point).diffuse;
+        spatial += Rgb<double>(double(d.r), double(d.g), double(d.b)) * (1.0 / n);
+    }
+    // A footprint many bands wide: only the average is left, whatever the point.
+    for (int i = 0; i < 20; ++i) {
+        SurfacePoint<T> p;
+        p.local = Vec3<T>{T(rng.uniform(-50, 50)), T(rng.uniform(-50, 50)), T(0)};
+        p.footprint = T(50);
+        const Rgb<T> d = marble.properties(p, filtered).diffuse;
+        CHECK(double(d.r) == Approx(spatial.r).margin(0.005));
+        CHECK(double(d.b) == Approx(spatial.b).margin(0.005));
+    }
+    // The colour of the mean value 0.5 is the white stone: far off the average.
+    const Rgb<T> stone = marble.map()(T(0.5)).diffuse;
+    CHECK(std::fabs(double(stone.r) - spatial.r) > 0.05);
+    // No footprint: the point sample, exactly; a footprint below the bands' scale changes little.
+    for (int i = 0; i < 200; ++i) {
+        SurfacePoint<T> p;
+        p.local = Vec3<T>{T(rng.uniform(-20, 20)), T(rng.uniform(-20, 20)), T(0)};
+        CHECK(marble.properties(p, filtered) == marble.properties(p, point));
+        p.footprint = T(1e-3);
+        CHECK(double(marble.properties(p, filtered).diffuse.g) == Approx(double(marble.properties(p, point).diffuse.g)).margin(0.01));
+    }
+}

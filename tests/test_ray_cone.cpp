@@ -126,3 +126,28 @@ TEMPLATE_TEST_CASE("the integrator carries footprints: a mirror ball widens what
     const double direct = double(spread) * (double(root->hit->surface.distance) + double(bounce.hit->surface.distance));
     CHECK(double(bounce.hit->surface.footprint) > 3 * direct);  // the convex mirror spread the cone
 }
+
+TEMPLATE_TEST_CASE("a footprint reaches the material in the placed shape's own frame", "[ray_cone]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    // The same ball twice: a sphere of radius 2, and a unit sphere scaled by 2. The world cone is
+    // the same; the scaled one's material, which works in its local frame, sees half the width.
+    using Ball = Object<Sphere<T>, SimpleMaterial<T>>;
+    using PlacedBall = Object<Transformed<Sphere<T>>, SimpleMaterial<T>>;
+    const Camera<T> camera({0, -8, 0}, {0, 0, 0}, T(0.6), T(1));
+    const T spread = pixel_spread(camera.vertical_fov(), 200, 1);
+    const Settings settings;
+    auto footprint_seen = [&](const auto& scene) {
+        RayTree<T> tree;
+        Integrator<std::remove_cvref_t<decltype(scene)>, T, RayTree<T>> integrator(scene, settings, tree);
+        integrator.trace(camera.ray(T(0.52), T(0.47)), true, spread);
+        REQUIRE(tree.root()->hit);
+        return double(tree.root()->hit->surface.footprint);
+    };
+    Scene<T, Ball> plain;
+    plain.add(Ball{Sphere<T>({0, 0, 0}, T(2)), SimpleMaterial<T>({}), "ball"});
+    Scene<T, PlacedBall> placed;
+    placed.add(PlacedBall{Transformed<Sphere<T>>(Sphere<T>({0, 0, 0}, T(1)), Transform<T>::scale(T(2))), SimpleMaterial<T>({}), "ball"});
+    const double world = footprint_seen(plain);
+    CHECK(world > 0);
+    CHECK(footprint_seen(placed) == Approx(world / 2).epsilon(1e-4));
+}

@@ -17,6 +17,9 @@
 #include <vector>
 
 #include <whitted/version.hpp>
+#if defined(WHITTED_HAVE_SCENE_FILE)
+#include <whitted/scene_file/scene_file.hpp>
+#endif
 
 #include "options.hpp"
 
@@ -83,7 +86,8 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, E& target, const
 /// The shared flags, writing into `o`; the defaults shown are o's values now.
 inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     Settings& s = o.settings;
-    app.add_option("--scene", o.scene, "scene to render (see the list below)")->capture_default_str();
+    app.add_option("--scene", o.scene, "a scene of the list below, or a scene file (PATH.yaml, docs/scene-format.md)")
+        ->capture_default_str();
     app.add_option_function<std::string>("--preset", [&s](const std::string& name) { s = preset(name); },
                                          "realtime, balanced or reference settings; flags after it adjust them")
         ->check(CLI::IsMember(std::vector<std::string>(preset_names.begin(), preset_names.end())));
@@ -130,12 +134,39 @@ inline std::string scene_list() {
     return text;
 }
 
+/// When the command line's (last) --scene names a scene file: reads it, and makes its settings
+/// the ones the flags then adjust, wherever --scene stands among them. A bad file is a usage
+/// error naming file, line and column.
+inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
+    std::string name;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg == "--scene" && i + 1 < argc) name = argv[++i];
+        else if (arg.substr(0, 8) == "--scene=") name = std::string(arg.substr(8));
+    }
+    if (name.empty() || !(name.ends_with(".yaml") || name.ends_with(".yml"))) return;
+#if defined(WHITTED_HAVE_SCENE_FILE)
+    try {
+        scene_file::LoadedScene loaded = scene_file::load(name);
+        if (loaded.has_settings) o.settings = loaded.settings;
+        o.described = std::make_shared<const SceneDescription>(std::move(loaded.scene));
+    } catch (const scene_file::SceneFileError& e) {
+        throw UsageError(e.what());
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(name + ": " + e.what());
+    }
+#else
+    throw UsageError("--scene " + name + ": this program was built without scene files (install libyaml-cpp-dev)");
+#endif
+}
+
 /// Parses the command line into the options app's table writes, then runs body() and returns
 /// its exit status; --help prints the generated help and --version "PROGRAM VERSION" (exit 0),
 /// bad usage is one line (exit 2), a failure at run time one line (exit 1).
 template <class Body>
-int run_program(const char* program, CLI::App& app, int argc, char** argv, Body&& body) {
+int run_program(const char* program, CLI::App& app, int argc, char** argv, CommonOptions& common, Body&& body) {
     return guarded_main(program, [&] {
+        read_scene_file(argc, argv, common);
         // In command-line order, not the table's: --preset replaces the settings it finds.
         app.set_version_flag("--version", std::string(program) + " " + WHITTED_VERSION_STRING, "the version");
         for (CLI::Option* option : app.get_options()) option->trigger_on_parse();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -15,7 +16,7 @@
 #include <whitted/render/image.hpp>
 #include <whitted/render/settings.hpp>
 
-#include "scenes/lab_scenes.hpp"
+#include "scenes/scene_source.hpp"
 
 namespace whitted::cli {
 
@@ -54,6 +55,8 @@ struct CommonOptions {
     Settings settings{};
     std::optional<double> yaw, pitch, distance;  // override the scene's camera rig
     Accel accel = Accel::automatic;
+    /// The scene read from `scene` when it names a scene file (else null: a built-in scene).
+    std::shared_ptr<const SceneDescription> described;
 };
 
 #if defined(WHITTED_HAVE_EMBREE)
@@ -83,7 +86,7 @@ inline void validate(const CommonOptions& o) {
         throw UsageError(e.what());
     }
     try {  // the scene name, before anything is built or opened
-        scenes::with_lab_scene_builder<float>(o.scene, [](auto) {});
+        if (!o.described) scenes::with_lab_scene_builder<float>(o.scene, [](auto) {});
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--scene: ") + e.what());
     }

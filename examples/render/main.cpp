@@ -144,7 +144,7 @@ double milliseconds_since(Clock::time_point start) {
 /// traced through the same scene (Embree's or the object loop) as a render would be.
 template <class T>
 int explain_pixel(const Options& o) {
-    return whitted::scenes::with_lab_scene<T>(o.common.scene, o.common.time, [&](auto lab) {
+    return whitted::scenes::with_scene<T>(o.common.scene, o.common.described, o.common.time, [&](auto lab) {
         const auto camera = whitted::cli::apply_camera_overrides(lab.rig, o.common).camera(T(o.common.width) / T(o.common.height));
         const whitted::cli::Pixel p = *o.explain;
         auto print = [&](const auto& scene) {
@@ -187,7 +187,7 @@ int render_to_files(const Options& o) {
     std::optional<whitted::ImageFile> first_file(std::in_place, path_of(frames.empty() ? 0 : frames.front()));
     const double first_time = time_of(frames.empty() ? 0 : frames.front());
 
-    return whitted::scenes::with_lab_scene_builder<T>(o.common.scene, [&](auto build) {
+    return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, [&](auto build) {
         auto lab = build(first_time);
         const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
     std::string frame_range, region, explain;
     CLI::App app("Renders a scene to an image file, a region of it, or a range of animation frames.", program);
     add_flags(app, o, frame_range, region, explain);
-    return whitted::cli::run_program(program, app, argc, argv, [&] {
+    return whitted::cli::run_program(program, app, argc, argv, o.common, [&] {
         check(app, o, frame_range, region, explain);
         if (o.explain) return o.common.double_precision ? explain_pixel<double>(o) : explain_pixel<float>(o);
         return o.common.double_precision ? render_to_files<double>(o) : render_to_files<float>(o);

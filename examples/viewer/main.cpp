@@ -27,6 +27,7 @@
 #include "common/command_line.hpp"
 #include "viewer/controls.hpp"
 #include "viewer/frame_budget.hpp"
+#include "viewer/scene_watch.hpp"
 #include "viewer/window.hpp"
 #if defined(WHITTED_COUNT_ALLOCATIONS)
 #include "allocation_counter.hpp"
@@ -106,7 +107,7 @@ std::array<char, 256> settings_summary(const Settings& s) {
     return buffer;
 }
 
-enum class Next { quit, next_scene };
+enum class Next { quit, next_scene, reload };
 
 #if defined(WHITTED_COUNT_ALLOCATIONS)
 using diagnostics::heap_allocations;
@@ -124,6 +125,8 @@ struct Session {
     std::vector<double> frame_ms, present_ms;  ///< kept for --frames statistics
     int screenshots = 0;
     std::uint64_t allocations_after_first_frame = 0;
+    std::optional<viewer::SceneFileWatch> watch;  ///< when the scene is a file
+    std::optional<OrbitRig<double>> kept_rig;     ///< the user's view, kept across a reload
 };
 
 /// The window title: scene, size, speed, the user's settings as they stand (a key shows at
@@ -166,6 +169,10 @@ template <class T, class Build>
 Next run_scene(viewer::Window& window, Session& session, Build build) {
     auto lab = build(session.animation_time);
     OrbitRig<T> rig = cli::apply_camera_overrides(lab.rig, session.options.common);
+    if (session.kept_rig) {
+        rig = rig_cast<T>(*session.kept_rig);
+        session.kept_rig.reset();
+    }
 
     // The scene as traced: the objects themselves, or Embree's BVH over them (which then owns them).
     const std::size_t object_count = lab.scene.object_count();
@@ -250,6 +257,25 @@ Next run_scene(viewer::Window& window, Session& session, Build build) {
                 const Camera<T> camera = rig.camera(T(image.width()) / T(image.height()));
                 with_traced([&](const auto& scene) { explain_click(scene, camera, session.settings, window, session, *a.explain); });
             }
+        }
+
+        // The scene file changed: a scene that loads replaces this one (the view stays where the
+        // user put it unless the file moved the camera); one that does not is reported and the
+        // last good scene stays.
+        if (session.watch) {
+            const std::string previous_error = session.watch->error();
+            if (auto loaded = session.watch->poll(Clock::now())) {
+                const OrbitRig<double>& old_camera = session.options.common.described->camera;
+                if (loaded->camera.target == old_camera.target && loaded->camera.yaw == old_camera.yaw &&
+                    loaded->camera.pitch == old_camera.pitch && loaded->camera.distance == old_camera.distance &&
+                    loaded->camera.vertical_fov == old_camera.vertical_fov)
+                    session.kept_rig = rig_cast<double>(rig);
+                session.options.common.described = std::move(loaded);
+                std::printf("%s: %s reloaded\n", program, session.options.common.scene.c_str());
+                std::fflush(stdout);
+                return Next::reload;
+            }
+            if (session.watch->error() != previous_error) title_due = true;
         }
 
         // A minimised window has nothing to show: wait instead of spinning.
@@ -342,7 +368,10 @@ std::array<char, 640> title(const Session& session, const viewer::Window& window
                             const std::optional<viewer::FrameBudget>& budget) {
     std::array<char, 640> buffer{};
     const Image& image = window.image();
-    std::snprintf(buffer.data(), buffer.size(), "whitted - %s - %dx%d - %.1f ms (%.0f FPS) - %s%s%s",
+    // A scene file that failed to reload says so first: the picture is the last good scene.
+    const bool failed = session.watch && !session.watch->error().empty();
+    std::snprintf(buffer.data(), buffer.size(), "%s%swhitted - %s - %dx%d - %.1f ms (%.0f FPS) - %s%s%s",
+                  failed ? session.watch->error().c_str() : "", failed ? " - last good scene shown - " : "",
                   session.options.common.scene.c_str(), image.width(), image.height(), frame_ms,
                   frame_ms > 0 ? 1000.0 / std::max(frame_ms + present_ms, 1e-3) : 0.0, settings_summary(session.settings).data(),
                   budget ? budget_summary(*budget).data() : "", session.paused ? " - paused" : "");
@@ -353,17 +382,21 @@ std::array<char, 640> title(const Session& session, const viewer::Window& window
 template <class T>
 bool run(const Options& options) {
     viewer::Window window(program, options.common.width, options.common.height, options.scale);
-    Session session{options, options.common.settings, options.paused, options.common.time, 0, {}, {}, 0};
+    Session session{options, options.common.settings, options.paused, options.common.time, 0, {}, {}, 0, 0, {}, {}};
     if (options.frames) {
         session.frame_ms.reserve(std::size_t(*options.frames));
         session.present_ms.reserve(std::size_t(*options.frames));
     }
     const auto& list = scenes::lab_scene_list();
+    if (options.common.described) session.watch.emplace(options.common.scene);
     for (;;) {
-        const Next next = scenes::with_lab_scene_builder<T>(session.options.common.scene,
-                                                            [&](auto build) { return run_scene<T>(window, session, build); });
+        const Next next = scenes::with_scene_builder<T>(session.options.common.scene, session.options.common.described,
+                                                        [&](auto build) { return run_scene<T>(window, session, build); });
         if (next == Next::quit) break;
-        // Cycle to the next scene in the list.
+        if (next == Next::reload) continue;
+        // Cycle to the next scene in the list (from a scene file: to the list's first).
+        session.options.common.described.reset();
+        session.watch.reset();
         std::size_t i = 0;
         while (i < list.size() && list[i].name != session.options.common.scene) ++i;
         session.options.common.scene = std::string(list[(i + 1) % list.size()].name);
@@ -391,7 +424,7 @@ int main(int argc, char** argv) {
     Options o;
     CLI::App app("Ray traces a scene in real time in a window.", program);
     add_flags(app, o);
-    return cli::run_program(program, app, argc, argv, [&] {
+    return cli::run_program(program, app, argc, argv, o.common, [&] {
         check(o);
         const bool ok = o.common.double_precision ? run<double>(o) : run<float>(o);
         return ok ? 0 : 1;

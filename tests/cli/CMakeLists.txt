@@ -60,6 +60,16 @@ expect_failure("an unknown explain format is rejected" 2 "--explain-format: xml 
 add_test(NAME "cli: an explained pixel's colour is the rendered pixel's, as JSON and as text (tests/cli/explain.sh)"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/explain.sh ${render} ${IDIFF} ${OIIOTOOL} ${CMAKE_CURRENT_BINARY_DIR}/explain)
 
+if(TARGET whitted::scene_file)
+    add_test(NAME "cli: scene files render as the built-in scenes, adjust settings, go through Embree, refuse typos (tests/cli/scene_file.sh)"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_file.sh ${render} ${IDIFF} ${PROJECT_SOURCE_DIR}/examples/scenes
+            ${CMAKE_CURRENT_BINARY_DIR}/scene-file)
+    expect_failure("a scene file with an unknown material names file, line, column and key" 2
+        "objects[0].material names no material (defined: none)" ${render} --scene ${CMAKE_CURRENT_SOURCE_DIR}/bad-material.yaml --out ${scratch}/never.png)
+    expect_failure("a missing scene file is a usage error naming it" 2 "missing.yaml: no such scene file"
+        ${render} --scene ${scratch}/missing.yaml --out ${scratch}/never.png)
+endif()
+
 add_test(NAME "cli: frame ranges, regions and progress (tests/cli/frames_and_regions.sh)"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_and_regions.sh ${render} ${IDIFF} ${OIIOTOOL} ${IINFO}
         ${CMAKE_CURRENT_BINARY_DIR}/frames-and-regions)

@@ -19,6 +19,12 @@ if(XVFB_RUN AND XDOTOOL AND IMPORT)
     # before LeakSanitizer can name it; leak checking stays on for every headless viewer test.
     set_tests_properties("viewer: window under Xvfb shows the frame, explains clicks, orbits, survives resizing"
         PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    if(TARGET whitted::scene_file)
+        add_test(NAME "viewer: a changed scene file is reloaded; a broken one keeps the last good scene and shows its error"
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reload.sh ${viewer} ${CMAKE_CURRENT_BINARY_DIR}/reload)
+        set_tests_properties("viewer: a changed scene file is reloaded; a broken one keeps the last good scene and shows its error"
+            PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif()
 else()
     message(STATUS "whitted: xvfb-run, xdotool or import missing; the windowed viewer test is skipped")
 endif()

@@ -4,6 +4,7 @@
 # (the same pixel then explains a different primary ray); resizing to 1x1 and back and a
 # SIGTERM end in a clean exit.
 set -euo pipefail
+export XVFB_HELPERS="$(cd "$(dirname "$0")" && pwd)/xvfb_helpers.sh"
 viewer=$1 render=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 export SDL_RENDER_DRIVER=software
@@ -12,22 +13,10 @@ common=(--scene lab-demo --preset realtime --width 320 --height 240 --time 0.3)
 
 xvfb-run -a -s "-screen 0 320x240x24" bash -c '
   set -u
-  # Waits (up to 30 s, the machine may be busy) until viewer.log has at least $2 lines matching $1.
-  wait_for() {
-    for _ in $(seq 300); do
-      [ "$(grep -c "$1" viewer.log 2>/dev/null || true)" -ge "$2" ] && return 0
-      sleep 0.1
-    done
-    echo "timed out waiting for \"$1\""; cat viewer.log; return 1
-  }
+  source "$XVFB_HELPERS"
   "$0" "${@}" --paused --stats > viewer.log 2>&1 &
   pid=$!
-  wid=""
-  for _ in $(seq 100); do
-    wid=$(xdotool search --name "^whitted - " 2>/dev/null | head -n 1 || true)
-    [ -n "$wid" ] && break
-    sleep 0.1
-  done
+  wid=$(find_window "^whitted - ") || true
   [ -n "$wid" ] || { echo "no viewer window appeared"; kill $pid; exit 1; }
   # A statistics line means a second of frames has been presented.
   wait_for "frames in" 1 || { kill $pid; exit 1; }

@@ -730,5 +730,9 @@ template <class T, class... Objects>
 struct EmbreeSceneFor<Scene<T, Objects...>> {
     using type = EmbreeScene<T, Objects...>;
 };
+/// A scene type that extends a Scene (and names it Base) is traced as that Scene.
+template <class Derived>
+    requires requires { typename Derived::Base; }
+struct EmbreeSceneFor<Derived> : EmbreeSceneFor<typename Derived::Base> {};
 
 }  // namespace whitted

@@ -22,7 +22,7 @@ struct LightingProperties {
     Rgb<T> transparency{T(0)};  ///< per-channel weight of the transmitted ray (tinted glass)
     T index_of_refraction = T(1);
 
-    friend constexpr bool operator==(const LightingProperties&, const LightingProperties&) = default;
+    friend bool operator==(const LightingProperties&, const LightingProperties&) = default;
 };
 
 /// The property set `weight` of the way from `a` to `b` (weight 0 gives a, 1 gives b).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -80,6 +81,25 @@ concept ScalarField = requires(const F& f, const SurfacePoint<T>& p, const Mater
     { f(p, o) } -> std::convertible_to<T>;
 };
 
+/// What a filtered field knows of its value over a footprint: the value at the point and the
+/// share of the point's deviation from the field's average that survives (1 unfiltered, 0 when
+/// the footprint spans so many bands that only their average remains).
+template <class V>
+struct FilteredValue {
+    V value;
+    V detail;
+};
+
+/// A field that filters itself over the footprint and can average a map over its own bands
+/// (the map's properties averaged over the field's distribution of values, not the map of the
+/// average value: the map is not linear, and a marble floor's far average is greyer than white).
+template <class F, class T>
+concept BandFilteredField = ScalarField<F, T> && requires(const F& f, const SurfacePoint<T>& p, const MaterialOptions& o,
+                                                         const PiecewiseLinearMap<T>& map) {
+    { f.filtered(p, o) } -> std::same_as<FilteredValue<T>>;
+    { f.band_average(map) } -> std::same_as<LightingProperties<T>>;
+};
+
 template <class T, ScalarField<T> Field>
 class MaterialMap {
 public:
@@ -89,18 +109,30 @@ public:
         else return "MaterialMap";
     }
 
-    MaterialMap(Field field, PiecewiseLinearMap<T> map) : field_(std::move(field)), map_(std::move(map)) {}
-
-    LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const {
-        return map_(T(field_(p, o)));
+    MaterialMap(Field field, PiecewiseLinearMap<T> map) : field_(std::move(field)), map_(std::move(map)) {
+        if constexpr (BandFilteredField<Field, T>) band_average_ = field_.band_average(map_);
     }
-    /// The same for a packet of points (V), when the field can evaluate one.
+
+    /// V is T or a packet of T (when the field can evaluate one).
     template <class V>
-        requires(is_packet_v<V> && requires(const Field& f, const SurfacePoint<V>& p, const MaterialOptions& o) {
-                    { f(p, o) } -> std::same_as<V>;
-                })
+        requires(std::is_same_v<V, T> || (is_packet_v<V> && requires(const Field& f, const SurfacePoint<V>& p, const MaterialOptions& o) {
+                                              { f(p, o) } -> std::same_as<V>;
+                                          }))
     LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
-        return map_(field_(p, o));
+        if constexpr (BandFilteredField<Field, T>) {
+            if (o.texture_filter) {
+                const FilteredValue<V> f = field_.filtered(p, o);
+                const LightingProperties<V> point = map_(f.value);
+                // Full detail is the point sample exactly (a blend with weight 1 may round).
+                if constexpr (is_packet_v<V>) {
+                    const auto faded = f.detail < T(1);
+                    return any(faded) ? select(faded, blend(splat<V>(band_average_), point, f.detail), point) : point;
+                } else {
+                    return f.detail < T(1) ? blend(band_average_, point, f.detail) : point;
+                }
+            }
+        }
+        return map_(V(field_(p, o)));
     }
 
     const Field& field() const { return field_; }
@@ -109,12 +141,14 @@ public:
 private:
     Field field_;
     PiecewiseLinearMap<T> map_;
+    LightingProperties<T> band_average_{};
 };
 
 /// Marble veins: 0.5 + 0.5·sin(frequency·(p·direction) + distortion·turbulence(p·scale)),
 /// a value in [0, 1] whose level lines are bands along `direction` bent by turbulence. Filtered,
-/// the turbulence fades its octaves at the footprint's limit and the sine's swing shrinks
-/// towards its mean 0.5 as the bands' phase changes by more than about π across the footprint.
+/// the turbulence fades its octaves at the footprint's limit, and the bands' detail fades to
+/// the map's average over a band as their phase changes by more than about π across the
+/// footprint.
 template <class T>
 struct MarbleField {
     Vec3<T> direction{1, 0, 0};
@@ -124,23 +158,46 @@ struct MarbleField {
     T gain = T(0.5);
     PerlinNoise<T> noise{1};
 
-    /// The bands keep their full swing while their phase changes by less than this across the
-    /// footprint, and are averaged away (to 0.5) from band_fade_end on.
-    static constexpr T band_fade_start = T(1.5), band_fade_end = T(7);
+    /// The bands keep their full detail while their phase changes by less than this across the
+    /// footprint, and are averaged away from band_fade_end on.
+    static constexpr T band_fade_start = T(1), band_fade_end = T(4);
 
-    /// V is T or a packet of T.
+    /// The point sample. V is T or a packet of T.
     template <class V>
     V operator()(const SurfacePoint<V>& p, const MaterialOptions& o) const {
         const Fractal<T> fractal{o.noise_octaves, T(2), gain};
-        if (!o.texture_filter) {
-            const V turb = turbulence(noise, p.local * noise_scale, fractal);
-            return T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
-        }
+        const V turb = turbulence(noise, p.local * noise_scale, fractal);
+        return T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
+    }
+
+    /// The value with the turbulence filtered over the footprint, and the bands' surviving detail.
+    template <class V>
+    FilteredValue<V> filtered(const SurfacePoint<V>& p, const MaterialOptions& o) const {
+        const Fractal<T> fractal{o.noise_octaves, T(2), gain};
         const V turb = turbulence(noise, p.local * noise_scale, fractal, p.footprint * noise_scale);
         // The phase's rate: the bands' own, plus the turbulence's first octave bending them.
         const V phase_change = p.footprint * (frequency + distortion * noise_scale);
-        const V swing = T(1) - lane_clamp01((phase_change - T(band_fade_start)) * T(1 / (band_fade_end - band_fade_start)));
-        return T(0.5) + T(0.5) * swing * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb);
+        const V detail = T(1) - lane_clamp01((phase_change - T(band_fade_start)) * T(1 / (band_fade_end - band_fade_start)));
+        return {T(0.5) + T(0.5) * lane_sin(frequency * dot(p.local, Vec3<V>(direction)) + distortion * turb), detail};
+    }
+
+    /// The map averaged over a band: over a uniformly spread phase θ, of map(½ + ½ sin θ).
+    LightingProperties<T> band_average(const PiecewiseLinearMap<T>& map) const {
+        constexpr int steps = 4096;  // midpoint rule over the period; the map is piecewise linear
+        LightingProperties<double> mean{Rgb<double>(0), Rgb<double>(0), Rgb<double>(0), 0, 0, Rgb<double>(0), 0};
+        for (int i = 0; i < steps; ++i) {
+            const double theta = 2 * std::numbers::pi * (i + 0.5) / steps;
+            const LightingProperties<double> v = splat<double>(map(T(0.5 + 0.5 * std::sin(theta))));
+            constexpr double w = 1.0 / steps;
+            mean.ambient += v.ambient * w;
+            mean.diffuse += v.diffuse * w;
+            mean.specular += v.specular * w;
+            mean.shininess += v.shininess * w;
+            mean.reflectivity += v.reflectivity * w;
+            mean.transparency += v.transparency * w;
+            mean.index_of_refraction += v.index_of_refraction * w;
+        }
+        return splat<T>(mean);
     }
 };
 

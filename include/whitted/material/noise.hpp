@@ -111,8 +111,9 @@ private:
     };
     template <class V>
     WHITTED_LANE_INLINE static Cell<V> cell(const V& x, std::uint32_t step) {
-        // floor() fits an int here and x − ⌊x⌋ is exact.
-        const V base = lane_floor(x);
+        // floor() fits an int here and x − ⌊x⌋ is exact. A NaN (a masked-off lane's point)
+        // takes cell 0 rather than an undefined conversion to int; its value stays NaN.
+        const V base = lane_floor(select(x == x, x, V(0)));
         const auto index = to_int(base) & 255;
         return {to_unsigned<V>(index) * step, to_unsigned<V>((index + 1) & 255) * step, x - base};
     }

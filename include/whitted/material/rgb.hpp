@@ -28,7 +28,7 @@ struct Rgb {
     friend constexpr Rgb operator*(Rgb a, const Rgb& c) { return a *= c; }
     friend constexpr Rgb operator*(Rgb a, T s) { return a *= s; }
     friend constexpr Rgb operator*(T s, Rgb a) { return a *= s; }
-    friend constexpr bool operator==(const Rgb&, const Rgb&) = default;
+    friend bool operator==(const Rgb&, const Rgb&) = default;
 };
 
 template <class T>

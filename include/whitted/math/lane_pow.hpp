@@ -4,6 +4,7 @@
 // std::pow.
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "lanes.hpp"
@@ -33,12 +34,16 @@ P pow_packet(const P& x, const P& y)
 
     // 2^z = 2^n · 2^f with n = round(z), |f| <= ½: e^(f ln 2) by its Taylor series to degree 7.
     P z = y * log2x;
-    z = select(z < -126.0f, P(-126.0f), select(z > 127.0f, P(127.0f), z));
+    // A NaN x or y gives NaN, as std::pow does, and its lanes convert no NaN to an integer
+    // (undefined behaviour, found by the scene-file fuzzer in masked-off lanes).
+    const auto undefined = !(z == z);
+    z = select(undefined, P(0.0f), select(z < -126.0f, P(-126.0f), select(z > 127.0f, P(127.0f), z)));
     const P n = lane_floor(z + 0.5f);
     const P g = (z - n) * 0.693147180559945309f;
     const P e = 1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f + g * (1.0f / 120.0f + g * (1.0f / 720.0f + g * (1.0f / 5040.0f)))))));
     const P scale = lane_bit_cast<P>((to_int(n) + 127) << 23);
     P result = e * scale;
+    where(undefined, result) = std::numeric_limits<float>::quiet_NaN();
     // Exact special cases: x = 0 gives 0 (y > 0) or 1 (y = 0), and anything to the power 0 is 1.
     where(x == 0.0f, result) = 0.0f;
     where(y == 0.0f, result) = 1.0f;

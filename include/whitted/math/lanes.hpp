@@ -215,7 +215,9 @@ WHITTED_LANE_INLINE V exact_fma(const V& a, const V& b, const V& c) {
 // std::experimental's functions directly.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 template <class V>
 WHITTED_LANE_INLINE V lane_sqrt(const V& x) {

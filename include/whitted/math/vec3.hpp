@@ -32,7 +32,9 @@ struct Vec3 {
     friend constexpr Vec3 operator*(Vec3 a, T s) { return a *= s; }
     friend constexpr Vec3 operator*(T s, Vec3 a) { return a *= s; }
     friend constexpr Vec3 operator/(const Vec3& a, T s) { return {a.x / s, a.y / s, a.z / s}; }
-    friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
+    // Not declared constexpr: a packet's == is not (clang refuses the declaration); a defaulted
+    // == is constexpr wherever it can be.
+    friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
 template <class T>

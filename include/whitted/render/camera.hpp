@@ -81,4 +81,16 @@ struct OrbitRig {
     Camera<T> camera(T aspect) const { return {position(), target, vertical_fov, aspect}; }
 };
 
+/// The same rig in another scalar type (a described scene's double rig for a float render).
+template <class T, class U>
+OrbitRig<T> rig_cast(const OrbitRig<U>& r) {
+    OrbitRig<T> rig;
+    rig.target = Vec3<T>(r.target);
+    rig.yaw = T(r.yaw);
+    rig.pitch = T(r.pitch);
+    rig.distance = T(r.distance);
+    rig.vertical_fov = T(r.vertical_fov);
+    return rig;
+}
+
 }  // namespace whitted

@@ -172,7 +172,8 @@ private:
             remaining = remaining && !same;
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
                 const PacketSurface<V> s = surface_at(object.shape, ray, hit.t, hit.surface, error_bound, same);
-                const V footprint = filter ? surface_footprint(cone_width, dot(s.outward, view)) : V(T(0));
+                const V footprint =
+                    filter ? surface_footprint(cone_width, dot(s.outward, view)) * local_length_scale(object.shape) : V(T(0));
                 const LightingProperties<V> p = properties_at(
                     object.material, SurfacePoint<V>{s.at.point, s.local, s.outward, footprint}, settings_.material, same);
                 const V k = filter ? curvature_on(object.shape, s.at.point, hit.surface) : V(T(0));

@@ -127,7 +127,7 @@ LightingProperties<V> properties_at(const M& material, const SurfacePoint<V>& p,
         const auto lanes = lane_flags(active);
         for (int i = 0; i < Lanes<V>::size; ++i) {
             if (!lanes[std::size_t(i)]) continue;
-            set_lane(props, i, material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i)}, options));
+            set_lane(props, i, material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i), lane(p.footprint, i)}, options));
         }
         return props;
     }

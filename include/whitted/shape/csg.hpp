@@ -136,6 +136,47 @@ WHITTED_LANE_INLINE std::array<LaneSpan<U>, 2> complement_lane_span(const LaneSp
                         select(after, s.exit_surface, empty.enter_surface), empty.exit_surface}};
 }
 
+/// The first boundary in (0, tmax] of a span that is more than rounding. Two operands whose
+/// surfaces coincide (A − A′, A′ the same sphere rotated about its centre) leave slivers as
+/// thin as the error of their ends; such a span carries no information, and keeping it would
+/// hit on 40 % of rays. A span whose ends lie on two different surfaces is a sliver when
+/// points inside it lie within both surfaces' error bounds (`refine(p, surface)`'s bound, plus
+/// the rounding of the ray's own point at that distance): then neither end can be told from
+/// the other.
+template <class T, class Refine>
+bool is_sliver(const Span<T>& s, const Ray<T>& ray, const Refine& refine) {
+    if (s.enter.surface == no_surface || s.exit.surface == no_surface) return false;  // reaches ±∞
+    // Both ends on one surface: that surface's own test decided the span (a grazing chord
+    // of a sphere), as it would for the bare shape.
+    if (s.enter.surface == s.exit.surface) return false;
+    // Two points inside the span, each tested against both surfaces. (Two, because refine
+    // cannot project a point where the surface's direction is undefined, a sphere's centre,
+    // and returns it unmoved; both points cannot be such a point.)
+    for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
+        const T t = s.enter.t + (s.exit.t - s.enter.t) * fraction;
+        const Vec3<T> m = ray.at(t);
+        const T ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + std::fabs(t) * max_abs(ray.direction));
+        for (const SurfaceId surface : {s.enter.surface, s.exit.surface}) {
+            const SurfacePosition<T> q = refine(m, surface);
+            if (!(max_abs(m - q.point) <= T(2) * q.error + ray_rounding)) return false;
+        }
+    }
+    return true;
+}
+
+template <class T, class Spans, class Refine>
+ShapeHit<T> first_solid_hit(const Spans& list, const Ray<T>& ray, T tmax, const Refine& refine) {
+    for (const Span<T>& s : list) {
+        if (!(s.exit.t > T(0))) continue;
+        if (s.enter.t > tmax) break;
+        if (is_sliver(s, ray, refine)) continue;
+        if (s.enter.t > T(0) && s.enter.t <= tmax) return {s.enter.t, s.enter.surface};
+        if (s.exit.t <= tmax) return {s.exit.t, s.exit.surface};
+        break;
+    }
+    return {};
+}
+
 template <class A, class B>
 std::optional<Bounds3<typename A::Scalar>> intersection_bounds(const A& a, const B& b) {
     const auto ba = a.bounds();
@@ -185,7 +226,7 @@ public:
     template <class U>
         requires(LaneSurfaces<A, U> && LaneSurfaces<B, U>)
     SurfacePosition<U> refine_lanes(const Vec3<U>& p, const U& surface) const {
-        const U offset(T(A::surface_count));
+        const U offset = U(T(A::surface_count));
         const MaskOf<U> on_a = surface < offset;
         if (all(on_a)) return refine_on(a_, p, surface);
         if (none(on_a)) return refine_on(b_, p, U(surface - offset));
@@ -195,7 +236,7 @@ public:
     template <class U>
         requires(LaneSurfaces<A, U> && LaneSurfaces<B, U>)
     Vec3<U> normal_lanes(const Vec3<U>& p, const U& surface) const {
-        const U offset(T(A::surface_count));
+        const U offset = U(T(A::surface_count));
         const MaskOf<U> on_a = surface < offset;
         const auto normal_b = [&] {
             const Vec3<U> n = normal_on(b_, p, U(surface - offset));
@@ -210,51 +251,17 @@ public:
     /// with the sign of its normal here: a subtracted operand's is negated.
     template <class U>
     U curvature_lanes(const Vec3<U>& p, const U& surface) const {
-        const U offset(T(A::surface_count));
+        const U offset = U(T(A::surface_count));
         const MaskOf<U> on_a = surface < offset;
         const U kb = curvature_on(b_, p, U(surface - offset));
         return select(on_a, curvature_on(a_, p, surface), NegateB ? U(-kb) : kb);
     }
 
 protected:
-    /// The first boundary in (0, tmax] of a span that is more than rounding. Two operands whose
-    /// surfaces coincide (A − A′, A′ the same sphere rotated about its centre) leave slivers as
-    /// thin as the error of their ends; such a span carries no information, and keeping it would
-    /// hit on 40 % of rays. A span whose ends lie on two different surfaces is a sliver when
-    /// points inside it lie within both surfaces' error bounds (`refine`'s bound, plus the
-    /// rounding of the ray's own point at that distance): then neither end can be told from the
-    /// other.
+    /// The first boundary in (0, tmax] of a span that is more than rounding (csg_detail::first_solid_hit).
     template <std::size_t N>
     ShapeHit<T> first_solid_hit(const SpanList<T, N>& list, const Ray<T>& ray, T tmax) const {
-        for (const Span<T>& s : list) {
-            if (!(s.exit.t > T(0))) continue;
-            if (s.enter.t > tmax) break;
-            if (is_sliver(s, ray)) continue;
-            if (s.enter.t > T(0) && s.enter.t <= tmax) return {s.enter.t, s.enter.surface};
-            if (s.exit.t <= tmax) return {s.exit.t, s.exit.surface};
-            break;
-        }
-        return {};
-    }
-
-    bool is_sliver(const Span<T>& s, const Ray<T>& ray) const {
-        if (s.enter.surface == no_surface || s.exit.surface == no_surface) return false;  // reaches ±∞
-        // Both ends on one surface: that surface's own test decided the span (a grazing chord
-        // of a sphere), as it would for the bare shape.
-        if (s.enter.surface == s.exit.surface) return false;
-        // Two points inside the span, each tested against both surfaces. (Two, because refine
-        // cannot project a point where the surface's direction is undefined, a sphere's centre,
-        // and returns it unmoved; both points cannot be such a point.)
-        for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
-            const T t = s.enter.t + (s.exit.t - s.enter.t) * fraction;
-            const Vec3<T> m = ray.at(t);
-            const T ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + std::fabs(t) * max_abs(ray.direction));
-            for (const SurfaceId surface : {s.enter.surface, s.exit.surface}) {
-                const SurfacePosition<T> q = refine(m, surface);
-                if (!(max_abs(m - q.point) <= T(2) * q.error + ray_rounding)) return false;
-            }
-        }
-        return true;
+        return csg_detail::first_solid_hit(list, ray, tmax, [this](const Vec3<T>& p, SurfaceId s) { return refine(p, s); });
     }
 
     /// first_solid_hit over lanes: the least first boundary of the spans that are not slivers.

@@ -85,4 +85,14 @@ WHITTED_LANE_INLINE U curvature_on(const S& shape, const Vec3<U>& p, const U& su
     else return U(ScalarOf<U>(0));
 }
 
+/// Local units per world unit at `shape`'s surface: materials are evaluated in the shape's own
+/// frame, so a footprint measured in the world is scaled by this (a placed shape scaled up by 2
+/// sees half the footprint in its frame). 1 where the shape does not say.
+template <class S>
+WHITTED_LANE_INLINE typename S::Scalar local_length_scale(const S& shape) {
+    if constexpr (requires { { shape.local_length_scale() } -> std::convertible_to<typename S::Scalar>; })
+        return shape.local_length_scale();
+    else return typename S::Scalar(1);
+}
+
 }  // namespace whitted

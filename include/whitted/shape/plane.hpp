@@ -42,6 +42,8 @@ public:
 
     const Vec3<T>& unit_normal() const { return normal_; }
     T offset() const { return offset_; }
+    /// The point the plane was given: the origin of its material frame.
+    const Vec3<T>& anchor() const { return anchor_; }
     T signed_distance(const Vec3<T>& p) const { return dot(normal_, p) - offset_; }
 
     SpanList<T, 1> spans(const Ray<T>& ray) const { return to_span_list(span(ray)); }

@@ -23,6 +23,9 @@ public:
     static std::string type_name() { return "transformed " + S::type_name(); }
 
     Transformed(S shape, const Transform<T>& to_world) : shape_(std::move(shape)), to_world_(to_world) {
+        using std::cbrt;
+        using std::fabs;
+        inverse_scale_ = T(1) / cbrt(fabs(to_world_.linear().determinant()));
         if (const auto b = bounds(); b && is_finite(b->lower) && is_finite(b->upper)) {
             centre_ = (b->lower + b->upper) * T(0.5);
             radius_ = length(b->upper - b->lower) * T(0.5);
@@ -84,11 +87,10 @@ public:
     /// geometric mean of the scales otherwise — ray cones are isotropic).
     template <class U>
     U curvature_lanes(const Vec3<U>& p, const U& surface) const {
-        using std::cbrt;
-        using std::fabs;
-        const T inverse_scale = T(1) / cbrt(fabs(to_world_.linear().determinant()));
-        return curvature_on(shape_, to_world_.point_to_local(p), surface) * inverse_scale;
+        return curvature_on(shape_, to_world_.point_to_local(p), surface) * inverse_scale_;
     }
+    /// Local units per world unit, for footprints (the same geometric mean of the scales).
+    T local_length_scale() const { return inverse_scale_ * whitted::local_length_scale(shape_); }
 
     /// The ray of each lane as the placed shape's test starts it (see `approach`): its hits are
     /// the caller's at `shift` + t, and `misses` lanes meet nothing.
@@ -180,6 +182,7 @@ private:
     Transform<T> to_world_;
     Vec3<T> centre_{};  ///< of the placed shape's bounds; radius 0: unbounded
     T radius_ = 0;
+    T inverse_scale_ = 1;  ///< 1 / the geometric mean of the transform's scales
 };
 
 }  // namespace whitted

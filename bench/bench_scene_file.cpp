@@ -1,0 +1,86 @@
+// Scene files: how long a big file takes to read and to build (issue 17's scale bar: 100 000
+// spheres in at most 2 s), and a file scene's frame against its compiled twin's.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+
+#include <whitted/scene_file/scene_file.hpp>
+#include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
+#include "scenes/scene_source.hpp"
+
+namespace {
+using namespace whitted;
+
+/// A file of `count` spheres in flow style, one per line, each with its own phong material
+/// inline (as a generated file would have them), over a floor.
+std::string spheres_file(int count) {
+    std::string text = "camera: {target: [0, 0, 0], yaw: -1.2, pitch: 0.5, distance: 60}\nlights:\n  - {position: [20, -30, 80]}\n"
+                       "materials:\n  floor: {phong: {diffuse: 0.55, reflectivity: 0.1}}\nobjects:\n"
+                       "  - {name: floor, shape: {plane: {normal: [0, 0, 1]}}, material: floor}\n";
+    text.reserve(std::size_t(count) * 150);
+    std::uint64_t state = 1;
+    auto uniform = [&state](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+    };
+    char line[256];
+    for (int i = 0; i < count; ++i) {
+        std::snprintf(line, sizeof line,
+                      "  - {shape: {sphere: {centre: [%.4f, %.4f, %.4f], radius: %.3f}}, material: {phong: {diffuse: [%.3f, %.3f, %.3f], reflectivity: 0.3}}}\n",
+                      uniform(-300, 300), uniform(-300, 300), uniform(0.6, 2), uniform(0.15, 0.6), uniform(0.2, 1), uniform(0.2, 1),
+                      uniform(0.2, 1));
+        text += line;
+    }
+    return text;
+}
+
+void BM_SceneFileParse(benchmark::State& state) {
+    const std::string text = spheres_file(int(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(scene_file::parse(text, "spheres.yaml"));
+    state.counters["MB"] = double(text.size()) / 1e6;
+}
+BENCHMARK(BM_SceneFileParse)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// libyaml's part of reading: the document tree alone, without the scene format's checks.
+void BM_SceneFileYamlOnly(benchmark::State& state) {
+    const std::string text = spheres_file(int(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(scene_file::YamlDocument::parse(text));
+}
+BENCHMARK(BM_SceneFileYamlOnly)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BM_SceneFileBuild(benchmark::State& state) {
+    const scene_file::LoadedScene loaded = scene_file::parse(spheres_file(int(state.range(0))), "spheres.yaml");
+    for (auto _ : state)
+        with_described_scene<float>(loaded.scene, 0.0, [](const auto& scene) { benchmark::DoNotOptimize(scene.object_count()); });
+}
+BENCHMARK(BM_SceneFileBuild)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// One 640×480 realtime frame of a lab scene (index as in BM_SceneFrame) built in (0) or read
+/// from its file in examples/scenes (1), packets, all cores: the ratio is what the file costs.
+void BM_SceneFileFrame(benchmark::State& state) {
+    const std::string name(scenes::lab_scene_list()[std::size_t(state.range(0))].name);
+    state.SetLabel(name);
+    const bool from_file = state.range(1) != 0;
+    const auto described = from_file ? std::make_shared<const SceneDescription>(
+                                           scene_file::load(std::string(WHITTED_EXAMPLE_SCENES) + "/" + name + ".yaml").scene)
+                                     : nullptr;
+    scenes::with_scene<float>(name, described, 0.35, [&](const auto& lab) {
+        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
+        Image image(640, 480);
+        const Settings settings;
+        for (auto _ : state) {
+            render(lab.scene, camera, settings, image);
+            benchmark::ClobberMemory();
+        }
+    });
+}
+BENCHMARK(BM_SceneFileFrame)
+    ->ArgNames({"scene", "file"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace

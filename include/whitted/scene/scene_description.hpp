@@ -1,0 +1,365 @@
+#pragma once
+// A scene described at run time (read from a file, or assembled in C++), and the leanest
+// compiled scene that renders it.
+//
+// A description names materials once and refers to them by index; shapes are trees of
+// primitives, transforms and CSG operations. `with_described_scene` turns it into a Scene of
+// a few fixed object types chosen so that the common shapes take their compiled code: spheres,
+// planes, placed spheres and placed finite cones are objects of their own types (and run in
+// packets as the built-in scenes do); every other shape becomes a run-time CSG tree. A
+// description without a transparent material gets a scene type that cannot transmit, so the
+// refraction path is not compiled into it.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "../material/material_map.hpp"
+#include "../material/simple_material.hpp"
+#include "../material/wood.hpp"
+#include "../render/camera.hpp"
+#include "../shape/cone.hpp"
+#include "../shape/csg_tree.hpp"
+#include "../shape/plane.hpp"
+#include "../shape/sphere.hpp"
+#include "../shape/transformed.hpp"
+#include "scene.hpp"
+
+namespace whitted {
+
+// --- the description --------------------------------------------------------------------------
+
+/// translate · rotate · scale, composed in the scene's scalar type as the built-in scenes
+/// compose theirs (examples/scenes), so a described scene reproduces them exactly.
+struct TransformDescription {
+    Vec3<double> translate{};
+    Vec3<double> rotation_axis{0, 0, 1};
+    double rotation_angle = 0;  ///< radians
+    Vec3<double> scale{1, 1, 1};
+
+    template <class T>
+    Transform<T> to_world() const {
+        Transform<T> t = Transform<T>::translation(Vec3<T>(translate));
+        if (rotation_angle != 0) t = t * Transform<T>::rotation(Vec3<T>(rotation_axis), T(rotation_angle));
+        if (scale.x == scale.y && scale.y == scale.z) {
+            if (scale.x != 1) t = t * Transform<T>::scale(T(scale.x));
+        } else {
+            t = t * Transform<T>::scale(Vec3<T>(scale));
+        }
+        return t;
+    }
+};
+
+struct ShapeDescription {
+    enum class Kind : std::uint8_t { sphere, plane, half_space, cone, finite_cone, transform, unite, intersect, subtract };
+    Kind kind = Kind::sphere;
+    Vec3<double> centre{};       ///< sphere
+    double radius = 1;           ///< sphere
+    Vec3<double> normal{0, 0, 1};  ///< plane, half-space: the outward normal
+    Vec3<double> point{};        ///< plane, half-space: a point on the boundary
+    double height = 1;           ///< finite cone
+    TransformDescription transform;  ///< transform: its child to the world
+    std::vector<ShapeDescription> children;  ///< transform: one; CSG: two or more (folded left)
+};
+
+struct MarbleDescription {
+    MarbleField<double> field;  ///< direction, frequency, distortion, noise scale, gain
+    std::uint64_t seed = 1;
+    std::vector<std::pair<double, LightingProperties<double>>> knots;  ///< increasing values
+};
+
+struct WoodDescription {
+    WoodParameters<double> parameters;
+    LightingProperties<double> dark, light;
+};
+
+struct MaterialDescription {
+    std::string name;
+    /// Phong (transparency 0), glass (any transparency), marble or wood.
+    using Model = std::variant<LightingProperties<double>, MarbleDescription, WoodDescription>;
+    Model model;
+
+    bool transmits() const {
+        const auto* p = std::get_if<LightingProperties<double>>(&model);
+        return p && max_channel(p->transparency) > 0;
+    }
+};
+
+/// How an object moves with time: its shape translated by an offset.
+struct MotionDescription {
+    enum class Kind : std::uint8_t { none, bounce, linear };
+    Kind kind = Kind::none;
+    double period = 1, height = 1, phase = 0;  ///< bounce: as the lab demo's balls
+    Vec3<double> up{0, 0, 1};                  ///< bounce: along this direction
+    Vec3<double> velocity{};                   ///< linear: offset = velocity · time
+
+    /// A ball bouncing with period `period` and peak `height`: free fall between bounces,
+    /// height·4u(1 − u) for the phase u in [0, 1). The offset is in T so that a described scene
+    /// reproduces the built-in ones (examples/scenes) to the last bit.
+    template <class T>
+    Vec3<T> offset(double time) const {
+        switch (kind) {
+        case Kind::none: return {};
+        case Kind::bounce: {
+            const double u = time / period + phase;
+            const double f = u - std::floor(u);
+            return Vec3<T>(up) * T(height * 4 * f * (1 - f));
+        }
+        case Kind::linear: return Vec3<T>(velocity * time);
+        }
+        return {};
+    }
+};
+
+struct ObjectDescription {
+    std::string name;
+    ShapeDescription shape;
+    std::size_t material = 0;  ///< index into SceneDescription::materials
+    MotionDescription motion;
+};
+
+struct SceneDescription {
+    Rgb<double> background{0};
+    Rgb<double> ambient_light{1};
+    OrbitRig<double> camera;
+    std::vector<PointLight<double>> lights;
+    std::vector<MaterialDescription> materials;
+    std::vector<ObjectDescription> objects;
+
+    bool transmits() const {
+        for (const ObjectDescription& o : objects)
+            if (materials.at(o.material).transmits()) return true;
+        return false;
+    }
+    bool animated() const {
+        for (const ObjectDescription& o : objects)
+            if (o.motion.kind != MotionDescription::Kind::none) return true;
+        return false;
+    }
+};
+
+// --- the compiled scene -----------------------------------------------------------------------
+
+/// One of the materials a description can name; Transmissive says whether glass is among them.
+template <class T, bool Transmissive>
+class DescribedMaterial {
+public:
+    using Scalar = T;
+    using Phong = SimpleMaterial<T, Transmissive>;
+    static constexpr bool may_transmit = Transmissive;
+    static std::string type_name() { return Transmissive ? "described material (with glass)" : "described material"; }
+
+    explicit DescribedMaterial(const MaterialDescription& d) : model_(convert(d)) {}
+
+    /// V is T or a packet of T.
+    template <class V>
+    LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
+        return std::visit(
+            [&](const auto& m) {
+                if constexpr (std::is_same_v<V, T>) return m.properties(p, o);
+                else return m.template properties<V>(p, o);
+            },
+            model_);
+    }
+
+private:
+    using Model = std::variant<Phong, Marble<T>, Wood<T>>;
+
+    static Model convert(const MaterialDescription& d) {
+        if (const auto* p = std::get_if<LightingProperties<double>>(&d.model)) {
+            if (!Transmissive && max_channel(p->transparency) > 0)
+                throw std::invalid_argument("material '" + d.name + "' is transparent but the scene was built opaque");
+            return Phong(splat<T>(*p));
+        }
+        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) {
+            MarbleField<T> field;
+            field.direction = Vec3<T>(m->field.direction);
+            field.frequency = T(m->field.frequency);
+            field.distortion = T(m->field.distortion);
+            field.noise_scale = T(m->field.noise_scale);
+            field.gain = T(m->field.gain);
+            field.noise = PerlinNoise<T>(m->seed);
+            std::vector<typename PiecewiseLinearMap<T>::Knot> knots;
+            for (const auto& [value, props] : m->knots) knots.push_back({T(value), splat<T>(props)});
+            return Marble<T>(field, PiecewiseLinearMap<T>(std::move(knots)));
+        }
+        const auto& w = std::get<WoodDescription>(d.model);
+        WoodParameters<T> params;
+        params.ring_constant = T(w.parameters.ring_constant);
+        params.ring_exponent = T(w.parameters.ring_exponent);
+        params.year_jitter = T(w.parameters.year_jitter);
+        params.grain_amplitude = T(w.parameters.grain_amplitude);
+        params.grain_frequency = T(w.parameters.grain_frequency);
+        params.seed = w.parameters.seed;
+        return Wood<T>(splat<T>(w.dark), splat<T>(w.light), params);
+    }
+
+    Model model_;
+};
+
+template <class T, bool Transmissive>
+using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
+
+/// The scene a description compiles to, with what it needs to move its objects in time.
+template <class T, bool Transmissive>
+class DescribedScene : public DescribedSceneBase<T, Transmissive> {
+public:
+    using Base = DescribedSceneBase<T, Transmissive>;
+
+    /// Moves every object with a motion to `time`, in place (nothing is allocated).
+    void set_time(double time) {
+        for (const Moving& m : moving_) {
+            Base::for_each_type([&]<std::size_t I>() {
+                if (I != m.type_index) return;
+                using O = typename Base::template ObjectType<I>;
+                auto& shape = this->template object<O>(m.object_index).shape;
+                using S = std::remove_cvref_t<decltype(shape)>;
+                const Vec3<T> by = m.motion.template offset<T>(time);
+                if constexpr (std::is_same_v<S, CsgTree<T>>) shape.place_translated(std::get<S>(m.rest), by);
+                else shape = translated(std::get<S>(m.rest), by);
+            });
+        }
+    }
+    bool animated() const { return !moving_.empty(); }
+
+private:
+    template <class, bool>
+    friend class DescribedSceneBuilder;
+
+    using Shape = std::variant<Sphere<T>, Plane<T>, Transformed<Sphere<T>>, Transformed<FiniteCone<T>>, CsgTree<T>>;
+    struct Moving {
+        std::size_t type_index, object_index;
+        Shape rest;  ///< the shape at offset 0
+        MotionDescription motion;
+    };
+
+    static Sphere<T> translated(const Sphere<T>& s, const Vec3<T>& by) { return Sphere<T>(s.center() + by, s.radius()); }
+    static Plane<T> translated(const Plane<T>& p, const Vec3<T>& by) { return Plane<T>(p.unit_normal(), p.anchor() + by); }
+    template <class S>
+    static Transformed<S> translated(const Transformed<S>& s, const Vec3<T>& by) {
+        return Transformed<S>(s.shape(), Transform<T>::translation(by) * s.to_world());
+    }
+
+    std::vector<Moving> moving_;
+};
+
+/// Builds the compiled scene of a description (DescribedScene's friend).
+template <class T, bool Transmissive>
+class DescribedSceneBuilder {
+public:
+    using SceneT = DescribedScene<T, Transmissive>;
+    using Material = DescribedMaterial<T, Transmissive>;
+
+    static SceneT build(const SceneDescription& d, double time) {
+        SceneT scene;
+        scene.background = Rgb<T>(d.background);
+        scene.ambient_light = Rgb<T>(d.ambient_light);
+        for (const PointLight<double>& l : d.lights) scene.add(PointLight<T>{Vec3<T>(l.position), Rgb<T>(l.color)});
+        std::vector<Material> materials;
+        materials.reserve(d.materials.size());
+        for (const MaterialDescription& m : d.materials) materials.emplace_back(m);
+        for (const ObjectDescription& o : d.objects) {
+            const Material& material = materials.at(o.material);
+            std::visit(
+                [&](auto shape) {
+                    using S = decltype(shape);
+                    using O = Object<S, Material>;
+                    if (o.motion.kind != MotionDescription::Kind::none) {
+                        scene.moving_.push_back({index_of<O>(), scene.template objects<O>().size(), shape, o.motion});
+                    }
+                    scene.add(O{std::move(shape), material, o.name});
+                },
+                compiled_shape(o.shape));
+        }
+        scene.set_time(time);
+        return scene;
+    }
+
+    /// The shape as the leanest type that holds it.
+    static typename SceneT::Shape compiled_shape(const ShapeDescription& d) {
+        using K = ShapeDescription::Kind;
+        switch (d.kind) {
+        case K::sphere: return sphere(d);
+        case K::plane:
+        case K::half_space: return plane(d);
+        case K::finite_cone: return Transformed<FiniteCone<T>>(finite_cone<T>(T(d.height)), Transform<T>{});
+        case K::transform: {
+            const ShapeDescription& child = d.children.at(0);
+            if (child.kind == K::sphere) return Transformed<Sphere<T>>(sphere(child), d.transform.template to_world<T>());
+            if (child.kind == K::finite_cone)
+                return Transformed<FiniteCone<T>>(finite_cone<T>(T(child.height)), d.transform.template to_world<T>());
+            break;
+        }
+        default: break;
+        }
+        return tree(d, Transform<T>{}, false);
+    }
+
+private:
+    template <class O>
+    static std::size_t index_of() {
+        std::size_t index = 0, i = 0;
+        SceneT::for_each_type([&]<std::size_t I>() {
+            if (std::is_same_v<O, typename SceneT::template ObjectType<I>>) index = i;
+            ++i;
+        });
+        return index;
+    }
+
+    static Sphere<T> sphere(const ShapeDescription& d) { return Sphere<T>(Vec3<T>(d.centre), T(d.radius)); }
+    static Plane<T> plane(const ShapeDescription& d) { return Plane<T>(Vec3<T>(d.normal), Vec3<T>(d.point)); }
+
+    /// A leaf under the transforms above it (none: `placed` false).
+    template <class S>
+    static CsgTree<T> leaf(S shape, const Transform<T>& to_world, bool placed) {
+        if (placed) return CsgTree<T>(Transformed<S>(std::move(shape), to_world));
+        return CsgTree<T>(std::move(shape));
+    }
+
+    static CsgTree<T> tree(const ShapeDescription& d, const Transform<T>& to_world, bool placed) {
+        using K = ShapeDescription::Kind;
+        switch (d.kind) {
+        case K::sphere: return leaf(sphere(d), to_world, placed);
+        case K::plane:
+        case K::half_space: return leaf(plane(d), to_world, placed);
+        case K::cone: return leaf(Cone<T>{}, to_world, placed);
+        case K::finite_cone:
+            return CsgTree<T>::intersect(leaf(Cone<T>{}, to_world, placed),
+                                         leaf(HalfSpace<T>({T(0), T(0), T(1)}, {T(0), T(0), T(d.height)}), to_world, placed));
+        case K::transform: return tree(d.children.at(0), to_world * d.transform.template to_world<T>(), true);
+        case K::unite:
+        case K::intersect:
+        case K::subtract: {
+            CsgTree<T> result = tree(d.children.at(0), to_world, placed);
+            for (std::size_t i = 1; i < d.children.size(); ++i) {
+                const CsgTree<T> next = tree(d.children[i], to_world, placed);
+                result = d.kind == K::unite ? CsgTree<T>::unite(result, next)
+                         : d.kind == K::intersect ? CsgTree<T>::intersect(result, next)
+                                                  : CsgTree<T>::subtract(result, next);
+            }
+            return result;
+        }
+        }
+        throw std::invalid_argument("whitted: unknown shape kind");
+    }
+};
+
+/// Builds the scene a description compiles to at `time` and calls f(scene) with it: a scene
+/// type with the refraction path only when a material is transparent.
+template <class T, class F>
+decltype(auto) with_described_scene(const SceneDescription& d, double time, F&& f) {
+    if (d.transmits()) return f(DescribedSceneBuilder<T, true>::build(d, time));
+    return f(DescribedSceneBuilder<T, false>::build(d, time));
+}
+
+}  // namespace whitted

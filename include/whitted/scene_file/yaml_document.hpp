@@ -1,0 +1,156 @@
+#pragma once
+// A YAML document as a compact read-only tree, parsed by libyaml (Debian's libyaml-dev, the
+// reference C parser). Nodes sit in one array, their scalars in one string and their children
+// in one index array, so a file of 100 000 objects costs a few allocations, not millions; libyaml
+// itself reads about 30 MB/s here, seven times yaml-cpp's (docs/scene-format.md).
+//
+// Anchors and aliases work as YAML gives them: an alias is the anchored node itself (a tree that
+// an alias makes cyclic is the reader's to refuse). Marks are 1-based lines and columns.
+
+#include <yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace whitted::scene_file {
+
+struct Mark {
+    int line = 0, column = 0;  ///< 1-based; 0: no position (the file as a whole)
+};
+
+/// A YAML syntax error, with libyaml's description and where it was found.
+struct YamlSyntaxError : std::runtime_error {
+    YamlSyntaxError(const std::string& message, Mark where) : std::runtime_error(message), mark(where) {}
+    Mark mark;
+};
+
+class YamlDocument {
+public:
+    enum class Kind : std::uint8_t { null, scalar, sequence, map };
+    using Index = std::uint32_t;
+    static constexpr Index none = ~Index(0);
+
+    struct Node {
+        Kind kind = Kind::null;
+        Mark mark;
+        std::uint32_t first = 0, count = 0;  ///< scalar: text_ range; collections: items_ range (maps: key, value, …)
+    };
+
+    /// Parses the first document of `text`; throws YamlSyntaxError.
+    static YamlDocument parse(std::string_view text) {
+        YamlDocument d;
+        d.read(text);
+        return d;
+    }
+
+    /// The document's root, or `none` for an empty stream.
+    Index root() const { return root_; }
+    const Node& node(Index i) const { return nodes_[i]; }
+    std::string_view scalar(Index i) const { return std::string_view(text_).substr(nodes_[i].first, nodes_[i].count); }
+    /// A collection's i-th item (maps: keys at even, values at odd positions).
+    Index item(Index node, std::uint32_t i) const { return items_[nodes_[node].first + i]; }
+    /// The value of `key` in a map, or `none`.
+    Index find(Index map, std::string_view key) const {
+        const Node& m = nodes_[map];
+        if (m.kind != Kind::map) return none;
+        for (std::uint32_t i = 0; i + 1 < m.count; i += 2) {
+            const Index k = items_[m.first + i];
+            if (nodes_[k].kind == Kind::scalar && scalar(k) == key) return items_[m.first + i + 1];
+        }
+        return none;
+    }
+
+private:
+    struct Open {
+        Index node;
+        std::size_t children_start;  ///< where this collection's children begin on the stack
+    };
+
+    void read(std::string_view text) {
+        yaml_parser_t parser;
+        if (!yaml_parser_initialize(&parser)) throw std::runtime_error("libyaml: out of memory");
+        yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());
+        struct Guard {
+            yaml_parser_t* p;
+            ~Guard() { yaml_parser_delete(p); }
+        } guard{&parser};
+        std::vector<Open> open;
+        std::vector<Index> children;
+        std::map<std::string, Index, std::less<>> anchors;
+        int documents = 0;
+        for (bool done = false; !done;) {
+            yaml_event_t event;
+            if (!yaml_parser_parse(&parser, &event)) {
+                std::string message = parser.problem ? parser.problem : "unreadable YAML";
+                if (parser.context) message += std::string(" ") + parser.context;
+                throw YamlSyntaxError(message, {int(parser.problem_mark.line) + 1, int(parser.problem_mark.column) + 1});
+            }
+            struct EventGuard {
+                yaml_event_t* e;
+                ~EventGuard() { yaml_event_delete(e); }
+            } event_guard{&event};
+            const Mark mark{int(event.start_mark.line) + 1, int(event.start_mark.column) + 1};
+            auto add = [&](Node n, const yaml_char_t* anchor) {
+                const Index i = Index(nodes_.size());
+                nodes_.push_back(n);
+                if (anchor) anchors[reinterpret_cast<const char*>(anchor)] = i;
+                if (open.empty()) root_ = i;
+                else children.push_back(i);
+                return i;
+            };
+            switch (event.type) {
+            case YAML_DOCUMENT_START_EVENT:
+                if (++documents > 1) throw YamlSyntaxError("a scene file holds one YAML document, this is a second", mark);
+                break;
+            case YAML_SCALAR_EVENT: {
+                const std::string_view value(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length);
+                const bool plain = event.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+                if (plain && (value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL")) {
+                    add({Kind::null, mark, 0, 0}, event.data.scalar.anchor);
+                } else {
+                    add({Kind::scalar, mark, std::uint32_t(text_.size()), std::uint32_t(value.size())}, event.data.scalar.anchor);
+                    text_ += value;
+                }
+                break;
+            }
+            case YAML_ALIAS_EVENT: {
+                const auto it = anchors.find(reinterpret_cast<const char*>(event.data.alias.anchor));
+                if (it == anchors.end()) throw YamlSyntaxError("an alias names no anchor defined before it", mark);
+                if (open.empty()) root_ = it->second;
+                else children.push_back(it->second);
+                break;
+            }
+            case YAML_SEQUENCE_START_EVENT:
+                open.push_back({add({Kind::sequence, mark, 0, 0}, event.data.sequence_start.anchor), children.size()});
+                break;
+            case YAML_MAPPING_START_EVENT:
+                open.push_back({add({Kind::map, mark, 0, 0}, event.data.mapping_start.anchor), children.size()});
+                break;
+            case YAML_SEQUENCE_END_EVENT:
+            case YAML_MAPPING_END_EVENT: {
+                const Open o = open.back();
+                open.pop_back();
+                // Children were added after the collection: its node is still where it was.
+                nodes_[o.node].first = std::uint32_t(items_.size());
+                nodes_[o.node].count = std::uint32_t(children.size() - o.children_start);
+                items_.insert(items_.end(), children.begin() + std::ptrdiff_t(o.children_start), children.end());
+                children.resize(o.children_start);
+                break;
+            }
+            case YAML_STREAM_END_EVENT: done = true; break;
+            default: break;
+            }
+        }
+    }
+
+    std::vector<Node> nodes_;
+    std::vector<Index> items_;
+    std::string text_;
+    Index root_ = none;
+};
+
+}  // namespace whitted::scene_file

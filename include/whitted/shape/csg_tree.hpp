@@ -1,0 +1,303 @@
+#pragma once
+// Constructive solid geometry decided at run time: a tree of unions, intersections and
+// differences over primitive solids, for scenes read from files. The compile-time CSG types
+// (csg.hpp) nest their operands' types; this one keeps one flattened array of nodes, children
+// before parents, the root last, and combines the same span lists with the same rules
+// (regularised, slivers dropped), so a tree and the compile-time type of the same solid give
+// the same hits.
+//
+// Leaves are spheres, half-spaces and infinite cones, each optionally placed by a transform.
+// Every leaf has one surface, numbered by its position among the leaves (left to right, as the
+// compile-time types number theirs). Capacities are fixed so that a query never allocates: a
+// tree whose span count could exceed `max_spans`, or deeper than `max_depth`, is refused when
+// it is built.
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../math/lanes.hpp"
+#include "../math/vec3_lanes.hpp"
+#include "cone.hpp"
+#include "csg.hpp"
+#include "plane.hpp"
+#include "sphere.hpp"
+#include "transformed.hpp"
+
+namespace whitted {
+
+enum class CsgOperation : std::uint8_t { leaf, unite, intersect, subtract };
+
+template <class T>
+class CsgTree {
+public:
+    using Scalar = T;
+    /// The most spans any node may produce (a union of up to this many convex leaves).
+    static constexpr std::size_t max_spans = 32;
+    /// The most leaves, which is the most surfaces.
+    static constexpr std::size_t surface_count = 256;
+    /// The longest path from the root to a leaf.
+    static constexpr int max_depth = 32;
+    static std::string type_name() { return "csg tree"; }
+
+    using Primitive = std::variant<Sphere<T>, HalfSpace<T>, Cone<T>, Transformed<Sphere<T>>, Transformed<HalfSpace<T>>,
+                                   Transformed<Cone<T>>>;
+
+    /// A tree of one primitive.
+    explicit CsgTree(Primitive primitive) {
+        leaves_.push_back({std::move(primitive), false});
+        nodes_.push_back({CsgOperation::leaf, 0, 0, 0, 1, 1, leaf_bounds(leaves_[0].primitive)});
+    }
+
+    /// a ∪ b, a ∩ b, a − b.
+    static CsgTree unite(const CsgTree& a, const CsgTree& b) { return CsgTree(CsgOperation::unite, a, b); }
+    static CsgTree intersect(const CsgTree& a, const CsgTree& b) { return CsgTree(CsgOperation::intersect, a, b); }
+    static CsgTree subtract(const CsgTree& a, const CsgTree& b) { return CsgTree(CsgOperation::subtract, a, b); }
+
+    std::size_t leaf_count() const { return leaves_.size(); }
+    std::size_t node_count() const { return nodes_.size(); }
+    int depth() const { return nodes_.back().depth; }
+
+    SpanList<T, max_spans> spans(const Ray<T>& ray) const { return spans_of(nodes_.size() - 1, ray); }
+
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
+        return csg_detail::first_solid_hit(spans(ray), ray, tmax, [this](const Vec3<T>& p, SurfaceId s) { return refine(p, s); });
+    }
+
+    /// The same for a packet of rays (U): lanes whose line misses the tree's box are settled
+    /// together, the others one at a time through the scalar test (a run-time tree's span
+    /// lists differ from lane to lane).
+    template <class U>
+        requires is_packet_v<U>
+    LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
+        LaneHit<U> hits{U(infinity<T>()), U(T(no_surface))};
+        MaskOf<U> candidates = tmax > T(0);
+        if (const auto& box = nodes_.back().bounds) candidates = candidates && !lines_miss(*box, ray);
+        if (none(candidates)) return hits;
+        const auto lanes = lane_flags(candidates);
+        for (int i = 0; i < Lanes<U>::size; ++i) {
+            if (!lanes[std::size_t(i)]) continue;
+            const ShapeHit<T> h = intersect(lane(ray, i), T(tmax[i]));
+            hits.t[i] = h.t;
+            hits.surface[i] = T(h.surface);
+        }
+        return hits;
+    }
+
+    Vec3<T> normal(const Vec3<T>& p, SurfaceId surface) const {
+        const Leaf& leaf = leaves_.at(surface);
+        const Vec3<T> n = std::visit([&](const auto& s) { return s.normal(p, SurfaceId{0}); }, leaf.primitive);
+        return leaf.negated ? -n : n;
+    }
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
+        return std::visit([&](const auto& s) { return s.refine(p, SurfaceId{0}); }, leaves_.at(surface).primitive);
+    }
+    /// Mean curvature of the surface, with the sign of its normal here (ray cones); per lane for
+    /// a packet (U), each lane on its own surface (lanes on no surface get 0).
+    template <class U>
+    U curvature_lanes(const Vec3<U>& p, const U& surface) const {
+        U k(T(0));
+        for (int i = 0; i < Lanes<U>::size; ++i) {
+            const auto id = std::size_t(lane_value(surface, i));
+            if (id >= leaves_.size()) continue;
+            const Leaf& leaf = leaves_[id];
+            const Vec3<T> at{lane_value(p.x, i), lane_value(p.y, i), lane_value(p.z, i)};
+            const T ki = std::visit([&](const auto& s) { return curvature_on(s, at, T(0)); }, leaf.primitive);
+            set_lane_value(k, i, leaf.negated ? -ki : ki);
+        }
+        return k;
+    }
+    /// Materials follow the first leaf's frame (as the compile-time types follow their first operand's).
+    Vec3<T> local_point(const Vec3<T>& p) const {
+        return std::visit([&](const auto& s) { return s.local_point(p); }, leaves_.front().primitive);
+    }
+    /// Local units per world unit in the first leaf's frame (for footprints).
+    T local_length_scale() const {
+        return std::visit([](const auto& s) { return whitted::local_length_scale(s); }, leaves_.front().primitive);
+    }
+    bool contains(const Vec3<T>& p) const { return contains_at(nodes_.size() - 1, p); }
+
+    /// Becomes `rest` moved by `by` (an animation's step): the node and leaf arrays are
+    /// overwritten in place, so a tree of the same shape allocates nothing.
+    void place_translated(const CsgTree& rest, const Vec3<T>& by) {
+        leaves_ = rest.leaves_;
+        nodes_ = rest.nodes_;
+        for (Leaf& leaf : leaves_)
+            leaf.primitive = std::visit([&](const auto& s) -> Primitive { return translated(s, by); }, leaf.primitive);
+        for (Node& node : nodes_)
+            if (node.bounds) node.bounds = widened(Bounds3<T>{node.bounds->lower + by, node.bounds->upper + by});
+    }
+    std::optional<Bounds3<T>> bounds() const { return nodes_.back().bounds; }
+
+private:
+    struct Leaf {
+        Primitive primitive;
+        bool negated;  ///< on the subtracted side of an odd number of differences: normals flip
+    };
+    struct Node {
+        CsgOperation operation;
+        std::uint32_t left, right;  ///< children (node indices), for operations
+        std::uint32_t leaf;         ///< the leaf, for leaves
+        std::uint32_t span_bound;   ///< the most spans this node can produce
+        int depth;                  ///< 1 for a leaf
+        std::optional<Bounds3<T>> bounds;
+    };
+
+    CsgTree(CsgOperation operation, const CsgTree& a, const CsgTree& b) {
+        if (a.leaves_.size() + b.leaves_.size() > surface_count)
+            throw std::invalid_argument("whitted::CsgTree: more than " + std::to_string(surface_count) + " leaves");
+        const int depth = 1 + std::max(a.depth(), b.depth());
+        if (depth > max_depth)
+            throw std::invalid_argument("whitted::CsgTree: deeper than " + std::to_string(max_depth) + " levels");
+        leaves_ = a.leaves_;
+        nodes_ = a.nodes_;
+        const auto leaf_offset = std::uint32_t(leaves_.size());
+        const auto node_offset = std::uint32_t(nodes_.size());
+        for (Leaf leaf : b.leaves_) {
+            if (operation == CsgOperation::subtract) leaf.negated = !leaf.negated;
+            leaves_.push_back(std::move(leaf));
+        }
+        for (Node node : b.nodes_) {
+            if (node.operation == CsgOperation::leaf) node.leaf += leaf_offset;
+            else {
+                node.left += node_offset;
+                node.right += node_offset;
+            }
+            nodes_.push_back(std::move(node));
+        }
+        const Node& left = nodes_[node_offset - 1];
+        const Node& right = nodes_.back();
+        // The same bounds on the span count as the compile-time types'.
+        const std::uint32_t span_bound = operation == CsgOperation::intersect ? left.span_bound + right.span_bound - 1
+                                                                               : left.span_bound + right.span_bound;
+        if (span_bound > max_spans)
+            throw std::invalid_argument("whitted::CsgTree: the solid could cross a line more than " + std::to_string(max_spans) +
+                                        " times (too many leaves under unions and differences)");
+        nodes_.push_back({operation, node_offset - 1, std::uint32_t(nodes_.size() - 1), 0, span_bound, depth,
+                          combined_bounds(operation, node_offset - 1, std::uint32_t(nodes_.size() - 1))});
+    }
+
+    static Sphere<T> translated(const Sphere<T>& s, const Vec3<T>& by) { return Sphere<T>(s.center() + by, s.radius()); }
+    static HalfSpace<T> translated(const HalfSpace<T>& h, const Vec3<T>& by) { return HalfSpace<T>(h.unit_normal(), h.anchor() + by); }
+    static Transformed<Cone<T>> translated(const Cone<T>& c, const Vec3<T>& by) {
+        return Transformed<Cone<T>>(c, Transform<T>::translation(by));
+    }
+    template <class S>
+    static Transformed<S> translated(const Transformed<S>& s, const Vec3<T>& by) {
+        return Transformed<S>(s.shape(), Transform<T>::translation(by) * s.to_world());
+    }
+
+    /// A placed half-space is a half-space of the world (for bounds: a cone capped by it).
+    static HalfSpace<T> in_world(const Transformed<HalfSpace<T>>& h) {
+        const Transform<T>& to_world = h.to_world();
+        return HalfSpace<T>(to_world.normal_to_world(h.shape().unit_normal()), to_world.point_to_world(h.shape().anchor()));
+    }
+    template <class S>
+    static const S& in_world(const S& s) { return s; }
+
+    static std::optional<Bounds3<T>> leaf_bounds(const Primitive& p) {
+        return std::visit([](const auto& s) { return s.bounds(); }, p);
+    }
+
+    std::optional<Bounds3<T>> combined_bounds(CsgOperation operation, std::uint32_t a, std::uint32_t b) const {
+        const auto& ba = nodes_[a].bounds;
+        const auto& bb = nodes_[b].bounds;
+        switch (operation) {
+        case CsgOperation::unite:
+            if (ba && bb) return hull(*ba, *bb);
+            return std::nullopt;
+        case CsgOperation::subtract: return ba;
+        case CsgOperation::intersect:
+            if (ba && bb) return intersection(*ba, *bb);
+            if (ba) return ba;
+            if (bb) return bb;
+            // Two unbounded leaves may still bound each other (a cone capped by a half-space).
+            if (nodes_[a].operation == CsgOperation::leaf && nodes_[b].operation == CsgOperation::leaf)
+                return std::visit([](const auto& x, const auto& y) { return csg_detail::intersection_bounds(in_world(x), in_world(y)); },
+                                  leaves_[nodes_[a].leaf].primitive, leaves_[nodes_[b].leaf].primitive);
+            return std::nullopt;
+        case CsgOperation::leaf: break;
+        }
+        return std::nullopt;
+    }
+
+    /// Whether the whole line misses the box (slabs over all real t).
+    static bool line_misses(const Bounds3<T>& box, const Ray<T>& ray) {
+        T enter = -infinity<T>(), exit = infinity<T>();
+        for (int axis = 0; axis < 3; ++axis) {
+            const T o = ray.origin[axis], d = ray.direction[axis];
+            const T lo = box.lower[axis], hi = box.upper[axis];
+            if (d == T(0)) {
+                if (o < lo || o > hi) return true;
+                continue;
+            }
+            T t0 = (lo - o) / d, t1 = (hi - o) / d;
+            if (t0 > t1) std::swap(t0, t1);
+            enter = std::max(enter, t0);
+            exit = std::min(exit, t1);
+        }
+        // Widened by the rounding of the divisions: a line grazing the box is kept.
+        return enter > exit + gamma<T>(4) * (std::fabs(enter) + std::fabs(exit));
+    }
+
+    /// line_misses for each lane's line. Lanes where the slabs give NaN (a direction component
+    /// of 0 with the origin on the slab's plane) are kept: the test only ever rules lines out.
+    template <class U>
+    static MaskOf<U> lines_miss(const Bounds3<T>& box, const Ray<U>& ray) {
+        using std::fabs;
+        U enter(-infinity<T>()), exit(infinity<T>());
+        MaskOf<U> unordered(false);
+        for (int axis = 0; axis < 3; ++axis) {
+            const U o = ray.origin[axis], d = ray.direction[axis];
+            const U t0 = (U(box.lower[axis]) - o) / d, t1 = (U(box.upper[axis]) - o) / d;
+            unordered = unordered || !(t0 == t0) || !(t1 == t1);
+            enter = max(enter, min(t0, t1));
+            exit = min(exit, max(t0, t1));
+        }
+        return !unordered && enter > exit + gamma<T>(4) * (fabs(enter) + fabs(exit));
+    }
+
+    SpanList<T, max_spans> spans_of(std::size_t index, const Ray<T>& ray) const {
+        const Node& node = nodes_[index];
+        SpanList<T, max_spans> out;
+        if (node.bounds && line_misses(*node.bounds, ray)) return out;
+        if (node.operation == CsgOperation::leaf) {
+            const auto list = std::visit([&](const auto& s) { return s.spans(ray); }, leaves_[node.leaf].primitive);
+            for (const Span<T>& span : list) {
+                out.push({{span.enter.t, span.enter.surface == no_surface ? no_surface : SurfaceId(node.leaf)},
+                          {span.exit.t, span.exit.surface == no_surface ? no_surface : SurfaceId(node.leaf)}});
+            }
+            return out;
+        }
+        const SpanList<T, max_spans> a = spans_of(node.left, ray);
+        if (a.empty() && node.operation != CsgOperation::unite) return out;
+        const SpanList<T, max_spans> b = spans_of(node.right, ray);
+        switch (node.operation) {
+        case CsgOperation::unite: return csg_detail::unite_spans<max_spans>(a, b);
+        case CsgOperation::intersect: return csg_detail::intersect_spans<max_spans>(a, b);
+        case CsgOperation::subtract: return csg_detail::intersect_spans<max_spans>(a, csg_detail::complement_spans(b));
+        case CsgOperation::leaf: break;
+        }
+        return out;
+    }
+
+    bool contains_at(std::size_t index, const Vec3<T>& p) const {
+        const Node& node = nodes_[index];
+        switch (node.operation) {
+        case CsgOperation::leaf: return std::visit([&](const auto& s) { return s.contains(p); }, leaves_[node.leaf].primitive);
+        case CsgOperation::unite: return contains_at(node.left, p) || contains_at(node.right, p);
+        case CsgOperation::intersect: return contains_at(node.left, p) && contains_at(node.right, p);
+        case CsgOperation::subtract: return contains_at(node.left, p) && !contains_at(node.right, p);
+        }
+        return false;
+    }
+
+    std::vector<Leaf> leaves_;
+    std::vector<Node> nodes_;
+};
+
+}  // namespace whitted

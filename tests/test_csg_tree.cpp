@@ -1,0 +1,126 @@
+// The run-time CSG tree against the compile-time CSG types of the same solids: the same hits,
+// surfaces, normals and inside tests, ray for ray.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <whitted/shape/csg_tree.hpp>
+
+#include "test_main_helpers.hpp"
+
+using namespace whitted;
+
+namespace {
+
+template <class T>
+struct Solids {
+    Sphere<T> s1, s2, s3;
+    Transform<T> cone_place;
+    HalfSpace<T> cut;
+
+    static Solids random(test::Rng& rng) {
+        const Vec3<T> c1 = rng.in_box<T>(1);
+        return {Sphere<T>(c1, T(rng.uniform(0.5, 1.5))),
+                Sphere<T>(c1 + rng.unit_vector<T>() * T(rng.uniform(0.3, 1.5)), T(rng.uniform(0.5, 1.5))),
+                Sphere<T>(rng.in_box<T>(1), T(rng.uniform(0.3, 1.0))),
+                Transform<T>::translation(rng.in_box<T>(1) - Vec3<T>{0, 0, 1}) *
+                    Transform<T>::rotation(rng.unit_vector<T>(), T(rng.uniform(0, 3))) * Transform<T>::scale(T(rng.uniform(0.5, 2))),
+                HalfSpace<T>(rng.unit_vector<T>(), rng.in_box<T>(0.5))};
+    }
+};
+
+using Tree = CsgTree<double>;
+
+template <class T>
+CsgTree<T> leaf(typename CsgTree<T>::Primitive p) { return CsgTree<T>(std::move(p)); }
+
+/// Compares a tree with a compile-time solid on rays aimed at the solid from around it.
+template <class T, class Solid>
+void check_same_hits(const CsgTree<T>& tree, const Solid& solid, test::Rng& rng, int& hits) {
+    for (int i = 0; i < 40; ++i) {
+        const Vec3<T> origin = rng.in_box<T>(3);
+        const Vec3<T> aim = rng.in_box<T>(1);
+        const Ray<T> ray{origin, normalize(aim - origin)};
+        const ShapeHit<T> want = solid.intersect(ray, infinity<T>());
+        const ShapeHit<T> got = tree.intersect(ray, infinity<T>());
+        INFO("ray " << i << " from " << origin.x << " " << origin.y << " " << origin.z);
+        REQUIRE(got.hit() == want.hit());
+        CHECK(tree.contains(origin) == solid.contains(origin));
+        if (!want.hit()) continue;
+        ++hits;
+        CHECK(got.t == want.t);
+        CHECK(got.surface == want.surface);
+        const Vec3<T> p = ray.at(want.t);
+        CHECK(tree.normal(p, got.surface) == solid.normal(p, want.surface));
+        CHECK(tree.refine(p, got.surface).point == solid.refine(p, want.surface).point);
+        CHECK(tree.local_point(p) == solid.local_point(p));
+        CHECK(curvature_on(tree, p, T(got.surface)) == curvature_on(solid, p, T(want.surface)));
+        // Every hit lies in the tree's bounds.
+        if (const auto b = tree.bounds()) CHECK(widened(*b, T(1e-4) * (T(1) + magnitude(*b))).contains(p));
+        // A short tmax before the hit finds nothing.
+        CHECK_FALSE(tree.intersect(ray, want.t * T(0.999)).hit() != solid.intersect(ray, want.t * T(0.999)).hit());
+    }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("a run-time CSG tree gives the compile-time type's hits, surfaces and normals", "[csg][csg_tree]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    test::Rng rng(71);
+    int hits = 0;
+    for (int k = 0; k < 60; ++k) {
+        const Solids<T> s = Solids<T>::random(rng);
+        using C = CsgTree<T>;
+        // Two spheres, each way.
+        check_same_hits(C::intersect(leaf<T>(s.s1), leaf<T>(s.s2)), Intersection<Sphere<T>, Sphere<T>>(s.s1, s.s2), rng, hits);
+        check_same_hits(C::unite(leaf<T>(s.s1), leaf<T>(s.s2)), Union<Sphere<T>, Sphere<T>>(s.s1, s.s2), rng, hits);
+        check_same_hits(C::subtract(leaf<T>(s.s1), leaf<T>(s.s2)), Difference<Sphere<T>, Sphere<T>>(s.s1, s.s2), rng, hits);
+        // The placed finite cone minus a sphere: the transform on each leaf as on the whole.
+        const C cone = C::intersect(leaf<T>(Transformed<Cone<T>>(Cone<T>{}, s.cone_place)),
+                                    leaf<T>(Transformed<HalfSpace<T>>(HalfSpace<T>({0, 0, 1}, {0, 0, 1}), s.cone_place)));
+        check_same_hits(C::subtract(cone, leaf<T>(s.s3)),
+                        Difference<Transformed<FiniteCone<T>>, Sphere<T>>(Transformed<FiniteCone<T>>(finite_cone<T>(), s.cone_place), s.s3),
+                        rng, hits);
+        // Three levels: (S1 ∪ S2) − (S3 ∩ H).
+        using Cut = Intersection<Sphere<T>, HalfSpace<T>>;
+        check_same_hits(C::subtract(C::unite(leaf<T>(s.s1), leaf<T>(s.s2)), C::intersect(leaf<T>(s.s3), leaf<T>(s.cut))),
+                        Difference<Union<Sphere<T>, Sphere<T>>, Cut>(Union<Sphere<T>, Sphere<T>>(s.s1, s.s2), Cut(s.s3, s.cut)), rng,
+                        hits);
+    }
+    CHECK(hits > 3000);
+}
+
+TEST_CASE("a run-time CSG tree is bounded where its compile-time twin is, and refuses what it cannot hold", "[csg][csg_tree]") {
+    using C = CsgTree<double>;
+    // The capped cone bounds itself although both leaves are unbounded.
+    const Transform<double> place = Transform<double>::translation({1, 2, 3}) * Transform<double>::scale(2.0);
+    const C cone = C::intersect(leaf<double>(Transformed<Cone<double>>(Cone<double>{}, place)),
+                                leaf<double>(Transformed<HalfSpace<double>>(HalfSpace<double>({0, 0, 1}, {0, 0, 1}), place)));
+    REQUIRE(cone.bounds());
+    const auto twin = Transformed<FiniteCone<double>>(finite_cone<double>(), place).bounds();
+    REQUIRE(twin);
+    CHECK(cone.bounds()->lower.x == Approx(twin->lower.x).margin(1e-9));
+    CHECK(cone.bounds()->upper.z == Approx(twin->upper.z).margin(1e-9));
+    CHECK_FALSE(C::unite(cone, leaf<double>(HalfSpace<double>({0, 0, 1}, {0, 0, 0}))).bounds());
+    // A union of 32 spheres fits; a 33rd could cross a line 33 times.
+    // (United pairwise, as a balanced tree: a chain would first meet the depth limit.)
+    std::vector<C> level;
+    for (int i = 0; i < 32; ++i) level.push_back(leaf<double>(Sphere<double>({double(i), 0, 0}, 0.5)));
+    while (level.size() > 1) {
+        std::vector<C> next;
+        for (std::size_t i = 0; i + 1 < level.size(); i += 2) next.push_back(C::unite(level[i], level[i + 1]));
+        level = std::move(next);
+    }
+    const C many = level.front();
+    CHECK(many.leaf_count() == 32);
+    const ShapeHit<double> h = many.intersect(Ray<double>{{-5, 0, 0}, {1, 0, 0}}, infinity<double>());
+    CHECK(h.t == Approx(4.5));
+    CHECK_THROWS_WITH(C::unite(many, leaf<double>(Sphere<double>({40, 0, 0}, 0.5))), Catch::Contains("more than 32 times"));
+    // Depth: a chain of intersections 32 deep is the limit.
+    C chain = leaf<double>(Sphere<double>({0, 0, 0}, 10));
+    for (int i = 1; i < C::max_depth; ++i) chain = C::intersect(leaf<double>(Sphere<double>({0, 0, 0}, 10.0 + i)), chain);
+    CHECK(chain.depth() == C::max_depth);
+    CHECK_THROWS_WITH(C::intersect(leaf<double>(Sphere<double>({0, 0, 0}, 50)), chain), Catch::Contains("deeper than 32"));
+}
