@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
@@ -26,26 +27,39 @@ Image render_at(const SceneT& scene, const OrbitRig<T>& rig, int width, int heig
 
 }  // namespace
 
+/// The lab scenes compared with their files: all of them in the release build; in the sanitizer
+/// build (one scalar type) one opaque and one glass scene, so that it compiles two built-in scene
+/// types rather than five (the described scene types are compiled either way).
+#if defined(WHITTED_TEST_ONE_SCALAR)
+using Twins = std::tuple<scenes::LabDemoEntry, scenes::LabGlassEntry>;
+#else
+using Twins = scenes::FixedScenes;
+#endif
+
 TEMPLATE_TEST_CASE("each lab scene's file renders the image of its built-in twin", "[scene_file]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Settings settings;  // realtime: one sample, filtered textures
-    for (const std::string name : {"lab-demo", "lab-cone", "lab-glass", "lab-full", "csg"}) {
-        INFO(name);
-        const scene_file::LoadedScene loaded = scene_file::load(scene_dir / (name + ".yaml"));
-        for (const double time : {0.0, 0.35, 0.9}) {
-            INFO("time " << time);
-            const Image built_in = scenes::with_lab_scene<T>(name, time, [&](const auto& lab) {
-                return render_at<T>(lab.scene, lab.rig, 160, 120, settings);
-            });
-            const Image from_file = with_described_scene<T>(loaded.scene, time, [&](const auto& scene) {
-                CHECK(std::remove_cvref_t<decltype(scene)>::may_transmit == (name == "lab-glass" || name == "lab-full"));
-                return render_at<T>(scene, rig_cast<T>(loaded.scene.camera), 160, 120, settings);
-            });
-            const ImageDifference d = difference(from_file, built_in);
-            INFO("max " << d.max << ", mean " << d.mean);
-            CHECK(d.mean <= 1e-5);
-        }
-    }
+    std::apply([&](auto... entry) {
+        (([&](auto twin) {
+             using Entry = decltype(twin);
+             const std::string name(Entry::name);
+             INFO(name);
+             const scene_file::LoadedScene loaded = scene_file::load(scene_dir / (name + ".yaml"));
+             for (const double time : {0.0, 0.35, 0.9}) {
+                 INFO("time " << time);
+                 const auto lab = Entry::template build<T>(time);
+                 const Image built_in = render_at<T>(lab.scene, lab.rig, 160, 120, settings);
+                 const Image from_file = with_described_scene<T>(loaded.scene, time, [&](const auto& scene) {
+                     CHECK(std::remove_cvref_t<decltype(scene)>::may_transmit == scenes::has_glass<Entry>);
+                     return render_at<T>(scene, rig_cast<T>(loaded.scene.camera), 160, 120, settings);
+                 });
+                 const ImageDifference d = difference(from_file, built_in);
+                 INFO("max " << d.max << ", mean " << d.mean);
+                 CHECK(d.mean <= 1e-5);
+             }
+         }(entry)),
+         ...);
+    }, Twins{});
 }
 
 namespace {
