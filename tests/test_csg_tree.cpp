@@ -59,7 +59,7 @@ void check_same_hits(const CsgTree<T>& tree, const Solid& solid, test::Rng& rng,
         // Every hit lies in the tree's bounds.
         if (const auto b = tree.bounds()) CHECK(widened(*b, T(1e-4) * (T(1) + magnitude(*b))).contains(p));
         // A short tmax before the hit finds nothing.
-        CHECK_FALSE(tree.intersect(ray, want.t * T(0.999)).hit() != solid.intersect(ray, want.t * T(0.999)).hit());
+        CHECK(tree.intersect(ray, want.t * T(0.999)).hit() == solid.intersect(ray, want.t * T(0.999)).hit());
     }
 }
 

@@ -226,7 +226,7 @@ public:
                 using S = std::remove_cvref_t<decltype(shape)>;
                 const Vec3<T> by = m.motion.template offset<T>(time);
                 if constexpr (std::is_same_v<S, CsgTree<T>>) shape.place_translated(std::get<S>(m.rest), by);
-                else shape = translated(std::get<S>(m.rest), by);
+                else shape = whitted::translated(std::get<S>(m.rest), by);
             });
         }
     }
@@ -242,13 +242,6 @@ private:
         Shape rest;  ///< the shape at offset 0
         MotionDescription motion;
     };
-
-    static Sphere<T> translated(const Sphere<T>& s, const Vec3<T>& by) { return Sphere<T>(s.center() + by, s.radius()); }
-    static Plane<T> translated(const Plane<T>& p, const Vec3<T>& by) { return Plane<T>(p.unit_normal(), p.anchor() + by); }
-    template <class S>
-    static Transformed<S> translated(const Transformed<S>& s, const Vec3<T>& by) {
-        return Transformed<S>(s.shape(), Transform<T>::translation(by) * s.to_world());
-    }
 
     std::vector<Moving> moving_;
 };

@@ -30,6 +30,19 @@
 
 namespace whitted {
 
+/// A shape moved by `by` (a motion's step), as the same type where it can be: the one place
+/// that knows how each primitive moves.
+template <class T>
+Sphere<T> translated(const Sphere<T>& s, const Vec3<T>& by) { return Sphere<T>(s.center() + by, s.radius()); }
+template <class T>
+Plane<T> translated(const Plane<T>& p, const Vec3<T>& by) { return Plane<T>(p.unit_normal(), p.anchor() + by); }
+template <class T>
+Transformed<Cone<T>> translated(const Cone<T>& c, const Vec3<T>& by) { return Transformed<Cone<T>>(c, Transform<T>::translation(by)); }
+template <class S>
+Transformed<S> translated(const Transformed<S>& s, const Vec3<typename S::Scalar>& by) {
+    return Transformed<S>(s.shape(), Transform<typename S::Scalar>::translation(by) * s.to_world());
+}
+
 enum class CsgOperation : std::uint8_t { leaf, unite, intersect, subtract };
 
 template <class T>
@@ -127,7 +140,7 @@ public:
         leaves_ = rest.leaves_;
         nodes_ = rest.nodes_;
         for (Leaf& leaf : leaves_)
-            leaf.primitive = std::visit([&](const auto& s) -> Primitive { return translated(s, by); }, leaf.primitive);
+            leaf.primitive = std::visit([&](const auto& s) -> Primitive { return whitted::translated(s, by); }, leaf.primitive);
         for (Node& node : nodes_)
             if (node.bounds) node.bounds = widened(Bounds3<T>{node.bounds->lower + by, node.bounds->upper + by});
     }
@@ -179,16 +192,6 @@ private:
                                         " times (too many leaves under unions and differences)");
         nodes_.push_back({operation, node_offset - 1, std::uint32_t(nodes_.size() - 1), 0, span_bound, depth,
                           combined_bounds(operation, node_offset - 1, std::uint32_t(nodes_.size() - 1))});
-    }
-
-    static Sphere<T> translated(const Sphere<T>& s, const Vec3<T>& by) { return Sphere<T>(s.center() + by, s.radius()); }
-    static HalfSpace<T> translated(const HalfSpace<T>& h, const Vec3<T>& by) { return HalfSpace<T>(h.unit_normal(), h.anchor() + by); }
-    static Transformed<Cone<T>> translated(const Cone<T>& c, const Vec3<T>& by) {
-        return Transformed<Cone<T>>(c, Transform<T>::translation(by));
-    }
-    template <class S>
-    static Transformed<S> translated(const Transformed<S>& s, const Vec3<T>& by) {
-        return Transformed<S>(s.shape(), Transform<T>::translation(by) * s.to_world());
     }
 
     /// A placed half-space is a half-space of the world (for bounds: a cone capped by it).
