@@ -149,12 +149,10 @@ if(TARGET whitted::scene_file)
     add_executable(whitted-scene-file-tests test_scene_file.cpp)
     target_link_libraries(whitted-scene-file-tests PRIVATE whitted::scene_file whitted_scenes Catch2::Catch2WithMain
         whitted_project_options)
-    target_compile_definitions(whitted-scene-file-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
+    # What the fuzzer found stays tested (tests/fuzz/run.sh fuzzes): its corpus is replayed through
+    # the loader, builder and tracer by a case of this binary, in every build (the sanitizer
+    # build's run is the one that matters), sharing the described scenes' code with the rest.
+    target_compile_definitions(whitted-scene-file-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
+        WHITTED_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
     catch_discover_tests(whitted-scene-file-tests TEST_PREFIX "scene file: ")
-    # What the fuzzer found stays tested: its corpus through the loader, builder and tracer, in
-    # every build (the sanitizer build's run is the one that matters). tests/fuzz/run.sh fuzzes.
-    add_executable(whitted-scene-file-replay fuzz/replay.cpp fuzz/scene_file_input.hpp)
-    target_link_libraries(whitted-scene-file-replay PRIVATE whitted::scene_file whitted_project_options)
-    add_test(NAME "scene file: the fuzz corpus loads or is refused cleanly, and what loads renders without NaN"
-        COMMAND whitted-scene-file-replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 endif()

@@ -5,6 +5,7 @@
 
 #include "scenes/lab_scenes.hpp"
 #include "test_main_helpers.hpp"
+#include "tested_scenes.hpp"
 
 using namespace whitted;
 
@@ -57,11 +58,11 @@ void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typ
 
 TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    CHECK(differing_pixels(scenes::make_lab_demo<T>(0.3)) == 0);
-    CHECK(differing_pixels(scenes::make_lab_cone<T>(0)) == 0);
-    CHECK(differing_pixels(scenes::make_lab_glass<T>(0.3)) == 0);
-    CHECK(differing_pixels(scenes::make_lab_full<T>(0.3)) == 0);
-    CHECK(differing_pixels(scenes::make_csg_gallery<T>(0)) == 0);
+    test::for_each_tested_scene({}, [](auto entry) {
+        using Entry = decltype(entry);
+        INFO(Entry::name);
+        CHECK(differing_pixels(Entry::template build<T>(0.3)) == 0);
+    });
 }
 
 TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {

@@ -11,6 +11,7 @@
 #include "scenes/lab_scenes.hpp"
 #include "json_reader.hpp"
 #include "test_main_helpers.hpp"
+#include "tested_scenes.hpp"
 
 using namespace whitted;
 
@@ -292,8 +293,11 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes
 
 TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    for (const auto& [name, time] : {std::pair{"lab-glass", 0.3}, std::pair{"lab-full", 0.7}, std::pair{"csg", 0.0}}) {
-        scenes::with_lab_scene<T>(name, time, [&](const auto& lab) {
+    test::for_each_tested_scene({"lab-glass", "lab-full", "csg"}, [&](auto entry) {
+        using Entry = decltype(entry);
+        const std::string_view name = Entry::name;
+        const auto lab = Entry::template build<T>(name == "lab-full" ? 0.7 : name == "lab-glass" ? 0.3 : 0.0);
+        {
             const int w = 48, h = 36;
             const Camera<T> cam = lab.rig.camera(T(w) / T(h));
             Settings settings;  // one sample per pixel, at its centre
@@ -314,8 +318,8 @@ TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[rend
                 INFO(name << (packets ? " packets" : " one ray at a time") << ": " << off << " pixels off by more than 1e-5");
                 CHECK(off <= (packets ? w * h / 200 : 0));
             }
-        });
-    }
+        }
+    });
     const auto lab = scenes::make_lab_demo<T>(0.0);
     CHECK_THROWS_WITH(explain_pixel(lab.scene, lab.rig.camera(T(1)), Settings{}, 10, 10, 10, 3), Catch::Contains("outside the 10x10"));
 }

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include <whitted/shape/csg_tree.hpp>
 #include <whitted/whitted.hpp>
 
 #include "scenes/lab_scenes.hpp"
 #include "test_main_helpers.hpp"
+#include "tested_scenes.hpp"
 
 using namespace whitted;
 using whitted::scenes::with_lab_scene;
@@ -152,32 +154,34 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         CHECK(d.mean < 2e-5);
         CHECK(d.above <= scalar.pixels().size() / 2000);
     };
-    std::vector<std::string> names;  // every scene of the registry, spheres:N with N = 40
-    for (const auto& info : scenes::lab_scene_list()) names.emplace_back(info.name == scenes::spheres_name ? "spheres:40" : info.name);
-    for (const std::string& name : names) {
-        with_lab_scene<T>(name, 0.35, [&](const auto& lab) {
-            for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
+    const auto check_scene = [&](const std::string& name, const auto& lab) {
+        for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
+            Settings settings = preset("realtime");
+            settings.ray_offset = offset;
+            check(name.c_str(), lab, settings, offset == RayOffset::error_bound ? "error-bound offsets" : "fixed offsets");
+        }
+        if constexpr (std::remove_cvref_t<decltype(lab.scene)>::may_transmit) {
+            // Every Fresnel model, opaque shadows, and the reference's deep, barely cut tree.
+            for (FresnelModel model : {FresnelModel::schlick, FresnelModel::exact}) {
                 Settings settings = preset("realtime");
-                settings.ray_offset = offset;
-                check(name.c_str(), lab, settings, offset == RayOffset::error_bound ? "error-bound offsets" : "fixed offsets");
+                settings.fresnel = model;
+                check(name.c_str(), lab, settings, to_string(model).data());
             }
-            if constexpr (std::remove_cvref_t<decltype(lab.scene)>::may_transmit) {
-                // Every Fresnel model, opaque shadows, and the reference's deep, barely cut tree.
-                for (FresnelModel model : {FresnelModel::schlick, FresnelModel::exact}) {
-                    Settings settings = preset("realtime");
-                    settings.fresnel = model;
-                    check(name.c_str(), lab, settings, to_string(model).data());
-                }
-                Settings opaque = preset("realtime");
-                opaque.tinted_shadows = false;
-                check(name.c_str(), lab, opaque, "opaque shadows");
-                Settings deep = preset("realtime");
-                deep.max_depth = 24;
-                deep.min_contribution = 1e-5;
-                check(name.c_str(), lab, deep, "depth 24, min 1e-5");
-            }
-        });
-    }
+            Settings opaque = preset("realtime");
+            opaque.tinted_shadows = false;
+            check(name.c_str(), lab, opaque, "opaque shadows");
+            Settings deep = preset("realtime");
+            deep.max_depth = 24;
+            deep.min_contribution = 1e-5;
+            check(name.c_str(), lab, deep, "depth 24, min 1e-5");
+        }
+    };
+    // Every scene of the registry (tests/tested_scenes.hpp), and spheres:N with N = 40.
+    test::for_each_tested_scene({}, [&](auto entry) {
+        using Entry = decltype(entry);
+        check_scene(std::string(Entry::name), Entry::template build<T>(0.35));
+    });
+    check_scene("spheres:40", scenes::make_spheres<T>(40));
 }
 
 namespace {
@@ -234,7 +238,8 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
     auto check_shape = [&](const char* name, const auto& shape, bool lane_code, int min_hits = 50) {
         using S = std::remove_cvref_t<decltype(shape)>;
         // The shapes named as having packet code must not quietly fall back to lane by lane.
-        constexpr bool has_lane_code = LaneSpanned<S, P>;  // a placed shape only if what it places is
+        bool has_lane_code = LaneSpanned<S, P>;  // a placed shape only if what it places is
+        if constexpr (requires { shape.traced_over_lanes(); }) has_lane_code = shape.traced_over_lanes();
         CHECK(has_lane_code == lane_code);
         const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200 * Lanes<P>::size / 8);
         int hits = 0;
@@ -277,4 +282,23 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
     check_shape("placed lens", Transformed<Intersection<Sph, Sph>>(Intersection<Sph, Sph>(a, b), place), true);
     // A union has no packet code (its spans merge data-dependently): lane by lane, same answers.
     check_shape("union", Union<Sph, Sph>(a, b), false);
+
+    // Run-time trees of the same solids: over lanes where the compile-time types are, with the
+    // same arithmetic, so the packet answers are the scalar tree's bit for bit.
+    using Tree = CsgTree<T>;
+    const auto leaf = [](typename Tree::Primitive p) { return Tree(std::move(p)); };
+    const Tree tree_cone = Tree::intersect(leaf(Transformed<Cone<T>>(Cone<T>{}, place)),
+                                           leaf(Transformed<HalfSpace<T>>(HalfSpace<T>({0, 0, 1}, {0, 0, 1}), place)));
+    check_shape("tree: placed finite cone", tree_cone, true);
+    check_shape("tree: lens", Tree::intersect(leaf(a), leaf(b)), true);
+    check_shape("tree: bitten sphere", Tree::subtract(leaf(a), leaf(b)), true);
+    check_shape("tree: placed cone minus a ball", Tree::subtract(tree_cone, leaf(Sph({T(0.3), T(-0.2), T(0.3)}, T(0.5)))), true);
+    check_shape("tree: bitten twice", Tree::subtract(Tree::subtract(leaf(a), leaf(b)), leaf(Sph({T(-0.6), T(0.3), T(0.2)}, T(0.4)))),
+                true);
+    check_shape("tree: lens minus a capped ball",
+                Tree::subtract(Tree::intersect(leaf(a), leaf(b)), Tree::intersect(leaf(Sph({0, T(0.5), 0}, T(0.5))), leaf(HalfSpace<T>({0, 0, 1}, {})))),
+                true);
+    check_shape("tree: A minus A rotated (slivers only: no hit)", Tree::subtract(leaf(a), leaf(Transformed<Sph>(a, about_a))), true, 0);
+    check_shape("tree: union", Tree::unite(leaf(a), leaf(b)), false);
+    check_shape("tree: union minus a ball", Tree::subtract(Tree::unite(leaf(a), leaf(b)), leaf(Sph({0, 0, T(0.4)}, T(0.4)))), false);
 }

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <tuple>
 
@@ -11,6 +13,8 @@
 
 #include "scenes/lab_scenes.hpp"
 #include "test_scalars.hpp"
+#include "tested_scenes.hpp"
+#include "fuzz/scene_file_input.hpp"
 
 using namespace whitted;
 
@@ -27,39 +31,28 @@ Image render_at(const SceneT& scene, const OrbitRig<T>& rig, int width, int heig
 
 }  // namespace
 
-/// The lab scenes compared with their files: all of them in the release build; in the sanitizer
-/// build (one scalar type) one opaque and one glass scene, so that it compiles two built-in scene
-/// types rather than five (the described scene types are compiled either way).
-#if defined(WHITTED_TEST_ONE_SCALAR)
-using Twins = std::tuple<scenes::LabDemoEntry, scenes::LabGlassEntry>;
-#else
-using Twins = scenes::FixedScenes;
-#endif
-
 TEMPLATE_TEST_CASE("each lab scene's file renders the image of its built-in twin", "[scene_file]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const Settings settings;  // realtime: one sample, filtered textures
-    std::apply([&](auto... entry) {
-        (([&](auto twin) {
-             using Entry = decltype(twin);
-             const std::string name(Entry::name);
-             INFO(name);
-             const scene_file::LoadedScene loaded = scene_file::load(scene_dir / (name + ".yaml"));
-             for (const double time : {0.0, 0.35, 0.9}) {
-                 INFO("time " << time);
-                 const auto lab = Entry::template build<T>(time);
-                 const Image built_in = render_at<T>(lab.scene, lab.rig, 160, 120, settings);
-                 const Image from_file = with_described_scene<T>(loaded.scene, time, [&](const auto& scene) {
-                     CHECK(std::remove_cvref_t<decltype(scene)>::may_transmit == scenes::has_glass<Entry>);
-                     return render_at<T>(scene, rig_cast<T>(loaded.scene.camera), 160, 120, settings);
-                 });
-                 const ImageDifference d = difference(from_file, built_in);
-                 INFO("max " << d.max << ", mean " << d.mean);
-                 CHECK(d.mean <= 1e-5);
-             }
-         }(entry)),
-         ...);
-    }, Twins{});
+    // Every lab scene in the release build (tests/tested_scenes.hpp).
+    test::for_each_tested_scene({}, [&](auto twin) {
+        using Entry = decltype(twin);
+        const std::string name(Entry::name);
+        INFO(name);
+        const scene_file::LoadedScene loaded = scene_file::load(scene_dir / (name + ".yaml"));
+        for (const double time : {0.0, 0.35, 0.9}) {
+            INFO("time " << time);
+            const auto lab = Entry::template build<T>(time);
+            const Image built_in = render_at<T>(lab.scene, lab.rig, 160, 120, settings);
+            const Image from_file = with_described_scene<T>(loaded.scene, time, [&](const auto& scene) {
+                CHECK(std::remove_cvref_t<decltype(scene)>::may_transmit == scenes::has_glass<Entry>);
+                return render_at<T>(scene, rig_cast<T>(loaded.scene.camera), 160, 120, settings);
+            });
+            const ImageDifference d = difference(from_file, built_in);
+            INFO("max " << d.max << ", mean " << d.mean);
+            CHECK(d.mean <= 1e-5);
+        }
+    });
 }
 
 namespace {
@@ -139,4 +132,19 @@ settings: {preset: balanced, max_depth: 7}
     REQUIRE(s.has_settings);
     CHECK(s.settings.samples_per_pixel == 4);  // from the preset
     CHECK(s.settings.max_depth == 7);
+}
+
+TEST_CASE("the fuzz corpus loads or is refused cleanly, and what loads renders without NaN", "[scene_file][fuzz]") {
+    // tests/fuzz/corpus: the example scenes and what libFuzzer kept (tests/fuzz/run.sh), the
+    // inputs that once crashed among them. A crash, a sanitizer report or a NaN pixel (a trap
+    // in run_scene_file_input) fails the run.
+    int inputs = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(WHITTED_FUZZ_CORPUS)) {
+        if (!entry.is_regular_file()) continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        fuzz::run_scene_file_input(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+        ++inputs;
+    }
+    CHECK(inputs > 600);
 }

@@ -101,24 +101,26 @@ WHITTED_LANE_INLINE LaneSpan<U> renumbered(LaneSpan<U> s, SurfaceId offset) {
     return s;
 }
 
-/// Spans inside both sets, pair by pair: the later entry and the earlier exit (ties to the
-/// first operand, as `later` and `earlier`), kept where it has a positive length.
+/// The part of span x inside span y (the later entry and the earlier exit, ties to x as
+/// `later` and `earlier` tie to the first operand), empty where it has no positive length.
+template <class U>
+WHITTED_LANE_INLINE LaneSpan<U> intersect_lane_pair(const LaneSpan<U>& x, const LaneSpan<U>& y) {
+    const LaneSpan<U> empty = empty_lane_span<U>();
+    const MaskOf<U> enter_y = y.enter > x.enter, exit_y = y.exit < x.exit;
+    const U enter = select(enter_y, y.enter, x.enter), exit = select(exit_y, y.exit, x.exit);
+    const MaskOf<U> kept = enter < exit;
+    return {select(kept, enter, empty.enter), select(kept, exit, empty.exit),
+            select(kept, select(enter_y, y.enter_surface, x.enter_surface), empty.enter_surface),
+            select(kept, select(exit_y, y.exit_surface, x.exit_surface), empty.exit_surface)};
+}
+
+/// Spans inside both sets, pair by pair.
 template <class U, std::size_t NA, std::size_t NB>
 WHITTED_LANE_INLINE std::array<LaneSpan<U>, NA * NB> intersect_lane_spans(const std::array<LaneSpan<U>, NA>& a,
                                                       const std::array<LaneSpan<U>, NB>& b) {
-    const LaneSpan<U> empty = empty_lane_span<U>();
     std::array<LaneSpan<U>, NA * NB> out;
     for (std::size_t i = 0; i < NA; ++i)
-        for (std::size_t j = 0; j < NB; ++j) {
-            const LaneSpan<U>& x = a[i];
-            const LaneSpan<U>& y = b[j];
-            const MaskOf<U> enter_b = y.enter > x.enter, exit_b = y.exit < x.exit;
-            const U enter = select(enter_b, y.enter, x.enter), exit = select(exit_b, y.exit, x.exit);
-            const MaskOf<U> kept = enter < exit;
-            out[i * NB + j] = {select(kept, enter, empty.enter), select(kept, exit, empty.exit),
-                               select(kept, select(enter_b, y.enter_surface, x.enter_surface), empty.enter_surface),
-                               select(kept, select(exit_b, y.exit_surface, x.exit_surface), empty.exit_surface)};
-        }
+        for (std::size_t j = 0; j < NB; ++j) out[i * NB + j] = intersect_lane_pair(a[i], b[j]);
     return out;
 }
 
@@ -175,6 +177,48 @@ ShapeHit<T> first_solid_hit(const Spans& list, const Ray<T>& ray, T tmax, const 
         break;
     }
     return {};
+}
+
+/// is_sliver for the lanes in `candidates`, with the same arithmetic; `refine(p, surface)`
+/// refines each lane's point on its own surface.
+template <class U, class RefineLanes>
+MaskOf<U> sliver_lanes(const LaneSpan<U>& s, const Ray<U>& ray, const MaskOf<U>& candidates, const RefineLanes& refine) {
+    using T = ScalarOf<U>;
+    using std::fabs;
+    const U none_ = U(T(no_surface));
+    MaskOf<U> thin = candidates && s.enter_surface != none_ && s.exit_surface != none_ && s.enter_surface != s.exit_surface;
+    if (none(thin)) return thin;
+    for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
+        const U t = s.enter + (s.exit - s.enter) * fraction;
+        const Vec3<U> m = ray.at(t);
+        const U ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + fabs(t) * max_abs(ray.direction));
+        for (const U& surface : {s.enter_surface, s.exit_surface}) {
+            const SurfacePosition<U> q = refine(m, surface);
+            thin = thin && max_abs(m - q.point) <= T(2) * q.error + ray_rounding;
+            if (none(thin)) return thin;
+        }
+    }
+    return thin;
+}
+
+/// first_solid_hit over lanes, for disjoint spans in no order: the least first boundary of
+/// the spans that are not slivers.
+template <class U, class RefineLanes>
+LaneHit<U> first_solid_hit_lanes(const LaneSpan<U>* spans, std::size_t count, const Ray<U>& ray, const U& tmax,
+                                 const RefineLanes& refine) {
+    using T = ScalarOf<U>;
+    LaneHit<U> best{U(infinity<T>()), U(T(no_surface))};
+    for (std::size_t i = 0; i < count; ++i) {
+        const LaneSpan<U>& s = spans[i];
+        MaskOf<U> usable = s.exit > T(0) && !(s.enter > tmax);
+        if (none(usable)) continue;
+        usable = usable && !sliver_lanes(s, ray, usable, refine);
+        const LaneHit<U> h = first_hit_lanes(s, tmax);
+        const MaskOf<U> closer = usable && h.t < best.t;
+        best.t = select(closer, h.t, best.t);
+        best.surface = select(closer, h.surface, best.surface);
+    }
+    return best;
 }
 
 template <class A, class B>
@@ -264,40 +308,11 @@ protected:
         return csg_detail::first_solid_hit(list, ray, tmax, [this](const Vec3<T>& p, SurfaceId s) { return refine(p, s); });
     }
 
-    /// first_solid_hit over lanes: the least first boundary of the spans that are not slivers.
+    /// first_solid_hit over lanes (csg_detail::first_solid_hit_lanes).
     template <class U, std::size_t N>
     LaneHit<U> first_solid_hit_lanes(const std::array<LaneSpan<U>, N>& spans, const Ray<U>& ray, const U& tmax) const {
-        LaneHit<U> best{U(infinity<T>()), U(T(no_surface))};
-        for (const LaneSpan<U>& s : spans) {
-            MaskOf<U> usable = s.exit > T(0) && !(s.enter > tmax);
-            if (none(usable)) continue;
-            usable = usable && !sliver_lanes(s, ray, usable);
-            const LaneHit<U> h = first_hit_lanes(s, tmax);
-            const MaskOf<U> closer = usable && h.t < best.t;
-            best.t = select(closer, h.t, best.t);
-            best.surface = select(closer, h.surface, best.surface);
-        }
-        return best;
-    }
-
-    /// is_sliver for the lanes in `candidates`, with the same arithmetic.
-    template <class U>
-    MaskOf<U> sliver_lanes(const LaneSpan<U>& s, const Ray<U>& ray, const MaskOf<U>& candidates) const {
-        using std::fabs;
-        const U none_ = U(T(no_surface));
-        MaskOf<U> thin = candidates && s.enter_surface != none_ && s.exit_surface != none_ && s.enter_surface != s.exit_surface;
-        if (none(thin)) return thin;
-        for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
-            const U t = s.enter + (s.exit - s.enter) * fraction;
-            const Vec3<U> m = ray.at(t);
-            const U ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + fabs(t) * max_abs(ray.direction));
-            for (const U& surface : {s.enter_surface, s.exit_surface}) {
-                const SurfacePosition<U> q = refine_lanes(m, surface);
-                thin = thin && max_abs(m - q.point) <= T(2) * q.error + ray_rounding;
-                if (none(thin)) return thin;
-            }
-        }
-        return thin;
+        return csg_detail::first_solid_hit_lanes(spans.data(), spans.size(), ray, tmax,
+                                                 [this](const Vec3<U>& p, const U& s) { return this->refine_lanes(p, s); });
     }
 
     template <class U>

@@ -13,6 +13,9 @@
 // it is built.
 
 #include <algorithm>
+#include <array>
+#include <tuple>
+#include <utility>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -63,7 +66,7 @@ public:
     /// A tree of one primitive.
     explicit CsgTree(Primitive primitive) {
         leaves_.push_back({std::move(primitive), false});
-        nodes_.push_back({CsgOperation::leaf, 0, 0, 0, 1, 1, leaf_bounds(leaves_[0].primitive)});
+        nodes_.push_back({CsgOperation::leaf, 0, 0, 0, 1, 1, leaf_bounds(leaves_[0].primitive), leaf_lane_slots(leaves_[0].primitive)});
     }
 
     /// a ∪ b, a ∩ b, a − b.
@@ -81,9 +84,17 @@ public:
         return csg_detail::first_solid_hit(spans(ray), ray, tmax, [this](const Vec3<T>& p, SurfaceId s) { return refine(p, s); });
     }
 
+    /// The most span slots a tree is traced with over lanes (see `traced_over_lanes`).
+    static constexpr std::size_t max_lane_slots = 16;
+
+    /// Whether packets are answered over lanes, with the compile-time types' lane arithmetic:
+    /// trees of intersections and of differences whose subtracted side is one convex span
+    /// (their span sets stay disjoint, in at most `max_lane_slots` slots). Others (unions) are
+    /// answered lane by lane.
+    bool traced_over_lanes() const { return nodes_.back().lane_slots > 0; }
+
     /// The same for a packet of rays (U): lanes whose line misses the tree's box are settled
-    /// together, the others one at a time through the scalar test (a run-time tree's span
-    /// lists differ from lane to lane).
+    /// together; the rest over lanes (`traced_over_lanes`) or one at a time through the scalar test.
     template <class U>
         requires is_packet_v<U>
     LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
@@ -91,6 +102,13 @@ public:
         MaskOf<U> candidates = tmax > T(0);
         if (const auto& box = nodes_.back().bounds) candidates = candidates && !lines_miss(*box, ray);
         if (none(candidates)) return hits;
+        if (traced_over_lanes()) {
+            LaneSpanSet<U> spans;
+            const std::size_t count = lane_spans_at(nodes_.size() - 1, ray, spans);
+            const LaneHit<U> h = csg_detail::first_solid_hit_lanes(
+                spans.data(), count, ray, tmax, [this](const Vec3<U>& p, const U& surface) { return refine_lanes(p, surface); });
+            return {select(candidates, h.t, hits.t), select(candidates, h.surface, hits.surface)};
+        }
         const auto lanes = lane_flags(candidates);
         for (int i = 0; i < Lanes<U>::size; ++i) {
             if (!lanes[std::size_t(i)]) continue;
@@ -109,24 +127,52 @@ public:
     SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
         return std::visit([&](const auto& s) { return s.refine(p, SurfaceId{0}); }, leaves_.at(surface).primitive);
     }
+
+    /// refine and normal for a packet (U), each lane on its own surface: each leaf that some
+    /// lane is on is asked once for all lanes. Lanes on no surface keep their point.
+    template <class U>
+        requires is_packet_v<U>
+    SurfacePosition<U> refine_lanes(const Vec3<U>& p, const U& surface) const {
+        SurfacePosition<U> out{p, U(T(0))};
+        for_each_leaf_on(surface, [&](const Leaf& leaf, const MaskOf<U>& on) {
+            const SurfacePosition<U> r = std::visit([&](const auto& s) { return s.template refine<U>(p, SurfaceId{0}); }, leaf.primitive);
+            out.point = select(on, r.point, out.point);
+            out.error = select(on, r.error, out.error);
+        });
+        return out;
+    }
+    template <class U>
+        requires is_packet_v<U>
+    Vec3<U> normal_lanes(const Vec3<U>& p, const U& surface) const {
+        Vec3<U> out{U(T(0)), U(T(0)), U(T(0))};
+        for_each_leaf_on(surface, [&](const Leaf& leaf, const MaskOf<U>& on) {
+            const Vec3<U> n = std::visit([&](const auto& s) { return s.template normal<U>(p, SurfaceId{0}); }, leaf.primitive);
+            out = select(on, leaf.negated ? -n : n, out);
+        });
+        return out;
+    }
+
     /// Mean curvature of the surface, with the sign of its normal here (ray cones); per lane for
     /// a packet (U), each lane on its own surface (lanes on no surface get 0).
     template <class U>
     U curvature_lanes(const Vec3<U>& p, const U& surface) const {
         U k(T(0));
-        for (int i = 0; i < Lanes<U>::size; ++i) {
-            const auto id = std::size_t(lane_value(surface, i));
-            if (id >= leaves_.size()) continue;
-            const Leaf& leaf = leaves_[id];
-            const Vec3<T> at{lane_value(p.x, i), lane_value(p.y, i), lane_value(p.z, i)};
-            const T ki = std::visit([&](const auto& s) { return curvature_on(s, at, T(0)); }, leaf.primitive);
-            set_lane_value(k, i, leaf.negated ? -ki : ki);
+        if constexpr (is_packet_v<U>) {
+            for_each_leaf_on(surface, [&](const Leaf& leaf, const MaskOf<U>& on) {
+                const U kl = std::visit([&](const auto& s) { return curvature_on(s, p, U(T(0))); }, leaf.primitive);
+                k = select(on, leaf.negated ? U(-kl) : kl, k);
+            });
+        } else if (std::size_t(surface) < leaves_.size()) {
+            const Leaf& leaf = leaves_[std::size_t(surface)];
+            const T kl = std::visit([&](const auto& s) { return curvature_on(s, p, T(0)); }, leaf.primitive);
+            k = leaf.negated ? -kl : kl;
         }
         return k;
     }
     /// Materials follow the first leaf's frame (as the compile-time types follow their first operand's).
-    Vec3<T> local_point(const Vec3<T>& p) const {
-        return std::visit([&](const auto& s) { return s.local_point(p); }, leaves_.front().primitive);
+    template <class U = T>
+    Vec3<U> local_point(const Vec3<U>& p) const {
+        return std::visit([&](const auto& s) { return s.template local_point<U>(p); }, leaves_.front().primitive);
     }
     /// Local units per world unit in the first leaf's frame (for footprints).
     T local_length_scale() const {
@@ -158,6 +204,7 @@ private:
         std::uint32_t span_bound;   ///< the most spans this node can produce
         int depth;                  ///< 1 for a leaf
         std::optional<Bounds3<T>> bounds;
+        std::uint32_t lane_slots;   ///< span slots over lanes (`lane_spans_at`); 0: not traced over lanes
     };
 
     CsgTree(CsgOperation operation, const CsgTree& a, const CsgTree& b) {
@@ -191,7 +238,8 @@ private:
             throw std::invalid_argument("whitted::CsgTree: the solid could cross a line more than " + std::to_string(max_spans) +
                                         " times (too many leaves under unions and differences)");
         nodes_.push_back({operation, node_offset - 1, std::uint32_t(nodes_.size() - 1), 0, span_bound, depth,
-                          combined_bounds(operation, node_offset - 1, std::uint32_t(nodes_.size() - 1))});
+                          combined_bounds(operation, node_offset - 1, std::uint32_t(nodes_.size() - 1)),
+                          combined_lane_slots(operation, left.lane_slots, right.lane_slots)});
     }
 
     /// A placed half-space is a half-space of the world (for bounds: a cone capped by it).
@@ -286,6 +334,79 @@ private:
         case CsgOperation::leaf: break;
         }
         return out;
+    }
+
+    template <class U>
+    using LaneSpanSet = std::array<LaneSpan<U>, max_lane_slots>;
+
+    static std::uint32_t leaf_lane_slots(const Primitive& p) {
+        return std::visit([](const auto& s) { return std::uint32_t(std::tuple_size_v<decltype(lane_spans_of(s, std::declval<const Ray<T>&>()))>); }, p);
+    }
+    /// The slots of a combination: every pair of an intersection's operands' spans; for a
+    /// difference, A's spans against the two gaps around B's one span. 0 where that does not
+    /// hold or does not fit (then the tree is traced lane by lane).
+    static std::uint32_t combined_lane_slots(CsgOperation operation, std::uint32_t a, std::uint32_t b) {
+        std::uint32_t slots = 0;
+        if (operation == CsgOperation::intersect) slots = a * b;
+        else if (operation == CsgOperation::subtract && b == 1) slots = a * 2;
+        return slots <= max_lane_slots ? slots : 0;
+    }
+
+    /// The spans of node `index` along each lane's ray, disjoint and in no order, into `out`;
+    /// returns how many slots it filled (at most the node's `lane_slots`). The same
+    /// combinations as csg.hpp's lane code, so the same arithmetic as the scalar span lists.
+    template <class U>
+    std::size_t lane_spans_at(std::size_t index, const Ray<U>& ray, LaneSpanSet<U>& out) const {
+        const Node& node = nodes_[index];
+        if (node.bounds && all(lines_miss(*node.bounds, ray))) return 0;
+        if (node.operation == CsgOperation::leaf) {
+            const U id = U(T(node.leaf)), none_ = U(T(no_surface));
+            return std::visit(
+                [&](const auto& s) {
+                    const auto list = lane_spans_of(s, ray);
+                    for (std::size_t i = 0; i < list.size(); ++i) {
+                        out[i] = list[i];
+                        out[i].enter_surface = select(list[i].enter_surface != none_, id, none_);
+                        out[i].exit_surface = select(list[i].exit_surface != none_, id, none_);
+                    }
+                    return list.size();
+                },
+                leaves_[node.leaf].primitive);
+        }
+        LaneSpanSet<U> a, b;
+        const std::size_t na = lane_spans_at(node.left, ray, a);
+        MaskOf<U> a_somewhere(false);
+        for (std::size_t i = 0; i < na; ++i) a_somewhere = a_somewhere || a[i].enter <= a[i].exit;
+        if (none(a_somewhere)) return 0;  // both operations keep nothing of an empty A
+        const std::size_t nb = lane_spans_at(node.right, ray, b);
+        std::size_t n = 0;
+        if (node.operation == CsgOperation::intersect) {
+            for (std::size_t i = 0; i < na; ++i)
+                for (std::size_t j = 0; j < nb; ++j) out[n++] = csg_detail::intersect_lane_pair(a[i], b[j]);
+        } else if (nb == 0) {  // subtracting nothing
+            std::copy_n(a.begin(), na, out.begin());
+            n = na;
+        } else {
+            const auto gaps = csg_detail::complement_lane_span(b[0]);
+            for (std::size_t i = 0; i < na; ++i)
+                for (const LaneSpan<U>& gap : gaps) out[n++] = csg_detail::intersect_lane_pair(a[i], gap);
+        }
+        return n;
+    }
+
+    /// Calls f(leaf, lanes on it) once for each leaf that some lane of `surface` is on.
+    template <class U, class F>
+    void for_each_leaf_on(const U& surface, const F& f) const {
+        MaskOf<U> left = surface < U(T(leaves_.size()));  // no_surface lanes are left alone
+        while (any(left)) {
+            const auto flags = lane_flags(left);
+            int first = 0;
+            while (!flags[std::size_t(first)]) ++first;
+            const T id = lane_value(surface, first);
+            const MaskOf<U> on = left && surface == U(id);
+            f(leaves_[std::size_t(id)], on);
+            left = left && !on;
+        }
     }
 
     bool contains_at(std::size_t index, const Vec3<T>& p) const {
