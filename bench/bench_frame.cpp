@@ -144,23 +144,25 @@ BENCHMARK(BM_SceneFrame)
     ->ArgNames({"scene", "packets"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// What texture filtering costs or saves: the 640×480 realtime frame of a fixed scene (index as
-/// in BM_SceneFrame), packets, all cores, with filtering off (0) and on (1). Far and grazing
-/// floor stops summing octaves the footprint fades; near floor pays for the fade weights.
+/// What texture filtering costs or saves: the realtime frame of a fixed scene (index as in
+/// BM_SceneFrame), packets, all cores, with filtering off (0) and on (1), at 320×240 (the size
+/// issue 16's bar is set at) and 640×480. Far and grazing floor stops summing octaves the
+/// footprint fades; near floor pays for the fade weights.
 void BM_TextureFilterFrame(benchmark::State& state) {
     const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
     state.SetLabel(std::string(name));
     Settings settings = preset("realtime");
     settings.material.texture_filter = state.range(1) != 0;
+    const int width = int(state.range(2)), height = width * 3 / 4;
     scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
-        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
-        Image image(640, 480);
+        const Camera<float> camera = lab.rig.camera(float(width) / float(height));
+        Image image(width, height);
         time_frames(state, lab.scene, camera, image, RenderOptions{}, settings);
     });
 }
 BENCHMARK(BM_TextureFilterFrame)
-    ->ArgNames({"scene", "filter"})
-    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})
+    ->ArgNames({"scene", "filter", "w"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}, {320, 640}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
