@@ -14,12 +14,12 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
-#include <utility>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <variant>
 #include <vector>
 
