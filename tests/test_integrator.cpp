@@ -297,27 +297,25 @@ TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[rend
         using Entry = decltype(entry);
         const std::string_view name = Entry::name;
         const auto lab = Entry::template build<T>(name == "lab-full" ? 0.7 : name == "lab-glass" ? 0.3 : 0.0);
-        {
-            const int w = 48, h = 36;
-            const Camera<T> cam = lab.rig.camera(T(w) / T(h));
-            Settings settings;  // one sample per pixel, at its centre
-            for (const bool packets : {false, true}) {
-                Image image(w, h);
-                render(lab.scene, cam, settings, image, RenderOptions{.packets = packets});
-                int off = 0;
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x) {
-                        const RayTree<T> tree = explain_pixel(lab.scene, cam, settings, w, h, x, y);
-                        const Rgb<float> explained(tree.root()->color);
-                        const double d = channel_gap(explained, image.at(x, y));
-                        // One ray at a time the explanation is the render's own computation; packets
-                        // differ by rounding (and, rarely, a ray grazing a silhouette).
-                        if (!packets) CHECK(d == 0.0);
-                        off += d > 1e-5;
-                    }
-                INFO(name << (packets ? " packets" : " one ray at a time") << ": " << off << " pixels off by more than 1e-5");
-                CHECK(off <= (packets ? w * h / 200 : 0));
-            }
+        const int w = 48, h = 36;
+        const Camera<T> cam = lab.rig.camera(T(w) / T(h));
+        Settings settings;  // one sample per pixel, at its centre
+        for (const bool packets : {false, true}) {
+            Image image(w, h);
+            render(lab.scene, cam, settings, image, RenderOptions{.packets = packets});
+            int off = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const RayTree<T> tree = explain_pixel(lab.scene, cam, settings, w, h, x, y);
+                    const Rgb<float> explained(tree.root()->color);
+                    const double d = channel_gap(explained, image.at(x, y));
+                    // One ray at a time the explanation is the render's own computation; packets
+                    // differ by rounding (and, rarely, a ray grazing a silhouette).
+                    if (!packets) CHECK(d == 0.0);
+                    off += d > 1e-5;
+                }
+            INFO(name << (packets ? " packets" : " one ray at a time") << ": " << off << " pixels off by more than 1e-5");
+            CHECK(off <= (packets ? w * h / 200 : 0));
         }
     });
     const auto lab = scenes::make_lab_demo<T>(0.0);
