@@ -58,7 +58,7 @@ void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typ
 
 TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    test::for_each_tested_scene({}, [](auto entry) {
+    test::for_each_tested_scene([](auto entry) {
         using Entry = decltype(entry);
         INFO(Entry::name);
         CHECK(differing_pixels(Entry::template build<T>(0.3)) == 0);

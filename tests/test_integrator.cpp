@@ -293,7 +293,7 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes
 
 TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    test::for_each_tested_scene({"lab-glass", "lab-full", "csg"}, [&](auto entry) {
+    test::for_each_tested_scene<"lab-glass", "lab-full", "csg">([&](auto entry) {
         using Entry = decltype(entry);
         const std::string_view name = Entry::name;
         const auto lab = Entry::template build<T>(name == "lab-full" ? 0.7 : name == "lab-glass" ? 0.3 : 0.0);

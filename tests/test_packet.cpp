@@ -177,7 +177,7 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         }
     };
     // Every scene of the registry (tests/tested_scenes.hpp), and spheres:N with N = 40.
-    test::for_each_tested_scene({}, [&](auto entry) {
+    test::for_each_tested_scene([&](auto entry) {
         using Entry = decltype(entry);
         check_scene(std::string(Entry::name), Entry::template build<T>(0.35));
     });

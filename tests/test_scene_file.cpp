@@ -35,7 +35,7 @@ TEMPLATE_TEST_CASE("each lab scene's file renders the image of its built-in twin
     using T = TestType;
     const Settings settings;  // realtime: one sample, filtered textures
     // Every lab scene in the release build (tests/tested_scenes.hpp).
-    test::for_each_tested_scene({}, [&](auto twin) {
+    test::for_each_tested_scene([&](auto twin) {
         using Entry = decltype(twin);
         const std::string name(Entry::name);
         INFO(name);

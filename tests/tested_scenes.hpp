@@ -6,6 +6,8 @@
 // fraction of the time. The sanitizer run checks memory and undefined behaviour of the same
 // code; the release run checks every scene.
 
+#include <algorithm>
+#include <cstddef>
 #include <string_view>
 #include <tuple>
 
@@ -19,17 +21,23 @@ using TestedScenes = std::tuple<scenes::LabDemoEntry, scenes::LabFullEntry, scen
 using TestedScenes = scenes::FixedScenes;
 #endif
 
-/// Calls f(Entry{}) for each tested scene whose name is in `names` (every tested scene if
-/// `names` is empty).
-template <class F>
-void for_each_tested_scene(std::initializer_list<std::string_view> names, F&& f) {
+/// A scene's name as a template argument.
+template <std::size_t N>
+struct SceneName {
+    char text[N];
+    constexpr SceneName(const char (&name)[N]) { std::copy_n(name, N, text); }
+    constexpr std::string_view view() const { return {text, N - 1}; }
+};
+
+/// Calls f(Entry{}) for each tested scene named in `Names` (every tested scene if none is).
+/// The choice is made at compile time: f is not even compiled for the other scenes.
+template <SceneName... Names, class F>
+void for_each_tested_scene(F&& f) {
     std::apply(
         [&](auto... entry) {
             (([&](auto e) {
                  using Entry = decltype(e);
-                 bool wanted = names.size() == 0;
-                 for (const std::string_view n : names) wanted = wanted || n == Entry::name;
-                 if (wanted) f(e);
+                 if constexpr (sizeof...(Names) == 0 || ((Entry::name == Names.view()) || ...)) f(e);
              }(entry)),
              ...);
         },

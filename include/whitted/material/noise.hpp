@@ -267,11 +267,9 @@ struct Fractal {
 // footprint — 0 for the noise, `mean_abs_noise` for its absolute value — and octaves in between
 // blend smoothly from the value to the mean (Perlin and Worley's clamping, "Texturing and
 // Modeling", ch. 2). Octaves past the end are not evaluated, so far and grazing surfaces cost
-// less. A footprint of 0 (or any below fade_start / f) gives the point-sampled sum exactly.
+// less. A footprint of 0 gives the point-sampled sum exactly.
 
-/// Octaves are untouched while frequency · footprint stays below this …
-inline constexpr double octave_fade_start = 0.0;
-/// … and replaced by their mean from this on.
+/// An octave of frequency f is faded out completely once f · footprint reaches this.
 inline constexpr double octave_fade_end = 0.6;
 
 /// Mean of |noise| for the 3-D noise over the lattice: what a turbulence octave averages to
@@ -282,44 +280,77 @@ inline constexpr double mean_abs_noise = 0.2203;
 /// as faded as the last: 2^-6 of the first octave's amplitude at gain 1/2).
 inline constexpr int max_tail_octaves = 6;
 
-/// Weight of an octave of frequency · footprint = x: 1, fading smoothly (smoothstep) to 0.
+/// How much of an octave is faded out, from its frequency · footprint in units of
+/// octave_fade_end: 0 (a point sample) rising smoothly (smoothstep) to 1 (only its mean is left).
+/// The two ends are exact, so a blend by it returns the point sample or the mean unrounded.
 template <class V>
-WHITTED_LANE_INLINE V octave_weight(const V& x) {
+WHITTED_LANE_INLINE V octave_faded_share(const V& frequency_times_footprint_over_end) {
     using T = typename Lanes<V>::Scalar;
-    const V u = lane_clamp01((x - T(octave_fade_start)) * T(1.0 / (octave_fade_end - octave_fade_start)));
-    return T(1) - u * u * (T(3) - T(2) * u);
+    const V u = lane_clamp01(frequency_times_footprint_over_end);
+    return u * u * (T(3) - T(2) * u);
 }
 
-/// Fractal Brownian motion: Σ gain^k · noise(lacunarity^k · p), each octave faded out as its
-/// frequency passes the footprint's limit.
+/// Fractal Brownian motion, point-sampled: Σ gain^k · noise(lacunarity^k · p).
 template <class T, class V>
-V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint = V(T(0))) {
+V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        const V weight = octave_weight(footprint * frequency);
-        if (none(weight > T(0))) break;  // this octave and every finer one average to 0
-        sum = lane_fma(V(amplitude), weight * noise(p * frequency), sum);
+        sum = lane_fma(V(amplitude), noise(p * frequency), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }
     return sum;
 }
 
-/// Perlin's turbulence: Σ gain^k · |noise(lacunarity^k · p)|, creased where the noise is 0;
-/// octaves beyond the footprint's limit count with their mean.
+/// Fractal Brownian motion with each octave faded out as its frequency passes the footprint's
+/// limit (its mean over the footprint is 0). A footprint of 0 gives the point-sampled sum exactly.
 template <class T, class V>
-V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint = V(T(0))) {
+V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint) {
+    const V scaled_footprint = footprint * T(1 / octave_fade_end);
+    V sum(T(0));
+    T amplitude = 1, frequency = 1;
+    for (int k = 0; k < f.octaves; ++k) {
+        const V kept = T(1) - octave_faded_share(scaled_footprint * frequency);
+        if (none(kept > T(0))) break;  // this octave and every finer one average to 0
+        sum = lane_fma(V(amplitude), kept * noise(p * frequency), sum);
+        amplitude *= f.gain;
+        frequency *= f.lacunarity;
+    }
+    return sum;
+}
+
+/// Perlin's turbulence, point-sampled: Σ gain^k · |noise(lacunarity^k · p)|, creased where the
+/// noise is 0.
+template <class T, class V>
+V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
     using std::fabs;
     V sum(T(0));
     T amplitude = 1, frequency = 1;
-    const V mean = V(T(mean_abs_noise));
     for (int k = 0; k < f.octaves; ++k) {
-        const V weight = octave_weight(footprint * frequency);
+        sum = lane_fma(V(amplitude), V(fabs(noise(p * frequency))), sum);
+        amplitude *= f.gain;
+        frequency *= f.lacunarity;
+    }
+    return sum;
+}
+
+/// Turbulence filtered over a footprint: octaves beyond the footprint's limit count with their
+/// mean. A footprint of 0 gives the point-sampled sum exactly, and a lane's sum never depends on
+/// its packet's other lanes (work is skipped only where it would add exact zeros).
+template <class T, class V>
+V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint) {
+    using std::fabs;
+    const V scaled_footprint = footprint * T(1 / octave_fade_end);
+    const V mean = V(T(mean_abs_noise));
+    V sum(T(0));
+    T amplitude = 1, frequency = 1;
+    for (int k = 0; k < f.octaves; ++k) {
+        const V faded = octave_faded_share(scaled_footprint * frequency);
+        const V kept = T(1) - faded;
         // Where every lane's octave is faded out, its mean is all there is to add: the noise is
-        // not evaluated. (Added octave by octave as elsewhere, so a lane's sum does not depend
-        // on its packet's other lanes.)
-        const V term = any(weight > T(0)) ? weight * V(fabs(noise(p * frequency))) + (T(1) - weight) * mean : mean;
+        // not evaluated. (kept·|noise| + faded·mean is exactly |noise| or the mean at the ends.)
+        const V term = any(kept > T(0)) ? lane_fma(kept, V(fabs(noise(p * frequency))), faded * mean) : mean;
         sum = lane_fma(V(amplitude), term, sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
@@ -329,15 +360,25 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f,
     // footprint (the point-sampled sum again) and tends to Σ_{k>=octaves} gain^k · mean as it
     // grows, whatever the count — fewer octaves then cost detail, not brightness.
     if (any(footprint > T(0)) && f.gain < T(1)) {
-        V faded(T(0));
-        for (int k = 0; k < max_tail_octaves; ++k) {
-            faded = lane_fma(V(amplitude), T(1) - octave_weight(footprint * frequency), faded);
-            amplitude *= f.gain;
+        // Counted as the tail's whole amplitude less the part each octave keeps: octaves
+        // keeping nothing subtract exact zeros, so the loop ends once every lane's keep nothing
+        // (finer octaves keep less, while the lacunarity is at least 1). The rest, past the
+        // last octave looked at, is as faded as that one.
+        T tail_amplitude[max_tail_octaves + 1];
+        T whole_amplitude = 0;
+        for (int j = 0; j <= max_tail_octaves; ++j, amplitude *= f.gain) {
+            tail_amplitude[j] = j < max_tail_octaves ? amplitude : amplitude / (T(1) - f.gain);
+            whole_amplitude += tail_amplitude[j];
+        }
+        V kept_amplitude(T(0));
+        for (int j = 0; j <= max_tail_octaves; ++j) {
+            const V kept = T(1) - octave_faded_share(scaled_footprint * frequency);
+            if (f.lacunarity >= T(1) && none(kept > T(0))) break;
+            kept_amplitude = lane_fma(V(tail_amplitude[j]), kept, kept_amplitude);
             frequency *= f.lacunarity;
         }
-        // The rest, as faded as the last octave looked at.
-        faded = lane_fma(V(amplitude / (T(1) - f.gain)), T(1) - octave_weight(footprint * frequency), faded);
-        sum = lane_fma(faded, mean, sum);
+        const V faded_amplitude = select(footprint > T(0), whole_amplitude - kept_amplitude, V(T(0)));
+        sum = lane_fma(faded_amplitude, mean, sum);
     }
     return sum;
 }

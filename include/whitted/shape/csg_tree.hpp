@@ -104,7 +104,8 @@ public:
         if (none(candidates)) return hits;
         if (traced_over_lanes()) {
             LaneSpanSet<U> spans;
-            const std::size_t count = lane_spans_at(nodes_.size() - 1, ray, spans);
+            // The root's box was tested above: some lane's line meets it.
+            const std::size_t count = lane_spans_at(nodes_.size() - 1, ray, spans, /*box_tested=*/true);
             const LaneHit<U> h = csg_detail::first_solid_hit_lanes(
                 spans.data(), count, ray, tmax, [this](const Vec3<U>& p, const U& surface) { return refine_lanes(p, surface); });
             return {select(candidates, h.t, hits.t), select(candidates, h.surface, hits.surface)};
@@ -356,9 +357,9 @@ private:
     /// returns how many slots it filled (at most the node's `lane_slots`). The same
     /// combinations as csg.hpp's lane code, so the same arithmetic as the scalar span lists.
     template <class U>
-    std::size_t lane_spans_at(std::size_t index, const Ray<U>& ray, LaneSpanSet<U>& out) const {
+    std::size_t lane_spans_at(std::size_t index, const Ray<U>& ray, LaneSpanSet<U>& out, bool box_tested = false) const {
         const Node& node = nodes_[index];
-        if (node.bounds && all(lines_miss(*node.bounds, ray))) return 0;
+        if (!box_tested && node.bounds && all(lines_miss(*node.bounds, ray))) return 0;
         if (node.operation == CsgOperation::leaf) {
             const U id = U(T(node.leaf)), none_ = U(T(no_surface));
             return std::visit(
