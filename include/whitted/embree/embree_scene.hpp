@@ -364,7 +364,8 @@ private:
     /// Primitive i of a type's geometry is its i-th bounded object; when every object of the
     /// type is bounded (the usual case) that is object i and no table is kept. The primitives'
     /// shapes are kept again side by side, in primitive order: a callback then reads a few bytes
-    /// per primitive, not the whole object (measured: 1M spheres, docs/performance.md).
+    /// per primitive, not the whole object (measured: 1M spheres, docs/performance.md). (Sorting
+    /// the primitives in Morton order was measured too and not kept: docs/embree.md.)
     template <class O>
     struct TypeData {
         const EmbreeScene* self = nullptr;
@@ -459,8 +460,7 @@ private:
     template <std::size_t I>
     static void bounds_callback(const RTCBoundsFunctionArguments* args) {
         const auto& data = *static_cast<const TypeData<ObjectType<I>>*>(args->geometryUserPtr);
-        const auto& object = data.self->objects_.template objects<I>()[data.object(args->primID)];
-        const Bounds3<T> b = widened(*object.shape.bounds(), data.self->padding_);
+        const Bounds3<T> b = widened(*data.shapes[args->primID].bounds(), data.self->padding_);
         RTCBounds* out = args->bounds_o;
         out->lower_x = round_down(b.lower.x);
         out->lower_y = round_down(b.lower.y);
@@ -481,7 +481,8 @@ private:
     /// test_object for primitive p of type I's geometry, from the shapes kept side by side.
     template <std::size_t I>
     bool test_primitive(const TypeData<ObjectType<I>>& data, unsigned p, Query& q) const {
-        return take_hit<I>(data.object(p), data.shapes[p].intersect(*q.ray, q.limit()), q);
+        const ShapeHit<T> h = data.shapes[p].intersect(*q.ray, q.limit());
+        return h.hit() && take_hit<I>(data.object(p), h, q);
     }
 
     /// What the query makes of the object's hit h (found by the scalar or the packet shape code:
@@ -536,9 +537,11 @@ private:
                      Update&& update) const {
         using P = Packet<T>;
         const P limits(c.limits, stdx::vector_aligned);
-        const std::uint32_t object_index = data.object(primitive);
         const PacketHit<P> h = intersect_packet(data.shapes[primitive], *c.rays, select(lanes, limits, P(-infinity<T>())), lanes);
-        const auto found = lane_flags(lanes && h.t < infinity<T>());
+        const auto hit_lanes = lanes && h.t < infinity<T>();
+        if (none(hit_lanes)) return;
+        const std::uint32_t object_index = data.object(primitive);
+        const auto found = lane_flags(hit_lanes);
         for (int k = 0; k < Lanes<P>::size; ++k) {
             if (!found[std::size_t(k)]) continue;
             Query& q = c.lanes[k];

@@ -62,9 +62,8 @@ public:
     template <class V>
         requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
     WHITTED_LANE_INLINE V operator()(const V& x, const V& y, const V& z) const {
-        using std::fabs;
         const V limit = V(T(direct_limit));  // false for NaN and ±∞ as well
-        if (all((fabs(x) < limit) && (fabs(y) < limit) && (fabs(z) < limit))) return lattice3(x, y, z);
+        if (all((lane_abs(x) < limit) && (lane_abs(y) < limit) && (lane_abs(z) < limit))) return lattice3(x, y, z);
         V result;
         for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]), T(y[i]), T(z[i]));
         return result;
@@ -74,8 +73,7 @@ public:
     template <class V>
         requires(is_packet_v<V> && std::is_same_v<typename Lanes<V>::Scalar, T>)
     V operator()(const V& x) const {
-        using std::fabs;
-        if (all(fabs(x) < T(direct_limit))) return lattice1(x);
+        if (all(lane_abs(x) < T(direct_limit))) return lattice1(x);
         V result;
         for (int i = 0; i < Lanes<V>::size; ++i) result[i] = (*this)(T(x[i]));
         return result;
@@ -324,11 +322,10 @@ V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f
 /// noise is 0.
 template <class T, class V>
 V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
-    using std::fabs;
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        sum = lane_fma(V(amplitude), V(fabs(noise(p * frequency))), sum);
+        sum = lane_fma(V(amplitude), lane_abs(noise(p * frequency)), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }
@@ -340,7 +337,6 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f)
 /// its packet's other lanes (work is skipped only where it would add exact zeros).
 template <class T, class V>
 V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint) {
-    using std::fabs;
     const V scaled_footprint = footprint * T(1 / octave_fade_end);
     const V mean = V(T(mean_abs_noise));
     V sum(T(0));
@@ -350,7 +346,7 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f,
         const V kept = T(1) - faded;
         // Where every lane's octave is faded out, its mean is all there is to add: the noise is
         // not evaluated. (kept·|noise| + faded·mean is exactly |noise| or the mean at the ends.)
-        const V term = any(kept > T(0)) ? lane_fma(kept, V(fabs(noise(p * frequency))), faded * mean) : mean;
+        const V term = any(kept > T(0)) ? lane_fma(kept, lane_abs(noise(p * frequency)), faded * mean) : mean;
         sum = lane_fma(V(amplitude), term, sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;

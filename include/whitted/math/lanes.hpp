@@ -136,6 +136,16 @@ WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, 
     return r;
 }
 
+/// |x| for scalars and packets alike. Packet code calls this, never `fabs`: GCC 12's
+/// std::experimental::fabs takes each lane's fabs one at a time (its generic math fallback),
+/// while its abs clears the sign bits in one instruction (measured: the lane-by-lane form was
+/// a third of a plane's span test in a profile of lab-full, docs/performance.md).
+template <class V>
+WHITTED_LANE_INLINE V lane_abs(const V& x) {
+    if constexpr (is_packet_v<V>) return stdx::abs(x);
+    else return std::fabs(x);
+}
+
 /// x clamped to [0, 1] (NaN gives 0), for scalars and packets alike.
 template <class V>
 WHITTED_LANE_INLINE V lane_clamp01(const V& x) {

@@ -81,8 +81,7 @@ WHITTED_LANE_INLINE constexpr T max_component(const Vec3<T>& v) {
 
 template <class T>
 WHITTED_LANE_INLINE Vec3<T> abs(const Vec3<T>& v) {
-    using std::fabs;
-    return {fabs(v.x), fabs(v.y), fabs(v.z)};
+    return {lane_abs(v.x), lane_abs(v.y), lane_abs(v.z)};
 }
 
 template <class T>

@@ -50,10 +50,9 @@ T pixel_spread(T vertical_fov, int height, int samples) {
 template <class V>
 V surface_footprint(const V& width, const V& cos_incidence) {
     using T = typename Lanes<V>::Scalar;
-    using std::fabs;
     constexpr T min_cos = T(0.02);  // beyond ~89°: the footprint is 50 widths, and all is averaged
-    const V c = V(fabs(cos_incidence));
-    return V(fabs(width)) / lane_sqrt(select(c > min_cos, c, V(min_cos)));
+    const V c = lane_abs(cos_incidence);
+    return lane_abs(width) / lane_sqrt(select(c > min_cos, c, V(min_cos)));
 }
 
 }  // namespace whitted

@@ -184,14 +184,13 @@ ShapeHit<T> first_solid_hit(const Spans& list, const Ray<T>& ray, T tmax, const 
 template <class U, class RefineLanes>
 MaskOf<U> sliver_lanes(const LaneSpan<U>& s, const Ray<U>& ray, const MaskOf<U>& candidates, const RefineLanes& refine) {
     using T = ScalarOf<U>;
-    using std::fabs;
     const U none_ = U(T(no_surface));
     MaskOf<U> thin = candidates && s.enter_surface != none_ && s.exit_surface != none_ && s.enter_surface != s.exit_surface;
     if (none(thin)) return thin;
     for (const T fraction : {T(1) / T(3), T(2) / T(3)}) {
         const U t = s.enter + (s.exit - s.enter) * fraction;
         const Vec3<U> m = ray.at(t);
-        const U ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + fabs(t) * max_abs(ray.direction));
+        const U ray_rounding = gamma<T>(32) * (max_abs(ray.origin) + lane_abs(t) * max_abs(ray.direction));
         for (const U& surface : {s.enter_surface, s.exit_surface}) {
             const SurfacePosition<U> q = refine(m, surface);
             thin = thin && max_abs(m - q.point) <= T(2) * q.error + ray_rounding;

@@ -300,7 +300,6 @@ private:
     /// of 0 with the origin on the slab's plane) are kept: the test only ever rules lines out.
     template <class U>
     static MaskOf<U> lines_miss(const Bounds3<T>& box, const Ray<U>& ray) {
-        using std::fabs;
         U enter(-infinity<T>()), exit(infinity<T>());
         MaskOf<U> unordered(false);
         for (int axis = 0; axis < 3; ++axis) {
@@ -310,7 +309,7 @@ private:
             enter = max(enter, min(t0, t1));
             exit = min(exit, max(t0, t1));
         }
-        return !unordered && enter > exit + gamma<T>(4) * (fabs(enter) + fabs(exit));
+        return !unordered && enter > exit + gamma<T>(4) * (lane_abs(enter) + lane_abs(exit));
     }
 
     SpanList<T, max_spans> spans_of(std::size_t index, const Ray<T>& ray) const {
