@@ -16,8 +16,11 @@
 //   reported to the recorder as it begins and ends (the viewer's explained pixel, ray counters);
 // - packets: depth first from a fixed-size stack of pending packets. Lane i is the same pixel in
 //   every packet of the tree, so the pixel is the sum over the tree of path weight × local
-//   colour, whatever order the packets come in. Each level leaves at most one sibling waiting,
-//   so max_depth + 2 entries suffice and nothing is allocated.
+//   colour, whatever order the packets come in. A packet is shaded where it lies on the stack
+//   and its reflected rays take its place (nothing of it is read once they are written); the
+//   transmitted rays go above it and are traced first. Each level thus leaves one entry below
+//   the packet being traced — the reflected sibling, or a spent packet whose only child was
+//   transmitted — so max_depth + 2 entries suffice and nothing is allocated or copied whole.
 // The two differ only in the order of the sums and in `pow` over float lanes (polynomials,
 // math/lane_pow.hpp); tests/test_packet.cpp holds them to the same image.
 //
@@ -72,11 +75,16 @@ public:
             std::size_t pending = 0;
             start(stack[pending++], camera_ray, lanes, pixel_spread);
             while (pending > 0) {
-                // The top packet's children go where it was (the transmitted one, if any, waits
-                // below the reflected one, which is traced next).
-                const Branch branch = stack[--pending];
-                StackSink sink{stack, pending};
-                color += branch.weight * shade(branch, sink);
+                const std::size_t top = pending - 1;
+                Branch& branch = stack[top];
+                if (branch.spent) {  // its transmitted rays are done
+                    pending = top;
+                    continue;
+                }
+                const Rgb<V> weight = branch.weight;  // the reflected rays may overwrite it
+                StackSink sink{stack, top};
+                color += weight * shade(branch, sink);
+                pending = sink.finish();
             }
             return color;
         } else {
@@ -100,6 +108,7 @@ private:
         Mask active;
         int depth;
         RayKind kind;
+        bool spent;  ///< the packet walk's: shaded, with its place kept for its transmitted rays
         RayCone<V> cone;  ///< the rays' footprints (followed while materials filter)
         [[no_unique_address]] Media media;
     };
@@ -112,16 +121,18 @@ private:
         b.active = lanes;
         b.depth = 0;
         b.kind = RayKind::primary;
+        b.spent = false;
         if constexpr (Transmission) b.media = {};
     }
 
-    /// Where `shade` puts the rays it spawns: filled in place, kept by `keep`.
+    /// Where `shade` puts the rays it spawns (`slot`: filled in place, kept by `keep`), the
+    /// transmitted ones first. The reflected rays' slot may be the shaded branch itself.
     struct StackSink;
     struct LocalSink {
         std::array<Branch, 2> children;
         int count = 0;
-        Branch& next() { return children[std::size_t(count)]; }
-        void keep() { ++count; }
+        Branch& slot(RayKind) { return children[std::size_t(count)]; }
+        void keep(RayKind) { ++count; }
     };
 
     /// One ray: its local colour, then its children's colours weighted into it (transmitted
@@ -241,7 +252,7 @@ private:
         if constexpr (Transmission) {
             const Mask transmits = active && max_channel(props.transparency) > T(0);
             if (settings_.refraction && any(transmits)) {
-                Branch& child = sink.next();  // filled in place; kept only if a lane goes on
+                Branch& child = sink.slot(RayKind::transmission);  // filled in place; kept only if a lane goes on
                 child.media = b.media;
                 V eta_from(T(1)), eta_to(T(1));
                 const auto transmitting = lane_flags(transmits), entering_lane = lane_flags(entering);
@@ -269,27 +280,35 @@ private:
                     child.depth = b.depth + 1;
                     child.kind = RayKind::transmission;
                     if (filter) child.cone = b.cone.refracted(hit.t, facing_curvature, eta_from, eta_to);
-                    sink.keep();
+                    child.spent = false;
+                    sink.keep(RayKind::transmission);
                 }
             }
         }
 
-        // Mirror reflection while it can still matter to the pixel.
+        // Mirror reflection while it can still matter to the pixel. The last use of b: the
+        // reflected rays may be written over it (each field from values already taken from b).
         if (settings_.reflections && can_recurse) {
             const Rgb<V> path_weight = b.weight * reflected_weight;
             const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= T(settings_.min_contribution);
             if (any(goes_on)) {
-                Branch& child = sink.next();
                 const Vec3<V> direction = reflect(view, normal);
-                child.ray = Ray<V>{spawn(surface.at, normal, direction, error_bound), direction};
+                const Ray<V> ray_out{spawn(surface.at, normal, direction, error_bound), direction};
+                const RayCone<V> cone_out = filter ? b.cone.reflected(hit.t, facing_curvature) : b.cone;
+                const int depth_out = b.depth + 1;
+                Branch& child = sink.slot(RayKind::reflection);
+                if constexpr (Transmission) {
+                    if (&child != &b) child.media = b.media;  // in place, the media are b's already
+                }
+                child.ray = ray_out;
                 child.weight = path_weight;
                 if constexpr (!packets) child.factor = reflected_weight;
                 child.active = goes_on;
-                child.depth = b.depth + 1;
+                child.depth = depth_out;
                 child.kind = RayKind::reflection;
-                if (filter) child.cone = b.cone.reflected(hit.t, facing_curvature);
-                if constexpr (Transmission) child.media = b.media;
-                sink.keep();
+                child.cone = cone_out;
+                child.spent = false;
+                sink.keep(RayKind::reflection);
             }
         }
         return select(active, local, missed);
@@ -351,12 +370,23 @@ private:
     Recorder& recorder_;
 };
 
+/// The packet walk's sink: the shaded branch is stack[top]; its reflected rays take its place,
+/// its transmitted rays the entry above.
 template <class SceneT, class V, class Recorder, bool Transmission>
 struct Integrator<SceneT, V, Recorder, Transmission>::StackSink {
     Stack& stack;
-    std::size_t& pending;
-    Branch& next() { return stack[pending]; }
-    void keep() { ++pending; }
+    std::size_t top;
+    bool transmitted = false, reflected = false;
+    Branch& slot(RayKind kind) { return kind == RayKind::reflection ? stack[top] : stack[top + 1]; }
+    void keep(RayKind kind) { (kind == RayKind::reflection ? reflected : transmitted) = true; }
+    /// How many entries are pending now.
+    std::size_t finish() {
+        if (transmitted) {
+            if (!reflected) stack[top].spent = true;
+            return top + 2;
+        }
+        return reflected ? top + 1 : top;
+    }
 };
 
 /// Colour seen along a camera ray. `Transmission` may be forced on to measure what compiling the
