@@ -79,6 +79,16 @@ std::vector<Config> configurations() {
         c.settings.min_contribution = 0.03;
         c.settings.material.noise_octaves = 2;
     });
+    // Around the realtime preset (min contribution 0.1, session 9).
+    for (int d : {2, 3})
+        add("joint", "min0.1+depth" + std::to_string(d), [d](Config& c) {
+            c.settings.min_contribution = 0.1;
+            c.settings.max_depth = d;
+        });
+    add("joint", "min0.1+oct2", [](Config& c) {
+        c.settings.min_contribution = 0.1;
+        c.settings.material.noise_octaves = 2;
+    });
     add("joint", "spp4+depth4", [](Config& c) {
         c.settings.samples_per_pixel = 4;
         c.settings.max_depth = 4;

@@ -11,7 +11,9 @@ work=$4
 source "$(dirname "$0")/../lib/checks.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
-picture=(--scene lab-glass --preset realtime --width 64 --height 48 --time 0.3)
+# One sample per pixel; min contribution 0.01 (not realtime's 0.1) keeps the glass ball's tree deep
+# enough to reach, from inside, a light behind the surface.
+picture=(--scene lab-glass --preset realtime --min-contribution 0.01 --width 64 --height 48 --time 0.3)
 "$render" "${picture[@]}" --out rendered.exr >/dev/null || fail "render"
 
 # The pixel as the EXR holds it, "r g b" to 6 digits.

@@ -288,17 +288,24 @@ WHITTED_LANE_INLINE V octave_faded_share(const V& frequency_times_footprint_over
     return u * u * (T(3) - T(2) * u);
 }
 
-/// Fractal Brownian motion, point-sampled: Σ gain^k · noise(lacunarity^k · p).
-template <class T, class V>
-V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
+/// Σ gain^k · g(noise(lacunarity^k · p)), point-sampled: fBm (g the identity) and turbulence
+/// (g = |·|) without a footprint.
+template <class T, class V, class OctaveValue>
+V point_sampled_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const OctaveValue& g) {
     V sum(T(0));
     T amplitude = 1, frequency = 1;
     for (int k = 0; k < f.octaves; ++k) {
-        sum = lane_fma(V(amplitude), noise(p * frequency), sum);
+        sum = lane_fma(V(amplitude), g(noise(p * frequency)), sum);
         amplitude *= f.gain;
         frequency *= f.lacunarity;
     }
     return sum;
+}
+
+/// Fractal Brownian motion, point-sampled: Σ gain^k · noise(lacunarity^k · p).
+template <class T, class V>
+V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
+    return point_sampled_sum(noise, p, f, [](const V& n) { return n; });
 }
 
 /// Fractal Brownian motion with each octave faded out as its frequency passes the footprint's
@@ -322,14 +329,7 @@ V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f
 /// noise is 0.
 template <class T, class V>
 V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f) {
-    V sum(T(0));
-    T amplitude = 1, frequency = 1;
-    for (int k = 0; k < f.octaves; ++k) {
-        sum = lane_fma(V(amplitude), lane_abs(noise(p * frequency)), sum);
-        amplitude *= f.gain;
-        frequency *= f.lacunarity;
-    }
-    return sum;
+    return point_sampled_sum(noise, p, f, [](const V& n) { return lane_abs(n); });
 }
 
 /// Turbulence filtered over a footprint: octaves beyond the footprint's limit count with their

@@ -48,12 +48,15 @@ struct Settings {
 
 /// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md: the project's
 /// 2-core machine, 160×120, against a 64-sample double reference, FLIP as the error):
-/// - realtime: the defaults (one sample, 4 octaves, depth 5, min contribution 0.01): the fastest
-///   setting with FLIP <= 0.080 on every lab scene (min contribution 0.03 reaches 0.0802 on
-///   lab-glass, depth 2 or fewer octaves far more; fixed offsets meet it 7–10 % faster but lose
-///   robustness at other scales). The viewer's setting and the performance bar's.
-/// - balanced: 4 stratified samples and exact Fresnel: the most accurate setting within a budget
-///   of 5× realtime's frame time on every lab scene (FLIP 0.039–0.046); the renderer's default.
+/// - realtime: the defaults (one sample, 4 octaves, depth 5, filtered textures) with min
+///   contribution 0.1: of the settings with FLIP <= 0.080 on every lab scene, one of the three
+///   faster than the defaults in every run (4–12 % over the four scenes) — with depth 2, or depth
+///   2 alone, are as fast within the machine's drift — and the most accurate of them (worst FLIP
+///   0.056). Before textures were filtered the defaults themselves were the fastest (min 0.03
+///   then reached 0.0802). The viewer's setting and the performance bars'.
+/// - balanced: 4 stratified samples and exact Fresnel, otherwise the defaults (min contribution
+///   0.01): the most accurate setting within a budget of 5× realtime's frame time on every lab
+///   scene; the renderer's default.
 /// - reference: what the study compares against: 64 samples, 8 octaves, exact Fresnel, depth 24
 ///   and min contribution 1e-5. Without a cut-off (the first reference: depth 32, 0) nested glass
 ///   grows the ray tree 1.62× per level and lab-full at 640×480 took over 120 s; with it a ray
@@ -62,7 +65,10 @@ struct Settings {
 ///   lab-full or lab-glass moves by more than 0.002 (half an 8-bit step) — tests/test_integrator.cpp.
 inline Settings preset(std::string_view name) {
     Settings s;
-    if (name == "realtime") return s;
+    if (name == "realtime") {
+        s.min_contribution = 0.1;
+        return s;
+    }
     if (name == "balanced") {
         s.samples_per_pixel = 4;
         s.fresnel = FresnelModel::exact;
