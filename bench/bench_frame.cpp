@@ -14,10 +14,11 @@ namespace {
 using namespace whitted;
 
 /// Renders one frame with a ray counter per thread, then times frames without one (as the
-/// viewer renders): returns the rays of the counted frame.
+/// viewer renders): returns the rays of the counted frame. By default with the realtime preset:
+/// the viewer's setting, and the one the performance bars are set at.
 template <class SceneT>
 RayCounter time_frames(benchmark::State& state, const SceneT& scene, const Camera<typename SceneT::Scalar>& camera,
-                       Image& image, const RenderOptions& options, const Settings& settings = {}) {
+                       Image& image, const RenderOptions& options, const Settings& settings = preset("realtime")) {
     std::vector<RayCounter> counters;
     render(scene, camera, settings, image, options, &counters);
     RayCounter rays;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <whitted/io/image_io.hpp>
@@ -17,10 +18,28 @@ using namespace whitted;
 namespace fs = std::filesystem;
 
 namespace {
+/// This process's scratch directory, removed when the process ends (ctest runs each test case in a
+/// process of its own, and a directory per process left behind piles up in /tmp).
+class ScratchDirectory {
+public:
+    ScratchDirectory() : path_(fs::temp_directory_path() / ("whitted-io-tests-" + std::to_string(::getpid()))) {
+        fs::create_directories(path_);
+    }
+    ~ScratchDirectory() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    ScratchDirectory(const ScratchDirectory&) = delete;
+    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("whitted-io-tests-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
+    static const ScratchDirectory directory;
+    return directory.path() / name;
 }
 
 Image random_image(int w, int h, unsigned seed, float hi) {

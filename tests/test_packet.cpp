@@ -154,6 +154,8 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         CHECK(d.mean < 2e-5);
         CHECK(d.above <= scalar.pixels().size() / 2000);
     };
+    // With the realtime preset the glass ball's reflectivity (0.06) is below the cut-off (0.1):
+    // its packets spawn transmitted rays only, so the walk's spent entries are exercised too.
     const auto check_scene = [&](const std::string& name, const auto& lab) {
         for (RayOffset offset : {RayOffset::error_bound, RayOffset::fixed_epsilon}) {
             Settings settings = preset("realtime");

@@ -481,8 +481,7 @@ private:
     /// test_object for primitive p of type I's geometry, from the shapes kept side by side.
     template <std::size_t I>
     bool test_primitive(const TypeData<ObjectType<I>>& data, unsigned p, Query& q) const {
-        const ShapeHit<T> h = data.shapes[p].intersect(*q.ray, q.limit());
-        return h.hit() && take_hit<I>(data.object(p), h, q);
+        return take_hit<I>(data.object(p), data.shapes[p].intersect(*q.ray, q.limit()), q);
     }
 
     /// What the query makes of the object's hit h (found by the scalar or the packet shape code:

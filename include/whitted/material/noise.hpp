@@ -337,6 +337,9 @@ V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f)
 /// its packet's other lanes (work is skipped only where it would add exact zeros).
 template <class T, class V>
 V turbulence(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint) {
+    // No lane with a footprint (filtering off, or a point seen from nowhere): the same sum,
+    // without the fade weights.
+    if (none(footprint > T(0))) return turbulence(noise, p, f);
     const V scaled_footprint = footprint * T(1 / octave_fade_end);
     const V mean = V(T(mean_abs_noise));
     V sum(T(0));

@@ -107,10 +107,7 @@ private:
         if (params_.grain_amplitude > T(0)) {
             const Fractal<T> fractal{octaves, T(2), T(0.5)};
             const Vec3<V> grain_point = local * params_.grain_frequency;
-            // No footprint anywhere (filtering off) is the point sample: skip the fade arithmetic.
-            r += params_.grain_amplitude * (any(footprint > T(0))
-                                                ? turbulence(noise_, grain_point, fractal, footprint * params_.grain_frequency)
-                                                : turbulence(noise_, grain_point, fractal));
+            r += params_.grain_amplitude * turbulence(noise_, grain_point, fractal, footprint * params_.grain_frequency);
         }
         const V r_to_p = lane_pow(r, V(params_.ring_exponent));
         const V base = params_.ring_constant * r_to_p;

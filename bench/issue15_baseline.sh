@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Issue 15's "faster than at the issue's filing, same run": this tree's 640x480 frames (packets,
+# both cores, realtime preset) against those of the tree the issue was filed on (b1746f3: packets
+# through render/packet_tracer.hpp, opaque scenes only — glass one ray at a time —, cones and CSG
+# lane by lane; its realtime preset was the defaults). That tree gets the same BM_SceneFrame
+# (bench/issue15_baseline.patch) and is built in a scratch worktree; the two binaries alternate
+# REPEATS times, three repetitions each, and the medians per scene are printed with their ratio.
+#   bench/issue15_baseline.sh [BUILD_DIR] [REPEATS]
+# Needs the repository's history (a full clone) and Google Benchmark.
+set -euo pipefail
+build=$(realpath "${1:-build/release}")
+repeats=${2:-3}
+here=$(cd "$(dirname "$0")/.." && pwd)
+baseline=b1746f3
+work=$(mktemp -d)
+cleanup() { git -C "$here" worktree remove --force "$work/tree" 2>/dev/null || true; rm -rf "$work"; }
+trap cleanup EXIT
+git -C "$here" worktree add --detach "$work/tree" "$baseline" >/dev/null 2>&1
+git -C "$work/tree" apply "$here/bench/issue15_baseline.patch"
+(cd "$work/tree" && cmake --preset release >/dev/null && cmake --build build/release --target whitted-bench >/dev/null)
+run() {  # label binary: "label scene ms" per scene
+    "$2" --benchmark_filter='BM_SceneFrame/scene:[0-4]/packets:1' --benchmark_repetitions=3 \
+        --benchmark_report_aggregates_only=true --benchmark_format=csv 2>/dev/null |
+        awk -F, -v who="$1" '/_median/ { gsub(/"/, "", $8); print who, $8, $3 }'
+}
+for _ in $(seq "$repeats"); do
+    run issue "$work/tree/build/release/bench/whitted-bench"
+    run now "$build/bench/whitted-bench"
+done > "$work/times"
+echo "640x480, packets, $(nproc) threads, $repeats alternations ($(lscpu | sed -n 's/^Model name: *//p'))"
+awk '{ t[$1, $2] = t[$1, $2] " " $3; scenes[$2] = 1 }
+     function median(list,   n, a, i, j, x) {
+         n = split(list, a, " ")
+         for (i = 2; i <= n; i++) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; j--) a[j + 1] = a[j]; a[j + 1] = x }
+         return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+     }
+     END { for (s in scenes) { i = median(t["issue", s]); n = median(t["now", s])
+               printf "%-10s issue:%s -> %.1f ms   now:%s -> %.1f ms   %.2fx\n", s, t["issue", s], i, t["now", s], n, i / n } }' "$work/times" | sort
