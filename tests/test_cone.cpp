@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <whitted/shape/cone.hpp>
+#include <whitted/shape/sphere.hpp>
+#include <whitted/shape/transformed.hpp>
 
 #include "test_main_helpers.hpp"
 
@@ -242,4 +244,50 @@ TEMPLATE_TEST_CASE("a placed cone hit from 1e7 away lands on its surface", "[con
         CHECK(std::fmin(side, base) * T(0.05) <= tolerance);
     }
     CHECK(hits > (std::is_same_v<T, float> ? 100 : 500));  // a float ray aimed from 1e7 strays by ~1
+}
+
+TEMPLATE_TEST_CASE("a placed shape's bounding-ball test drops only rays that miss it", "[cone][transform]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    // Transformed tells rays that pass the ball around its bounds (or leave it behind) they
+    // miss, before the shape's own test. The truth: the inner shape asked about the ray carried
+    // into its frame, with nothing skipped. From within 8 bounding radii (no far-ray shift) the
+    // two must agree bit for bit, whatever the ray.
+    test::Rng rng(25);
+    int hits = 0, misses = 0;
+    auto check = [&](const auto& placed, const auto& inner, const Transform<T>& place, const Vec3<T>& centre, T radius) {
+        for (int i = 0; i < 1500; ++i) {
+            const Vec3<T> origin = centre + rng.unit_vector<T>() * T(rng.uniform(0, 7.9) * double(radius));
+            // Aimed at the bounds (grazing the shape's silhouettes) or anywhere.
+            const Vec3<T> aim = centre + rng.in_box<T>(double(radius) * 0.8);
+            const Ray<T> ray{origin, i % 3 == 0 ? rng.unit_vector<T>() : aim - origin};
+            const ShapeHit<T> truth = inner.intersect(place.ray_to_local(ray), infinity<T>());
+            const ShapeHit<T> h = placed.intersect(ray, infinity<T>());
+            INFO("ray " << i);
+            REQUIRE(h.hit() == truth.hit());
+            if (truth.hit()) {
+                CHECK(h.t == truth.t);
+                CHECK(h.surface == truth.surface);
+            }
+            (truth.hit() ? hits : misses)++;
+        }
+    };
+    for (int k = 0; k < 4; ++k) {
+        const Transform<T> place = Transform<T>::translation(rng.in_box<T>(5)) *
+                                   Transform<T>::rotation(rng.unit_vector<T>(), T(rng.uniform(0, 3))) *
+                                   Transform<T>::scale(Vec3<T>{T(rng.uniform(0.3, 2)), T(rng.uniform(0.3, 2)), T(rng.uniform(0.3, 2))});
+        const FiniteCone<T> cone = finite_cone<T>();
+        const Transformed<FiniteCone<T>> placed_cone(cone, place);
+        const auto box = placed_cone.bounds();
+        REQUIRE(box.has_value());
+        check(placed_cone, cone, place, (box->lower + box->upper) * T(0.5), length(box->upper - box->lower) * T(0.5));
+        const Sphere<T> ball(Vec3<T>{T(0.2), T(-0.1), T(0.3)}, T(0.9));
+        const Transformed<Sphere<T>> placed_ball(ball, place);
+        const auto ball_box = placed_ball.bounds();
+        REQUIRE(ball_box.has_value());
+        check(placed_ball, ball, place, (ball_box->lower + ball_box->upper) * T(0.5),
+              length(ball_box->upper - ball_box->lower) * T(0.5));
+    }
+    // Both kinds of ray occur often enough to matter.
+    CHECK(hits > 2000);
+    CHECK(misses > 2000);
 }

@@ -4,6 +4,7 @@
 // spans of the local shape are the spans of the placed one.
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,10 @@ public:
         if (const auto b = bounds(); b && is_finite(b->lower) && is_finite(b->upper)) {
             centre_ = (b->lower + b->upper) * T(0.5);
             radius_ = length(b->upper - b->lower) * T(0.5);
+            // The ball through the box's corners, widened by the rounding of its centre and
+            // radius (a few ε of their magnitudes), so that it holds the whole box.
+            constexpr T eps = std::numeric_limits<T>::epsilon();
+            cull_radius_ = radius_ + T(8) * eps * (max_abs(centre_) + radius_);
         }
     }
 
@@ -93,7 +98,8 @@ public:
     T local_length_scale() const { return inverse_scale_ * whitted::local_length_scale(shape_); }
 
     /// The ray of each lane as the placed shape's test starts it (see `approach`): its hits are
-    /// the caller's at `shift` + t, and `misses` lanes meet nothing.
+    /// the caller's at `shift` + t, and `misses` lanes meet nothing (they pass the bounding ball,
+    /// or it lies behind them).
     template <class U>
     struct Approach {
         Ray<U> ray;
@@ -136,15 +142,29 @@ public:
     /// t >= t_c − R/|d| (t_c: the ray's closest approach to their centre), so starting at
     /// t_c − 2R/|d| (one rounding per component: fma) loses nothing, and the shape is solved at
     /// its own scale. The distances returned are the caller's: shift + t.
+    ///
+    /// Lines that pass the ball through the bounds' corners (or rays it lies behind) are told
+    /// they miss before anything else: the shape's own test (a cone's quadratic and a plane's, a
+    /// transform of the ray) is skipped for them, and a packet none of whose lanes comes near
+    /// skips it altogether. The test errs by a few ε of |c − o|, so the ball is widened by 32ε of
+    /// that for it: no ray that could meet the shape is dropped.
     template <class U>
     WHITTED_LANE_INLINE Approach<U> approach(const Ray<U>& ray) const {
         if (!(radius_ > T(0))) return {ray};
+        constexpr T eps = std::numeric_limits<T>::epsilon();
         const Vec3<U> to_centre = Vec3<U>(centre_) - ray.origin;
-        const MaskOf<U> far = dot(to_centre, to_centre) > T(64) * radius_ * radius_;
-        if (none(far)) return {ray};
         const Vec3<U>& d = ray.direction;
         const U dd = dot(d, d);
-        const U closest = dot(to_centre, d) / dd;
+        const U along = dot(to_centre, d);
+        const U closest = along / dd;
+        const U distance2 = dot(to_centre, to_centre);
+        const Vec3<U> aside = to_centre - d * closest;  // from the line's closest point to the centre
+        const U reach = cull_radius_ + T(32) * eps * max_abs(to_centre);
+        const U reach2 = reach * reach;
+        // (NaN compares false: a bad ray is left to the shape.)
+        const MaskOf<U> passes_by = dot(aside, aside) > reach2 || (along < T(0) && distance2 > reach2);
+        const MaskOf<U> far = distance2 > T(64) * radius_ * radius_;
+        if (none(far)) return {ray, U(T(0)), passes_by};
         const U shift = closest - T(2) * radius_ / lane_sqrt(dd);
         // A bad ray is left to the shape. shift <= 0 from 8R away: the line's closest approach
         // is behind the origin, or within 2R ahead and so (by Pythagoras) more than √60·R to the
@@ -153,7 +173,7 @@ public:
         const MaskOf<U> moves = usable && shift > T(0);
         const Vec3<U> start{exact_fma(shift, d.x, ray.origin.x), exact_fma(shift, d.y, ray.origin.y),
                             exact_fma(shift, d.z, ray.origin.z)};
-        return {{select(moves, start, ray.origin), d}, select(moves, shift, U(T(0))), usable && !moves};
+        return {{select(moves, start, ray.origin), d}, select(moves, shift, U(T(0))), passes_by || (usable && !moves)};
     }
 
 private:
@@ -182,6 +202,7 @@ private:
     Transform<T> to_world_;
     Vec3<T> centre_{};  ///< of the placed shape's bounds; radius 0: unbounded
     T radius_ = 0;
+    T cull_radius_ = 0;    ///< radius_ with room for the rounding of centre_ and radius_
     T inverse_scale_ = 1;  ///< 1 / the geometric mean of the transform's scales
 };
 

@@ -65,6 +65,7 @@ WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Transformed<S>& shape, c
     using T = ScalarOf<P>;
     const P inf(infinity<T>());
     const auto a = shape.approach(ray);
+    if (all(a.misses || !active)) return {inf, P(T(0))};
     const MaskOf<P> shifted = a.shift > T(0);
     PacketHit<P> h = intersect_packet(shape.shape(), shape.to_world().ray_to_local(a.ray), select(shifted, inf, tmax), active && !a.misses);
     const P t = select(shifted, h.t + a.shift, h.t);
