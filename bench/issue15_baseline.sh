@@ -12,10 +12,14 @@ build=$(realpath "${1:-build/release}")
 repeats=${2:-3}
 here=$(cd "$(dirname "$0")/.." && pwd)
 baseline=b1746f3
+git -C "$here" cat-file -e "$baseline^{commit}" 2>/dev/null ||
+    { echo "issue15_baseline.sh: commit $baseline is not in this clone (it needs the history: a full clone)" >&2; exit 2; }
+command -v cmake >/dev/null || { echo "issue15_baseline.sh: cmake is not installed" >&2; exit 2; }
+[ -x "$build/bench/whitted-bench" ] || { echo "issue15_baseline.sh: no $build/bench/whitted-bench (a release build with Google Benchmark)" >&2; exit 2; }
 work=$(mktemp -d)
 cleanup() { git -C "$here" worktree remove --force "$work/tree" 2>/dev/null || true; rm -rf "$work"; }
 trap cleanup EXIT
-git -C "$here" worktree add --detach "$work/tree" "$baseline" >/dev/null 2>&1
+git -C "$here" worktree add --detach "$work/tree" "$baseline" >/dev/null
 git -C "$work/tree" apply "$here/bench/issue15_baseline.patch"
 (cd "$work/tree" && cmake --preset release >/dev/null && cmake --build build/release --target whitted-bench >/dev/null)
 run() {  # label binary: "label scene ms" per scene
