@@ -32,11 +32,11 @@ for _ in $(seq "$repeats"); do
     run now "$build/bench/whitted-bench"
 done > "$work/times"
 echo "640x480, packets, $(nproc) threads, $repeats alternations ($(lscpu | sed -n 's/^Model name: *//p'))"
-awk '{ t[$1, $2] = t[$1, $2] " " $3; scenes[$2] = 1 }
-     function median(list,   n, a, i, j, x) {
-         n = split(list, a, " ")
-         for (i = 2; i <= n; i++) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; j--) a[j + 1] = a[j]; a[j + 1] = x }
-         return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-     }
-     END { for (s in scenes) { i = median(t["issue", s]); n = median(t["now", s])
-               printf "%-10s issue:%s -> %.1f ms   now:%s -> %.1f ms   %.2fx\n", s, t["issue", s], i, t["now", s], n, i / n } }' "$work/times" | sort
+source "$here/bench/median.sh"
+for scene in $(awk '{ print $2 }' "$work/times" | sort -u); do
+    issue=$(awk -v s="$scene" '$1 == "issue" && $2 == s { print $3 }' "$work/times")
+    now=$(awk -v s="$scene" '$1 == "now" && $2 == s { print $3 }' "$work/times")
+    i=$(median $issue) n=$(median $now)
+    printf '%-10s issue: %s -> %.1f ms   now: %s -> %.1f ms   %.2fx\n' "$scene" "$(echo $issue)" "$i" "$(echo $now)" "$n" \
+        "$(awk -v a="$i" -v b="$n" 'BEGIN { print a / b }')"
+done

@@ -19,7 +19,7 @@ for _ in $(seq "$repeats"); do
         --benchmark_format=csv 2>/dev/null | awk -F, '/BM_SceneFrame/ { print $3 }')
     whitted_ms+=("$(awk -v v="$w" 'BEGIN { printf "%.1f", v }')")
 done
-median() { printf '%s\n' "$@" | sort -n | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+source "$(dirname "$0")/median.sh"
 tm=$(median "${tachyon_ms[@]}") wm=$(median "${whitted_ms[@]}")
 echo "lab-full 640x480, $threads threads, $repeats alternations ($(lscpu | sed -n 's/^Model name: *//p'))"
 echo "tachyon: ${tachyon_ms[*]} ms -> median $tm ms"

@@ -254,7 +254,12 @@ TEMPLATE_TEST_CASE("a placed shape's bounding-ball test drops only rays that mis
     // two must agree bit for bit, whatever the ray.
     test::Rng rng(25);
     int hits = 0, misses = 0;
-    auto check = [&](const auto& placed, const auto& inner, const Transform<T>& place, const Vec3<T>& centre, T radius) {
+    auto check = [&](const auto& inner, const Transform<T>& place) {
+        const Transformed placed(inner, place);
+        const auto box = placed.bounds();
+        REQUIRE(box.has_value());
+        const Vec3<T> centre = (box->lower + box->upper) * T(0.5);
+        const T radius = length(box->upper - box->lower) * T(0.5);
         for (int i = 0; i < 1500; ++i) {
             const Vec3<T> origin = centre + rng.unit_vector<T>() * T(rng.uniform(0, 7.9) * double(radius));
             // Aimed at the bounds (grazing the shape's silhouettes) or anywhere.
@@ -275,17 +280,8 @@ TEMPLATE_TEST_CASE("a placed shape's bounding-ball test drops only rays that mis
         const Transform<T> place = Transform<T>::translation(rng.in_box<T>(5)) *
                                    Transform<T>::rotation(rng.unit_vector<T>(), T(rng.uniform(0, 3))) *
                                    Transform<T>::scale(Vec3<T>{T(rng.uniform(0.3, 2)), T(rng.uniform(0.3, 2)), T(rng.uniform(0.3, 2))});
-        const FiniteCone<T> cone = finite_cone<T>();
-        const Transformed<FiniteCone<T>> placed_cone(cone, place);
-        const auto box = placed_cone.bounds();
-        REQUIRE(box.has_value());
-        check(placed_cone, cone, place, (box->lower + box->upper) * T(0.5), length(box->upper - box->lower) * T(0.5));
-        const Sphere<T> ball(Vec3<T>{T(0.2), T(-0.1), T(0.3)}, T(0.9));
-        const Transformed<Sphere<T>> placed_ball(ball, place);
-        const auto ball_box = placed_ball.bounds();
-        REQUIRE(ball_box.has_value());
-        check(placed_ball, ball, place, (ball_box->lower + ball_box->upper) * T(0.5),
-              length(ball_box->upper - ball_box->lower) * T(0.5));
+        check(finite_cone<T>(), place);
+        check(Sphere<T>(Vec3<T>{T(0.2), T(-0.1), T(0.3)}, T(0.9)), place);
     }
     // Both kinds of ray occur often enough to matter.
     CHECK(hits > 2000);

@@ -312,6 +312,7 @@ V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f
 /// limit (its mean over the footprint is 0). A footprint of 0 gives the point-sampled sum exactly.
 template <class T, class V>
 V fractal_sum(const PerlinNoise<T>& noise, const Vec3<V>& p, const Fractal<T>& f, const V& footprint) {
+    if (none(footprint > T(0))) return fractal_sum(noise, p, f);  // as turbulence below
     const V scaled_footprint = footprint * T(1 / octave_fade_end);
     V sum(T(0));
     T amplitude = 1, frequency = 1;
