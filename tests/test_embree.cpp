@@ -54,6 +54,64 @@ void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typ
     }
 }
 
+
+/// Packets of random rays — some lanes inactive, some with a zero direction (invalid rays) —
+/// asked of `embree` through its packet queries: every active lane's answer must be the answer
+/// to its own ray, bit for bit (nearest hit, occlusion and transmittance up to t = 1).
+template <class EmbreeT>
+void check_packet_queries_per_lane(const EmbreeT& embree, const Vec3<typename EmbreeT::Scalar>& centre, double spread,
+                                   unsigned seed, int min_tinted) {
+    using T = typename EmbreeT::Scalar;
+    using P = Packet<T>;
+    constexpr int W = Lanes<P>::size;
+    test::Rng rng(seed);
+    int hits = 0, blocked = 0, tinted = 0;
+    for (int n = 0; n < 400; ++n) {
+        std::array<Ray<T>, W> rays;
+        MaskOf<P> active(false);
+        const Vec3<T> origin = centre + rng.in_box<T>(spread);
+        for (int i = 0; i < W; ++i) {
+            // Packets from one origin (as shadow and camera rays are) and scattered ones.
+            const Vec3<T> o = n % 2 == 0 ? origin : centre + rng.in_box<T>(spread);
+            const Vec3<T> d = rng.uniform() < 0.05 ? Vec3<T>{} : rng.unit_vector<T>() * T(rng.uniform(0.5, 2 * spread));
+            rays[std::size_t(i)] = Ray<T>{o, d};
+            active[i] = rng.uniform() < 0.9;
+        }
+        const Ray<P> packet = gather_ray<P>([&](int i) { return rays[std::size_t(i)]; });
+        const LaneHits<P> nearest = embree.template intersect_lanes<P>(packet, active);
+        const MaskOf<P> occluded = embree.template occluded_lanes<P>(packet, active);
+        const Rgb<P> through = embree.template transmittance_lanes<P>(packet, active, MaterialOptions{});
+        for (int i = 0; i < W; ++i) {
+            INFO("packet " << n << ", lane " << i);
+            if (!active[i]) {
+                CHECK(!(nearest.t[i] < infinity<T>()));
+                CHECK(!occluded[i]);
+                continue;
+            }
+            const Ray<T>& ray = rays[std::size_t(i)];
+            const SceneHit<T> expected = embree.intersect(ray);
+            const SceneHit<T> got = nearest.template scene_hit<T>(i);
+            REQUIRE(got.hit() == expected.hit());
+            if (expected.hit()) {
+                ++hits;
+                CHECK(got.t == expected.t);
+                CHECK(got.type_index == expected.type_index);
+                CHECK(got.object_index == expected.object_index);
+                CHECK(got.surface == expected.surface);
+            }
+            const bool expected_blocked = embree.occluded(ray, T(1));
+            CHECK(occluded[i] == expected_blocked);
+            blocked += expected_blocked;
+            const Rgb<T> expected_through = embree.transmittance(ray, T(1), MaterialOptions{});
+            CHECK(lane(through, i) == expected_through);
+            tinted += expected_through.r > T(0) && expected_through.r < T(1);
+        }
+    }
+    // The rays met something, were blocked and passed glass often enough to test each query.
+    CHECK(hits > 400);
+    CHECK(blocked > 200);
+    CHECK(tinted >= min_tinted);
+}
 }  // namespace
 
 TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
@@ -126,4 +184,36 @@ TEST_CASE("Embree's memory is counted", "[embree]") {
     const EmbreeScene embree(std::move(lab.scene));
     CHECK(embree.device().bytes_in_use() > 0);
     CHECK(embree.memory_bytes() > 20000 * sizeof(scenes::MirrorBall<float>));
+}
+
+TEMPLATE_TEST_CASE("Embree's packet queries answer each lane as one ray, unbounded objects included", "[embree]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    using P = Packet<T>;
+    if constexpr (embree_packet_width<P>) {
+        SECTION("lab-full: the floor unbounded, a glass ball") {
+            const EmbreeScene embree(scenes::make_lab_full<T>(0.3).scene);
+            check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 61, 5);
+        }
+        SECTION("two glass planes and an opaque one, all unbounded, among glass balls") {
+            // Lanes are stopped by the opaque plane, tinted by the glass ones, in the unbounded
+            // objects' order and before Embree's traversal: each must leave off where its own
+            // query does.
+            using Ball = Object<Sphere<T>, GlassMaterial<T>>;
+            using Pane = Object<Plane<T>, GlassMaterial<T>>;
+            using Wall = Object<Plane<T>, SimpleMaterial<T>>;
+            Scene<T, Wall, Ball, Pane> scene;
+            LightingProperties<T> glass;
+            glass.transparency = Rgb<T>(T(0.5), T(0.7), T(0.9));
+            glass.index_of_refraction = T(1.5);
+            scene.add(Wall{Plane<T>({T(1), T(0), T(0)}, {T(3), T(0), T(0)}), SimpleMaterial<T>(LightingProperties<T>{}), "wall"});
+            scene.add(Pane{Plane<T>({T(0), T(0), T(1)}, {}), GlassMaterial<T>(glass), "low pane"});
+            scene.add(Pane{Plane<T>(normalize(Vec3<T>{T(0), T(1), T(1)}), {T(0), T(0), T(2)}), GlassMaterial<T>(glass), "slanted pane"});
+            test::Rng place(62);
+            for (int k = 0; k < 40; ++k) scene.add(Ball{Sphere<T>(place.in_box<T>(4.0), T(place.uniform(0.2, 0.8))), GlassMaterial<T>(glass), "ball"});
+            const EmbreeScene embree(std::move(scene));
+            CHECK(embree.unbounded_count() == 3);
+            check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 63, 200);
+        }
+    }
 }

@@ -534,18 +534,45 @@ private:
     template <std::size_t I, class Update>
     void test_packet(const TypeData<ObjectType<I>>& data, unsigned primitive, const QueryContext& c, const MaskOf<Packet<T>>& lanes,
                      Update&& update) const {
+        test_lanes<I>(data.shapes[primitive], data.object(primitive), *c.rays, c.limits, c.lanes, lanes, update);
+    }
+
+    /// Object `object_index` of type I (its shape `shape`) tested against the lanes of a packet
+    /// query at once: `rays` the lanes' query rays, `limits` their limits (kept up to date),
+    /// `queries` their queries. The packet shape code finds the scalar code's hits bit for bit,
+    /// so each lane's query sees what its own scalar test would give it.
+    template <std::size_t I, class Shape, class Update>
+    void test_lanes(const Shape& shape, std::uint32_t object_index, const Ray<Packet<T>>& rays, T* limits, Query* queries,
+                    const MaskOf<Packet<T>>& lanes, Update&& update) const {
         using P = Packet<T>;
-        const P limits(c.limits, stdx::vector_aligned);
-        const PacketHit<P> h = intersect_packet(data.shapes[primitive], *c.rays, select(lanes, limits, P(-infinity<T>())), lanes);
+        const P limit(limits, stdx::vector_aligned);
+        const PacketHit<P> h = intersect_packet(shape, rays, select(lanes, limit, P(-infinity<T>())), lanes);
         const auto hit_lanes = lanes && h.t < infinity<T>();
         if (none(hit_lanes)) return;
-        const std::uint32_t object_index = data.object(primitive);
         const auto found = lane_flags(hit_lanes);
         for (int k = 0; k < Lanes<P>::size; ++k) {
             if (!found[std::size_t(k)]) continue;
-            Query& q = c.lanes[k];
+            Query& q = queries[k];
             if (take_hit<I>(object_index, {T(h.t[k]), SurfaceId(T(h.surface[k]))}, q)) update(unsigned(k), q);
-            c.limits[k] = q.limit();
+            limits[k] = q.limit();
+        }
+    }
+
+    /// The unbounded objects tested against the lanes `lanes` of a packet query, as
+    /// test_unbounded tests one query: in order, a lane leaving off once something stops it.
+    template <int W>
+    void test_unbounded_lanes(PacketQuery<W>& query, MaskOf<Packet<T>> lanes) const {
+        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].limit();
+        for (const Unbounded& u : unbounded_) {
+            if (none(lanes)) return;
+            [&]<std::size_t... I>(std::index_sequence<I...>) {
+                ((u.type_index == I ? test_lanes<I>(objects_.template objects<I>()[u.object_index].shape, u.object_index,
+                                                    query.query_rays, query.limits.data(), query.lanes.data(), lanes,
+                                                    [](unsigned, const Query&) {})
+                                    : void()),
+                 ...);
+            }(std::index_sequence_for<Objects...>{});
+            for (int i = 0; i < W; ++i) lanes[i] = lanes[i] && !query.lanes[std::size_t(i)].stop;
         }
     }
 
@@ -673,10 +700,13 @@ private:
     /// objects first), then one packet traversal for the lanes Embree must see.
     template <int W>
     void trace_lanes(PacketQuery<W>& query) const {
-        using Packet = embree_detail::PacketQueries<W>;
-        alignas(64) typename Packet::RayHit rayhit{};
+        using Queries = embree_detail::PacketQueries<W>;
+        alignas(64) typename Queries::RayHit rayhit{};
         alignas(64) int valid[W];
         bool any_valid = false;
+        MaskOf<Packet<T>> traced(false);
+        for (int i = 0; i < W; ++i) traced[i] = query.active[std::size_t(i)] && query.rays[std::size_t(i)].valid();
+        if (!unbounded_.empty()) test_unbounded_lanes(query, traced);
         for (int i = 0; i < W; ++i) {
             const auto k = std::size_t(i);
             valid[i] = 0;
@@ -685,12 +715,8 @@ private:
             rayhit.ray.tfar[i] = -std::numeric_limits<float>::infinity();
             rayhit.ray.mask[i] = 0xffffffffu;
             rayhit.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-            if (!query.active[k] || !query.rays[k].valid()) continue;
+            if (!traced[i]) continue;
             Query& q = query.lanes[k];
-            for (const Unbounded& u : unbounded_) {
-                test_unbounded(u, q);
-                if (q.stop) break;
-            }
             FloatRay f;
             if (!float_ray(q, f)) continue;
             rayhit.ray.org_x[i] = f.org[0];
@@ -708,8 +734,8 @@ private:
         QueryContext c(query.lanes.data());
         c.rays = &query.query_rays;
         c.limits = query.limits.data();
-        if (query.lanes[0].mode == Mode::nearest) Packet::intersect(valid, rtc_scene_, c.context, rayhit);
-        else Packet::occluded(valid, rtc_scene_, c.context, rayhit.ray);
+        if (query.lanes[0].mode == Mode::nearest) Queries::intersect(valid, rtc_scene_, c.context, rayhit);
+        else Queries::occluded(valid, rtc_scene_, c.context, rayhit.ray);
     }
 
     Objects_ objects_;

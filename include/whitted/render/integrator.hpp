@@ -153,7 +153,7 @@ private:
     /// The active lanes' local colour at what `b`'s rays hit (the background where they miss),
     /// not yet weighted by the path; the reflected and transmitted rays go to `sink`.
     template <class Sink>
-    Rgb<V> shade(const Branch& b, Sink& sink) {
+    [[gnu::always_inline]] Rgb<V> shade(const Branch& b, Sink& sink) {
         const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
         const Ray<V>& ray = b.ray;
         if constexpr (packets) count(b.kind, b.active);
@@ -316,7 +316,7 @@ private:
 
     /// Light reaching the lit lanes' points from a light at `light_position`: white if unblocked,
     /// black if an opaque object is in the way, tinted by transparent ones.
-    Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
+    [[gnu::always_inline]] Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
                          bool error_bound) {
         const Rgb<V> white(V(T(1)));
         if (!settings_.shadows) return white;
