@@ -36,6 +36,7 @@ public:
                 throw std::invalid_argument("whitted::PiecewiseLinearMap: knot values must increase strictly");
             validate(knots_[i].properties, "whitted::PiecewiseLinearMap knot");
         }
+        for (std::size_t i = 1; i < knots_.size(); ++i) flat_.push_back(knots_[i - 1].properties == knots_[i].properties);
     }
 
     LightingProperties<T> operator()(T v) const {
@@ -61,6 +62,12 @@ public:
             if (none(inside)) break;  // knots increase: no lane lies further on
             // Lanes beyond this segment are set by a later one: skip it when none is in it.
             if (none(inside && !(v > hi.value))) continue;
+            // A segment between equal knots (the marble's white stone) blends to its knot exactly
+            // (a + (a − a)·w = a): nothing to blend.
+            if (flat_[i - 1]) {
+                result = select(inside, splat<V>(lo.properties), result);
+                continue;
+            }
             const V weight = (v - lo.value) / (hi.value - lo.value);
             result = select(inside, blend(splat<V>(lo.properties), splat<V>(hi.properties), weight), result);
         }
@@ -71,6 +78,7 @@ public:
 
 private:
     std::vector<Knot> knots_;
+    std::vector<bool> flat_;  ///< segment i (knots i and i + 1) joins equal properties
 };
 
 template <class T>

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <new>
 #include <string_view>
 #include <type_traits>
 
@@ -114,7 +115,8 @@ private:
     };
 
     static void start(Branch& b, const Ray<V>& ray, const Mask& lanes, T pixel_spread) {
-        b.ray = ray;
+        b.ray.origin = ray.origin;  // as in shade: member by member, not by a libc call
+        b.ray.direction = ray.direction;
         b.cone = {V(T(0)), V(pixel_spread)};
         b.weight = Rgb<V>(V(T(1)));
         if constexpr (!packets) b.factor = b.weight;
@@ -182,27 +184,17 @@ private:
             const bool whole = all(same == active);
             remaining = remaining && !same;
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
-                const PacketSurface<V> s = surface_at(object.shape, ray, hit.t, hit.surface, error_bound, same);
-                const V footprint =
-                    filter ? surface_footprint(cone_width, dot(s.outward, view)) * local_length_scale(object.shape) : V(T(0));
-                const LightingProperties<V> p = properties_at(
-                    object.material, SurfacePoint<V>{s.at.point, s.local, s.outward, footprint}, settings_.material, same);
-                const V k = filter ? curvature_on(object.shape, s.at.point, hit.surface) : V(T(0));
-                if constexpr (!packets) {
-                    const bool entering = dot(s.outward, ray.direction) < T(0);
-                    recorder_.surface(SurfaceRecord<T>{object.name, hit.t, s.at.point, entering ? s.outward : -s.outward,
-                                                       entering, p, p.ambient * scene_.ambient_light, footprint},
-                                      object);
-                }
                 if (whole) {
-                    surface = s;
-                    props = p;
-                    curvature = k;
-                } else {
-                    surface = merged(same, s, surface);
-                    props = select(same, p, props);
-                    curvature = select(same, k, curvature);
+                    shade_object(object, ray, hit, same, cone_width, view, surface, props, curvature);
+                    return;
                 }
+                PacketSurface<V> s;
+                LightingProperties<V> p;
+                V k;
+                shade_object(object, ray, hit, same, cone_width, view, s, p, k);
+                merge(same, s, surface);
+                props = select(same, p, props);
+                curvature = select(same, k, curvature);
             });
         }
 
@@ -232,7 +224,8 @@ private:
             if (any(lit)) {
                 const V r_dot_v = dot(reflect(-light_dir, normal), -view);
                 const Mask facing_viewer = r_dot_v > T(0);
-                specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
+                if (any(facing_viewer))  // the highlight's pow is a twentieth of a lab frame
+                    specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
                 contribution = select(lit, (props.diffuse * n_dot_l + props.specular * specular) * Rgb<V>(lights[i].color) * through, zero);
             }
             if constexpr (!packets) {
@@ -300,7 +293,10 @@ private:
                 if constexpr (Transmission) {
                     if (&child != &b) child.media = b.media;  // in place, the media are b's already
                 }
-                child.ray = ray_out;
+                // Member by member: a whole Ray<V> (192 bytes of float packets) is copied by a
+                // libc call.
+                child.ray.origin = ray_out.origin;
+                child.ray.direction = ray_out.direction;
                 child.weight = path_weight;
                 if constexpr (!packets) child.factor = reflected_weight;
                 child.active = goes_on;
@@ -341,10 +337,36 @@ private:
         return through;
     }
 
-    static PacketSurface<V> merged(const Mask& m, const PacketSurface<V>& from, const PacketSurface<V>& into) {
-        return {{select(m, from.at.point, into.at.point), select(m, from.at.error, into.at.error)},
-                select(m, from.outward, into.outward),
-                select(m, from.local, into.local)};
+    /// Geometry, material and curvature of `object` where the `lanes` of `hit` met it, and the
+    /// recorder told of the surface. The results are constructed in the caller's variables
+    /// (placement new from the calls' results, so no copy is made: GCC copies a 320- or 480-byte
+    /// result assigned to a variable the callee might see with a libc call, 4-6 % of a frame).
+    template <class O>
+    [[gnu::always_inline]] void shade_object(const O& object, const Ray<V>& ray, const LaneHits<V>& hit, const Mask& lanes,
+                                             const V& cone_width, const Vec3<V>& view, PacketSurface<V>& surface,
+                                             LightingProperties<V>& props, V& curvature) {
+        const bool filter = settings_.material.texture_filter;
+        const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
+        ::new (static_cast<void*>(&surface))
+            PacketSurface<V>(surface_at(object.shape, ray, hit.t, hit.surface, error_bound, lanes));
+        const V footprint =
+            filter ? surface_footprint(cone_width, dot(surface.outward, view)) * local_length_scale(object.shape) : V(T(0));
+        ::new (static_cast<void*>(&props)) LightingProperties<V>(properties_at(
+            object.material, SurfacePoint<V>{surface.at.point, surface.local, surface.outward, footprint}, settings_.material, lanes));
+        curvature = filter ? curvature_on(object.shape, surface.at.point, hit.surface) : V(T(0));
+        if constexpr (!packets) {
+            const bool entering = dot(surface.outward, ray.direction) < T(0);
+            recorder_.surface(SurfaceRecord<T>{object.name, hit.t, surface.at.point, entering ? surface.outward : -surface.outward,
+                                               entering, props, props.ambient * scene_.ambient_light, footprint},
+                              object);
+        }
+    }
+
+    static void merge(const Mask& m, const PacketSurface<V>& from, PacketSurface<V>& into) {
+        into.at.point = select(m, from.at.point, into.at.point);
+        into.at.error = select(m, from.at.error, into.at.error);
+        into.outward = select(m, from.outward, into.outward);
+        into.local = select(m, from.local, into.local);
     }
 
     /// Origin of a secondary ray leaving the hit `at` in `direction`, by the chosen strategy.

@@ -42,7 +42,7 @@ public:
 
     auto spans(const Ray<T>& ray) const {
         const Approach<T> a = approach(ray);
-        auto list = shape_.spans(to_world_.ray_to_local(a.ray));
+        auto list = shape_.spans(to_world_.ray_to_local(Ray<T>{a.origin, ray.direction}));
         if (a.shift > T(0)) {
             for (std::size_t i = 0; i < list.count; ++i) {
                 list.spans[i].enter.t += a.shift;  // ±∞ stay what they are
@@ -57,7 +57,7 @@ public:
         if (!(a.shift > T(0))) return shape_.intersect(to_world_.ray_to_local(ray), tmax);
         // The bound is checked on the distance returned, not on tmax − shift, whose rounding
         // could exclude the very hit an earlier query returned.
-        ShapeHit<T> h = shape_.intersect(to_world_.ray_to_local(a.ray), infinity<T>());
+        ShapeHit<T> h = shape_.intersect(to_world_.ray_to_local(Ray<T>{a.origin, ray.direction}), infinity<T>());
         h.t += a.shift;
         return h.t <= tmax ? h : ShapeHit<T>{};
     }
@@ -67,7 +67,7 @@ public:
         requires LaneSpanned<S, U>
     auto lane_spans(const Ray<U>& ray) const {
         const Approach<U> a = approach(ray);
-        auto list = lane_spans_of(shape_, to_world_.ray_to_local(a.ray));
+        auto list = lane_spans_of(shape_, to_world_.ray_to_local(Ray<U>{a.origin, ray.direction}));
         const MaskOf<U> shifted = a.shift > T(0);
         for (LaneSpan<U>& span : list) {
             span.enter = select(shifted, span.enter + a.shift, span.enter);
@@ -102,7 +102,8 @@ public:
     /// or it lies behind them).
     template <class U>
     struct Approach {
-        Ray<U> ray;
+        Vec3<U> origin;  ///< the moved ray's; its direction is the caller's (kept apart: a whole
+                         ///< Ray of float packets is copied by a libc call)
         U shift = U(T(0));
         MaskOf<U> misses = MaskOf<U>(false);
     };
@@ -150,7 +151,7 @@ public:
     /// that for it: no ray that could meet the shape is dropped.
     template <class U>
     WHITTED_LANE_INLINE Approach<U> approach(const Ray<U>& ray) const {
-        if (!(radius_ > T(0))) return {ray};
+        if (!(radius_ > T(0))) return {ray.origin};
         constexpr T eps = std::numeric_limits<T>::epsilon();
         const Vec3<U> to_centre = Vec3<U>(centre_) - ray.origin;
         const Vec3<U>& d = ray.direction;
@@ -164,7 +165,7 @@ public:
         // (NaN compares false: a bad ray is left to the shape.)
         const MaskOf<U> passes_by = dot(aside, aside) > reach2 || (along < T(0) && distance2 > reach2);
         const MaskOf<U> far = distance2 > T(64) * radius_ * radius_;
-        if (none(far)) return {ray, U(T(0)), passes_by};
+        if (none(far)) return {ray.origin, U(T(0)), passes_by};
         const U shift = closest - T(2) * radius_ / lane_sqrt(dd);
         // A bad ray is left to the shape. shift <= 0 from 8R away: the line's closest approach
         // is behind the origin, or within 2R ahead and so (by Pythagoras) more than √60·R to the
@@ -173,7 +174,7 @@ public:
         const MaskOf<U> moves = usable && shift > T(0);
         const Vec3<U> start{exact_fma(shift, d.x, ray.origin.x), exact_fma(shift, d.y, ray.origin.y),
                             exact_fma(shift, d.z, ray.origin.z)};
-        return {{select(moves, start, ray.origin), d}, select(moves, shift, U(T(0))), passes_by || (usable && !moves)};
+        return {select(moves, start, ray.origin), select(moves, shift, U(T(0))), passes_by || (usable && !moves)};
     }
 
 private:
