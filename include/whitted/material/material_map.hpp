@@ -130,12 +130,11 @@ public:
         if constexpr (BandFilteredField<Field, T>) {
             if (o.texture_filter) {
                 const FilteredValue<V> f = field_.filtered(p, o);
-                const LightingProperties<V> point = map_(f.value);
                 // Full detail is the point sample exactly (a blend with weight 1 may round).
                 if constexpr (is_packet_v<V>) {
-                    const auto faded = f.detail < T(1);
-                    return any(faded) ? select(faded, blend(splat<V>(band_average_), point, f.detail), point) : point;
+                    return faded_to_average(f.value, f.detail);
                 } else {
+                    const LightingProperties<V> point = map_(f.value);
                     return f.detail < T(1) ? blend(band_average_, point, f.detail) : point;
                 }
             }
@@ -147,6 +146,17 @@ public:
     const PiecewiseLinearMap<T>& map() const { return map_; }
 
 private:
+    /// The map at the lanes' values, blended towards the band average where detail < 1. One
+    /// named result, returned in place: a conditional between it and a blend copied its 480
+    /// bytes out on every call.
+    template <class V>
+    LightingProperties<V> faded_to_average(const V& value, const V& detail) const {
+        LightingProperties<V> point = map_(value);
+        const auto faded = detail < T(1);
+        if (any(faded)) point = select(faded, blend(splat<V>(band_average_), point, detail), point);
+        return point;
+    }
+
     Field field_;
     PiecewiseLinearMap<T> map_;
     LightingProperties<T> band_average_{};
