@@ -224,7 +224,7 @@ private:
             if (any(lit)) {
                 const V r_dot_v = dot(reflect(-light_dir, normal), -view);
                 const Mask facing_viewer = r_dot_v > T(0);
-                if (any(facing_viewer))  // the highlight's pow is a twentieth of a lab frame
+                if (any(facing_viewer))  // pow is 7 % of a lab-demo frame: not for packets it adds nothing to
                     specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
                 contribution = select(lit, (props.diffuse * n_dot_l + props.specular * specular) * Rgb<V>(lights[i].color) * through, zero);
             }
