@@ -57,7 +57,8 @@ void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typ
 
 /// Packets of random rays — some lanes inactive, some with a zero direction (invalid rays) —
 /// asked of `embree` through its packet queries: every active lane's answer must be the answer
-/// to its own ray, bit for bit (nearest hit, occlusion and transmittance up to t = 1).
+/// to its own ray, bit for bit (nearest hit, occlusion and transmittance up to t = 1); an
+/// inactive lane meets nothing, is not blocked and lets no light through.
 template <class EmbreeT>
 void check_packet_queries_per_lane(const EmbreeT& embree, const Vec3<typename EmbreeT::Scalar>& centre, double spread,
                                    unsigned seed, int min_tinted) {
@@ -86,6 +87,7 @@ void check_packet_queries_per_lane(const EmbreeT& embree, const Vec3<typename Em
             if (!active[i]) {
                 CHECK(!(nearest.t[i] < infinity<T>()));
                 CHECK(!occluded[i]);
+                CHECK(lane(through, i) == Rgb<T>{T(0)});
                 continue;
             }
             const Ray<T>& ray = rays[std::size_t(i)];

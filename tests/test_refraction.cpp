@@ -220,6 +220,37 @@ TEMPLATE_TEST_CASE("nested media give the right pair of indices at each boundary
     CHECK(log2.boundaries[2].eta_to == T(1.5));
 }
 
+TEST_CASE("a medium stack assigned or cleared shows only its own media", "[refraction]") {
+    // A deep stack assigned a shallow one: the deep one's entries past the shallow one's depth
+    // must not come back (leaving what is not there changes nothing, entering lands on top).
+    MediumStack<double, 4> deep, shallow;
+    deep.enter(1, 1.33);
+    deep.enter(2, 1.5);
+    deep.enter(3, 2.4);
+    shallow.enter(7, 1.2);
+    deep.assign(shallow);
+    CHECK(deep.depth() == 1);
+    CHECK(deep.current() == 1.2);
+    CHECK(!deep.contains(2));
+    CHECK(!deep.contains(3));
+    deep.leave(3);
+    CHECK(deep.current() == 1.2);
+    deep.enter(8, 1.7);
+    CHECK(deep.current() == 1.7);
+    deep.leave(8);
+    CHECK(deep.current() == 1.2);
+    // The copy is the source's media, independent of it afterwards.
+    shallow.enter(9, 1.9);
+    CHECK(deep.current() == 1.2);
+    CHECK(!deep.contains(9));
+    deep.clear();
+    CHECK(deep.depth() == 0);
+    CHECK(deep.current() == 1.0);
+    CHECK(!deep.contains(7));
+    deep.leave(7);  // a ray that started inside: nothing changes
+    CHECK(deep.depth() == 0);
+}
+
 TEMPLATE_TEST_CASE("touching media with equal indices do not bend the ray", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // Two glass hemispheres (a ball cut by a plane) of the same index, as two objects.

@@ -513,10 +513,16 @@ private:
         return false;
     }
 
-    void test_unbounded(const Unbounded& u, Query& q) const {
+    /// Calls `f.template operator()<I>()` for the object type I numbered `type_index`.
+    template <class F>
+    static void with_type(std::uint32_t type_index, F&& f) {
         [&]<std::size_t... I>(std::index_sequence<I...>) {
-            ((u.type_index == I ? (void)test_object<I>(u.object_index, q) : (void)0), ...);
+            ((type_index == I ? f.template operator()<I>() : void()), ...);
         }(std::index_sequence_for<Objects...>{});
+    }
+
+    void test_unbounded(const Unbounded& u, Query& q) const {
+        with_type(u.type_index, [&]<std::size_t I>() { (void)test_object<I>(u.object_index, q); });
     }
 
     /// A callback's rays, one per lane of the query's packet in order? Then the primitive is
@@ -565,13 +571,10 @@ private:
         for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].limit();
         for (const Unbounded& u : unbounded_) {
             if (none(lanes)) return;
-            [&]<std::size_t... I>(std::index_sequence<I...>) {
-                ((u.type_index == I ? test_lanes<I>(objects_.template objects<I>()[u.object_index].shape, u.object_index,
-                                                    query.query_rays, query.limits.data(), query.lanes.data(), lanes,
-                                                    [](unsigned, const Query&) {})
-                                    : void()),
-                 ...);
-            }(std::index_sequence_for<Objects...>{});
+            with_type(u.type_index, [&]<std::size_t I>() {
+                test_lanes<I>(objects_.template objects<I>()[u.object_index].shape, u.object_index, query.query_rays,
+                              query.limits.data(), query.lanes.data(), lanes, [](unsigned, const Query&) {});
+            });
             for (int i = 0; i < W; ++i) lanes[i] = lanes[i] && !query.lanes[std::size_t(i)].stop;
         }
     }

@@ -124,7 +124,9 @@ private:
         b.depth = 0;
         b.kind = RayKind::primary;
         b.spent = false;
-        if constexpr (Transmission) b.media = {};
+        if constexpr (Transmission) {
+            for (MediumStack<T>& m : b.media) m.clear();
+        }
     }
 
     /// Where `shade` puts the rays it spawns (`slot`: filled in place, kept by `keep`), the
@@ -185,13 +187,13 @@ private:
             remaining = remaining && !same;
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
                 if (whole) {
-                    shade_object(object, ray, hit, same, cone_width, view, surface, props, curvature);
+                    shade_object(object, ray, hit, same, cone_width, view, filter, error_bound, surface, props, curvature);
                     return;
                 }
                 PacketSurface<V> s;
                 LightingProperties<V> p;
                 V k;
-                shade_object(object, ray, hit, same, cone_width, view, s, p, k);
+                shade_object(object, ray, hit, same, cone_width, view, filter, error_bound, s, p, k);
                 merge(same, s, surface);
                 props = select(same, p, props);
                 curvature = select(same, k, curvature);
@@ -246,7 +248,7 @@ private:
             const Mask transmits = active && max_channel(props.transparency) > T(0);
             if (settings_.refraction && any(transmits)) {
                 Branch& child = sink.slot(RayKind::transmission);  // filled in place; kept only if a lane goes on
-                child.media = b.media;
+                copy_media(b.media, child.media);
                 V eta_from(T(1)), eta_to(T(1));
                 const auto transmitting = lane_flags(transmits), entering_lane = lane_flags(entering);
                 for (int i = 0; i < width; ++i) {
@@ -291,7 +293,7 @@ private:
                 const int depth_out = b.depth + 1;
                 Branch& child = sink.slot(RayKind::reflection);
                 if constexpr (Transmission) {
-                    if (&child != &b) child.media = b.media;  // in place, the media are b's already
+                    if (&child != &b) copy_media(b.media, child.media);  // in place, the media are b's already
                 }
                 // Member by member: a whole Ray<V> (192 bytes of float packets) is copied by a
                 // libc call.
@@ -343,10 +345,8 @@ private:
     /// result assigned to a variable the callee might see with a libc call, 4-6 % of a frame).
     template <class O>
     [[gnu::always_inline]] void shade_object(const O& object, const Ray<V>& ray, const LaneHits<V>& hit, const Mask& lanes,
-                                             const V& cone_width, const Vec3<V>& view, PacketSurface<V>& surface,
-                                             LightingProperties<V>& props, V& curvature) {
-        const bool filter = settings_.material.texture_filter;
-        const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
+                                             const V& cone_width, const Vec3<V>& view, bool filter, bool error_bound,
+                                             PacketSurface<V>& surface, LightingProperties<V>& props, V& curvature) {
         ::new (static_cast<void*>(&surface))
             PacketSurface<V>(surface_at(object.shape, ray, hit.t, hit.surface, error_bound, lanes));
         const V footprint =
@@ -360,6 +360,10 @@ private:
                                                entering, props, props.ambient * scene_.ambient_light, footprint},
                               object);
         }
+    }
+
+    static void copy_media(const Media& from, Media& to) {
+        for (int i = 0; i < width; ++i) to[std::size_t(i)].assign(from[std::size_t(i)]);
     }
 
     static void merge(const Mask& m, const PacketSurface<V>& from, PacketSurface<V>& into) {

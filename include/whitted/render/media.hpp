@@ -34,6 +34,16 @@ public:
 
     int depth() const { return size_; }
 
+    /// Outside everything again. (Only the size: entries past it are never read.)
+    void clear() { size_ = 0; }
+
+    /// The media of `other`, copying only its live entries: a whole stack is 136 bytes per
+    /// lane, copied for every transmitted packet, and rays are rarely inside more than two.
+    void assign(const MediumStack& other) {
+        for (int i = 0; i < other.size_; ++i) entries_[i] = other.entries_[i];
+        size_ = other.size_;
+    }
+
 private:
     struct Entry {
         std::uint64_t object;

@@ -61,7 +61,7 @@ struct LaneHits {
 };
 
 template <class SceneT, class V>
-WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
+LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         if (!active) return {infinity<T>(), 0, 0, T(0)};
@@ -91,7 +91,7 @@ WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& 
 
 /// Lanes whose ray meets something with 0 < t <= 1 (shadow rays end at the light).
 template <class SceneT, class V>
-WHITTED_LANE_INLINE MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
+MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         return active && scene.occluded(ray, T(1));
