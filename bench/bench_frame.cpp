@@ -145,6 +145,40 @@ BENCHMARK(BM_SceneFrame)
     ->ArgNames({"scene", "packets"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// Lane occupancy by ray kind and depth (packets, 640×480, realtime preset, all cores): for every
+/// (kind, depth) with rays, `occ.<kind>.<depth>` = rays / (packets × width) and `rays.<kind>.<depth>`
+/// the rays of a frame. Scene index as in BM_SceneFrame. The frames are timed with the counting
+/// recorder on (BM_SceneFrame times them without).
+void BM_LaneOccupancy(benchmark::State& state) {
+    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
+    state.SetLabel(std::string(name));
+    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
+        Image image(640, 480);
+        std::vector<LaneOccupancy> per_thread;
+        LaneOccupancy frame;
+        for (auto _ : state) {
+            render(lab.scene, camera, preset("realtime"), image, RenderOptions{}, &per_thread);
+            frame = LaneOccupancy{};
+            for (const auto& o : per_thread) frame += o;
+            benchmark::ClobberMemory();
+        }
+        constexpr int w = Lanes<Packet<float>>::size;
+        for (const RayKind kind : {RayKind::primary, RayKind::reflection, RayKind::transmission, RayKind::shadow}) {
+            for (int d = 0; d <= frame.deepest(); ++d) {
+                const std::uint64_t rays = frame.rays[std::size_t(kind)][std::size_t(d)];
+                if (rays == 0) continue;
+                const std::string at = std::string(to_string(kind)) + "." + std::to_string(d);
+                state.counters["occ." + at] = frame.occupancy(kind, d, w);
+                state.counters["rays." + at] = double(rays);
+            }
+        }
+    });
+}
+BENCHMARK(BM_LaneOccupancy)
+    ->ArgName("scene")
+    ->DenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 /// What texture filtering costs or saves: the realtime frame of a fixed scene (index as in
 /// BM_SceneFrame), packets, all cores, with filtering off (0) and on (1), at 320×240 (the size
 /// issue 16's bar is set at) and 640×480. Far and grazing floor stops summing octaves the

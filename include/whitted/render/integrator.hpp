@@ -44,11 +44,11 @@
 
 namespace whitted {
 
-/// Recorders the packet walk can feed: none, or one that counts rays by kind. Recorders that
+/// Recorders the packet walk can feed: none, or one that counts rays by kind and depth. Recorders that
 /// explain single rays (the ray tree) are driven one ray at a time.
 template <class Recorder>
 concept PacketRecorder = std::same_as<Recorder, NoRecorder> || requires(Recorder& r) {
-    r.count(RayKind::primary, std::uint64_t{1});
+    r.count(RayKind::primary, 0, std::uint64_t{1});
 };
 
 template <class SceneT, class V, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
@@ -160,7 +160,7 @@ private:
     [[gnu::always_inline]] Rgb<V> shade(const Branch& b, Sink& sink) {
         const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
         const Ray<V>& ray = b.ray;
-        if constexpr (packets) count(b.kind, b.active);
+        if constexpr (packets) count(b.kind, b.depth, b.active);
         const LaneHits<V> hit = nearest_hits(scene_, ray, b.active);
         const Mask active = b.active && hit.t < infinity<T>();
         const Rgb<V> zero(V(T(0)));
@@ -219,7 +219,7 @@ private:
                 if constexpr (!packets) recorder_.light(LightRecord<T>{int(i), lights[i].position, lights[i].color, n_dot_l, false, zero, zero, zero});
                 continue;
             }
-            const Rgb<V> through = light_through(surface.at, normal, light_position, lit, error_bound);
+            const Rgb<V> through = light_through(surface.at, normal, light_position, lit, error_bound, b.depth);
             lit = lit && max_channel(through) > T(0);
             Rgb<V> contribution = zero;
             V specular(T(0));
@@ -315,13 +315,13 @@ private:
     /// Light reaching the lit lanes' points from a light at `light_position`: white if unblocked,
     /// black if an opaque object is in the way, tinted by transparent ones.
     [[gnu::always_inline]] Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
-                         bool error_bound) {
+                         bool error_bound, int depth) {
         const Rgb<V> white(V(T(1)));
         if (!settings_.shadows) return white;
         const Vec3<V> origin = spawn(at, normal, light_position - at.point, error_bound);
         // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
         const Ray<V> shadow{origin, light_position - origin};
-        if constexpr (packets) count(RayKind::shadow, lit);
+        if constexpr (packets) count(RayKind::shadow, depth, lit);
         else recorder_.shadow_ray(shadow);
         Rgb<V> through = white;
         if constexpr (Transmission) {
@@ -379,8 +379,8 @@ private:
         return offset_ray_origin(at.point, normal, direction);
     }
 
-    void count(RayKind kind, const Mask& lanes) {
-        if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, std::uint64_t(lane_count(lanes)));
+    void count(RayKind kind, int depth, const Mask& lanes) {
+        if constexpr (!std::same_as<Recorder, NoRecorder>) recorder_.count(kind, depth, std::uint64_t(lane_count(lanes)));
     }
 
     // Each level of the tree leaves at most one sibling waiting: max_depth + 2 entries.

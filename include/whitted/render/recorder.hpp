@@ -3,12 +3,15 @@
 // `NoRecorder` has empty inline members, so a normal render pays nothing for the hooks. The
 // viewer's click-to-explain and the ray counters of the benchmarks are recorders.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string_view>
 
 #include "../material/lighting_properties.hpp"
 #include "../material/rgb.hpp"
 #include "../math/ray.hpp"
+#include "settings.hpp"
 
 namespace whitted {
 
@@ -85,8 +88,9 @@ struct alignas(64) RayCounter : NoRecorder {  // one cache line per thread: no f
         else ++transmission;
     }
     template <class T> void shadow_ray(const Ray<T>&) { ++shadow; }
-    /// `n` rays of one kind at once (the packet path counts a packet's live lanes).
-    void count(RayKind kind, std::uint64_t n) {
+    /// `n` rays of one kind at once (the packet path counts a packet's live lanes; `depth` is the
+    /// tree depth of the rays, or of the surface shadow rays leave).
+    void count(RayKind kind, int /*depth*/, std::uint64_t n) {
         if (kind == RayKind::primary) { primary += n; ++primary_packets; }
         else if (kind == RayKind::reflection) { reflection += n; ++reflection_packets; }
         else if (kind == RayKind::shadow) { shadow += n; ++shadow_packets; }
@@ -99,6 +103,51 @@ struct alignas(64) RayCounter : NoRecorder {  // one cache line per thread: no f
         primary_packets += o.primary_packets; reflection_packets += o.reflection_packets;
         transmission_packets += o.transmission_packets; shadow_packets += o.shadow_packets;
         return *this;
+    }
+};
+
+/// Lane occupancy of the packet path by ray kind and tree depth: rays and packets traced at each
+/// (kind, depth), so that rays / (packets · width) tells where in the ray tree packets thin out
+/// (after refraction lanes go separate ways, and deep in the tree few stay alive). Only the
+/// packet walk counts (one ray at a time a packet is one ray).
+struct alignas(64) LaneOccupancy : NoRecorder {
+    static constexpr int kinds = 4;
+    static constexpr int depths = Settings::max_depth_limit + 1;
+    std::array<std::array<std::uint64_t, depths>, kinds> rays{}, packets{};
+
+    void count(RayKind kind, int depth, std::uint64_t n) {
+        rays[std::size_t(kind)][std::size_t(depth)] += n;
+        ++packets[std::size_t(kind)][std::size_t(depth)];
+    }
+    std::uint64_t rays_of(RayKind kind) const { return sum(rays[std::size_t(kind)]); }
+    std::uint64_t packets_of(RayKind kind) const { return sum(packets[std::size_t(kind)]); }
+    /// Mean share of a packet's lanes alive, for packets `width` lanes wide (0 if none was traced).
+    double occupancy(RayKind kind, int depth, int width) const {
+        const std::uint64_t p = packets[std::size_t(kind)][std::size_t(depth)];
+        return p ? double(rays[std::size_t(kind)][std::size_t(depth)]) / (double(p) * double(width)) : 0.0;
+    }
+    /// The deepest level any ray of any kind reached (-1: nothing traced).
+    int deepest() const {
+        int d = -1;
+        for (const auto& by_depth : packets)
+            for (int k = 0; k < depths; ++k)
+                if (by_depth[std::size_t(k)]) d = std::max(d, k);
+        return d;
+    }
+    LaneOccupancy& operator+=(const LaneOccupancy& o) {
+        for (std::size_t k = 0; k < std::size_t(kinds); ++k)
+            for (std::size_t d = 0; d < std::size_t(depths); ++d) {
+                rays[k][d] += o.rays[k][d];
+                packets[k][d] += o.packets[k][d];
+            }
+        return *this;
+    }
+
+private:
+    static std::uint64_t sum(const std::array<std::uint64_t, depths>& a) {
+        std::uint64_t n = 0;
+        for (const std::uint64_t x : a) n += x;
+        return n;
     }
 };
 
