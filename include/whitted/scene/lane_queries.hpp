@@ -60,8 +60,11 @@ struct LaneHits {
     }
 };
 
+/// The nearest hit of each active lane's ray (t = +∞ where it meets nothing, and on inactive
+/// lanes). Inlined into the walk, as occluded_lanes is: out of line the frames of every fixed
+/// scene are 1.5–3 % slower (session 12, alternated runs, AMD EPYC).
 template <class SceneT, class V>
-LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
+WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         if (!active) return {infinity<T>(), 0, 0, T(0)};
@@ -91,7 +94,7 @@ LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>
 
 /// Lanes whose ray meets something with 0 < t <= 1 (shadow rays end at the light).
 template <class SceneT, class V>
-MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
+WHITTED_LANE_INLINE MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;
     if constexpr (!is_packet_v<V>) {
         return active && scene.occluded(ray, T(1));
