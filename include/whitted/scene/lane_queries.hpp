@@ -61,8 +61,8 @@ struct LaneHits {
 };
 
 /// The nearest hit of each active lane's ray (t = +∞ where it meets nothing, and on inactive
-/// lanes). Inlined into the walk, as occluded_lanes is: out of line the frames of every fixed
-/// scene are 1.5–3 % slower (session 12, alternated runs, AMD EPYC).
+/// lanes). Inlined into the walk, as occluded_lanes is: out of line the fixed scenes' frames
+/// are up to 3 % slower (session 12, docs/performance.md).
 template <class SceneT, class V>
 WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;
