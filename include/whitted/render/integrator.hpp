@@ -44,8 +44,8 @@
 
 namespace whitted {
 
-/// Recorders the packet walk can feed: none, or one that counts rays by kind and depth. Recorders that
-/// explain single rays (the ray tree) are driven one ray at a time.
+/// Recorders the packet walk can feed: none, or one that counts rays by kind and depth.
+/// Recorders that explain single rays (the ray tree) are driven one ray at a time.
 template <class Recorder>
 concept PacketRecorder = std::same_as<Recorder, NoRecorder> || requires(Recorder& r) {
     r.count(RayKind::primary, 0, std::uint64_t{1});
