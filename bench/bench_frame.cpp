@@ -30,6 +30,21 @@ RayCounter time_frames(benchmark::State& state, const SceneT& scene, const Camer
     return rays;
 }
 
+/// Fixed scene number state.range(0) of the registry (the benchmark labelled with its name) at
+/// time 0.35, with its camera for a `width` × 3/4·width frame and an image of that size:
+/// f(lab, camera, image).
+template <class F>
+void with_fixed_scene(benchmark::State& state, int width, F&& f) {
+    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
+    state.SetLabel(std::string(name));
+    const int height = width * 3 / 4;
+    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+        const Camera<float> camera = lab.rig.camera(float(width) / float(height));
+        Image image(width, height);
+        f(lab, camera, image);
+    });
+}
+
 /// Arguments: width, height, packets (1) or scalar (0), threads (0: all cores). Rays are
 /// counted in one frame before the timed ones, which render as the viewer does, with no recorder.
 template <class T>
@@ -120,11 +135,7 @@ BENCHMARK_TEMPLATE(BM_LabGlassFrame, float)->Arg(0)->Arg(1)->Arg(2)->Unit(benchm
 /// 2 lab-glass, 3 lab-full, 4 csg), packets (1) or one ray at a time (0), all cores: the table of
 /// docs/performance.md. Rays are counted in one frame before the timed ones.
 void BM_SceneFrame(benchmark::State& state) {
-    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
-    state.SetLabel(std::string(name));
-    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
-        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
-        Image image(640, 480);
+    with_fixed_scene(state, 640, [&](const auto& lab, const Camera<float>& camera, Image& image) {
         RenderOptions options;
         options.packets = state.range(1) != 0;
         const RayCounter rays = time_frames(state, lab.scene, camera, image, options);
@@ -150,19 +161,14 @@ BENCHMARK(BM_SceneFrame)
 /// the rays of a frame. Scene index as in BM_SceneFrame. The frames are timed with the counting
 /// recorder on (BM_SceneFrame times them without).
 void BM_LaneOccupancy(benchmark::State& state) {
-    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
-    state.SetLabel(std::string(name));
-    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
-        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
-        Image image(640, 480);
-        std::vector<LaneOccupancy> per_thread;
-        LaneOccupancy frame;
+    with_fixed_scene(state, 640, [&](const auto& lab, const Camera<float>& camera, Image& image) {
+        std::vector<LaneOccupancy> per_thread;  // render starts them afresh: the last frame's counts
         for (auto _ : state) {
             render(lab.scene, camera, preset("realtime"), image, RenderOptions{}, &per_thread);
-            frame = LaneOccupancy{};
-            for (const auto& o : per_thread) frame += o;
             benchmark::ClobberMemory();
         }
+        LaneOccupancy frame;
+        for (const auto& o : per_thread) frame += o;
         constexpr int w = Lanes<Packet<float>>::size;
         for (const RayKind kind : {RayKind::primary, RayKind::reflection, RayKind::transmission, RayKind::shadow}) {
             for (int d = 0; d <= frame.deepest(); ++d) {
@@ -184,14 +190,9 @@ BENCHMARK(BM_LaneOccupancy)
 /// issue 16's bar is set at) and 640×480. Far and grazing floor stops summing octaves the
 /// footprint fades; near floor pays for the fade weights.
 void BM_TextureFilterFrame(benchmark::State& state) {
-    const std::string_view name = scenes::lab_scene_list()[std::size_t(state.range(0))].name;
-    state.SetLabel(std::string(name));
     Settings settings = preset("realtime");
     settings.material.texture_filter = state.range(1) != 0;
-    const int width = int(state.range(2)), height = width * 3 / 4;
-    scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
-        const Camera<float> camera = lab.rig.camera(float(width) / float(height));
-        Image image(width, height);
+    with_fixed_scene(state, int(state.range(2)), [&](const auto& lab, const Camera<float>& camera, Image& image) {
         time_frames(state, lab.scene, camera, image, RenderOptions{}, settings);
     });
 }

@@ -130,13 +130,7 @@ public:
         if constexpr (BandFilteredField<Field, T>) {
             if (o.texture_filter) {
                 const FilteredValue<V> f = field_.filtered(p, o);
-                // Full detail is the point sample exactly (a blend with weight 1 may round).
-                if constexpr (is_packet_v<V>) {
-                    return faded_to_average(f.value, f.detail);
-                } else {
-                    const LightingProperties<V> point = map_(f.value);
-                    return f.detail < T(1) ? blend(band_average_, point, f.detail) : point;
-                }
+                return faded_to_average(f.value, f.detail);
             }
         }
         return map_(V(field_(p, o)));
@@ -146,14 +140,19 @@ public:
     const PiecewiseLinearMap<T>& map() const { return map_; }
 
 private:
-    /// The map at the lanes' values, blended towards the band average where detail < 1. One
-    /// named result, returned in place: a conditional between it and a blend copied its 480
-    /// bytes out on every call.
+    /// The map at the lanes' values, blended towards the band average where detail < 1; full
+    /// detail is the point sample exactly (a blend with weight 1 may round). One named result,
+    /// returned in place: a conditional between it and a blend copied its 480 bytes out on
+    /// every call.
     template <class V>
     LightingProperties<V> faded_to_average(const V& value, const V& detail) const {
         LightingProperties<V> point = map_(value);
         const auto faded = detail < T(1);
-        if (any(faded)) point = select(faded, blend(splat<V>(band_average_), point, detail), point);
+        if constexpr (is_packet_v<V>) {
+            if (any(faded)) point = select(faded, blend(splat<V>(band_average_), point, detail), point);
+        } else {
+            if (faded) point = blend(band_average_, point, detail);
+        }
         return point;
     }
 

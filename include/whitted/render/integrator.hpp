@@ -63,7 +63,11 @@ public:
                   "packets need a scene with packet queries and a recorder that only counts");
 
     Integrator(const SceneT& scene, const Settings& settings, Recorder& recorder)
-        : scene_(scene), settings_(settings), recorder_(recorder) {}
+        : scene_(scene),
+          settings_(settings),
+          recorder_(recorder),
+          filter_(settings.material.texture_filter),
+          error_bound_(settings.ray_offset == RayOffset::error_bound) {}
     Integrator(const Integrator&) = delete;
     Integrator& operator=(const Integrator&) = delete;
 
@@ -158,7 +162,6 @@ private:
     /// not yet weighted by the path; the reflected and transmitted rays go to `sink`.
     template <class Sink>
     [[gnu::always_inline]] Rgb<V> shade(const Branch& b, Sink& sink) {
-        const bool error_bound = settings_.ray_offset == RayOffset::error_bound;
         const Ray<V>& ray = b.ray;
         if constexpr (packets) count(b.kind, b.depth, b.active);
         const LaneHits<V> hit = nearest_hits(scene_, ray, b.active);
@@ -173,8 +176,7 @@ private:
         // Filtering materials get each hit's footprint: the cone's width there (directions are
         // unit, so t is the distance), stretched by the angle of incidence.
         const Vec3<V> view = normalize(ray.direction);
-        const bool filter = settings_.material.texture_filter;
-        const V cone_width = filter ? b.cone.width_at(hit.t) : V(T(0));
+        const V cone_width = filter_ ? b.cone.width_at(hit.t) : V(T(0));
         PacketSurface<V> surface{};
         LightingProperties<V> props{};
         V curvature(T(0));
@@ -187,13 +189,13 @@ private:
             remaining = remaining && !same;
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
                 if (whole) {
-                    shade_object(object, ray, hit, same, cone_width, view, filter, error_bound, surface, props, curvature);
+                    shade_object(object, ray, hit, same, cone_width, view, surface, props, curvature);
                     return;
                 }
                 PacketSurface<V> s;
                 LightingProperties<V> p;
                 V k;
-                shade_object(object, ray, hit, same, cone_width, view, filter, error_bound, s, p, k);
+                shade_object(object, ray, hit, same, cone_width, view, s, p, k);
                 merge(same, s, surface);
                 props = select(same, p, props);
                 curvature = select(same, k, curvature);
@@ -219,7 +221,7 @@ private:
                 if constexpr (!packets) recorder_.light(LightRecord<T>{int(i), lights[i].position, lights[i].color, n_dot_l, false, zero, zero, zero});
                 continue;
             }
-            const Rgb<V> through = light_through(surface.at, normal, light_position, lit, error_bound, b.depth);
+            const Rgb<V> through = light_through(surface.at, normal, light_position, lit, b.depth);
             lit = lit && max_channel(through) > T(0);
             Rgb<V> contribution = zero;
             V specular(T(0));
@@ -268,13 +270,13 @@ private:
                 const Rgb<V> path_weight = b.weight * transmitted_weight;
                 const Mask goes_on = transmits && !refracted.total_internal && max_channel(path_weight) >= T(settings_.min_contribution);
                 if (can_recurse && any(goes_on)) {
-                    child.ray = Ray<V>{spawn(surface.at, normal, refracted.direction, error_bound), refracted.direction};
+                    child.ray = Ray<V>{spawn(surface.at, normal, refracted.direction), refracted.direction};
                     child.weight = path_weight;
                     if constexpr (!packets) child.factor = transmitted_weight;
                     child.active = goes_on;
                     child.depth = b.depth + 1;
                     child.kind = RayKind::transmission;
-                    if (filter) child.cone = b.cone.refracted(hit.t, facing_curvature, eta_from, eta_to);
+                    if (filter_) child.cone = b.cone.refracted(hit.t, facing_curvature, eta_from, eta_to);
                     child.spent = false;
                     sink.keep(RayKind::transmission);
                 }
@@ -288,8 +290,8 @@ private:
             const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= T(settings_.min_contribution);
             if (any(goes_on)) {
                 const Vec3<V> direction = reflect(view, normal);
-                const Ray<V> ray_out{spawn(surface.at, normal, direction, error_bound), direction};
-                const RayCone<V> cone_out = filter ? b.cone.reflected(hit.t, facing_curvature) : b.cone;
+                const Ray<V> ray_out{spawn(surface.at, normal, direction), direction};
+                const RayCone<V> cone_out = filter_ ? b.cone.reflected(hit.t, facing_curvature) : b.cone;
                 const int depth_out = b.depth + 1;
                 Branch& child = sink.slot(RayKind::reflection);
                 if constexpr (Transmission) {
@@ -315,10 +317,10 @@ private:
     /// Light reaching the lit lanes' points from a light at `light_position`: white if unblocked,
     /// black if an opaque object is in the way, tinted by transparent ones.
     [[gnu::always_inline]] Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
-                         bool error_bound, int depth) {
+                         int depth) {
         const Rgb<V> white(V(T(1)));
         if (!settings_.shadows) return white;
-        const Vec3<V> origin = spawn(at, normal, light_position - at.point, error_bound);
+        const Vec3<V> origin = spawn(at, normal, light_position - at.point);
         // The light sits at t = 1 along the unnormalised direction; anything at t < 1 blocks it.
         const Ray<V> shadow{origin, light_position - origin};
         if constexpr (packets) count(RayKind::shadow, depth, lit);
@@ -345,15 +347,15 @@ private:
     /// result assigned to a variable the callee might see with a libc call, 4-6 % of a frame).
     template <class O>
     [[gnu::always_inline]] void shade_object(const O& object, const Ray<V>& ray, const LaneHits<V>& hit, const Mask& lanes,
-                                             const V& cone_width, const Vec3<V>& view, bool filter, bool error_bound,
-                                             PacketSurface<V>& surface, LightingProperties<V>& props, V& curvature) {
+                                             const V& cone_width, const Vec3<V>& view, PacketSurface<V>& surface,
+                                             LightingProperties<V>& props, V& curvature) {
         ::new (static_cast<void*>(&surface))
-            PacketSurface<V>(surface_at(object.shape, ray, hit.t, hit.surface, error_bound, lanes));
+            PacketSurface<V>(surface_at(object.shape, ray, hit.t, hit.surface, error_bound_, lanes));
         const V footprint =
-            filter ? surface_footprint(cone_width, dot(surface.outward, view)) * local_length_scale(object.shape) : V(T(0));
+            filter_ ? surface_footprint(cone_width, dot(surface.outward, view)) * local_length_scale(object.shape) : V(T(0));
         ::new (static_cast<void*>(&props)) LightingProperties<V>(properties_at(
             object.material, SurfacePoint<V>{surface.at.point, surface.local, surface.outward, footprint}, settings_.material, lanes));
-        curvature = filter ? curvature_on(object.shape, surface.at.point, hit.surface) : V(T(0));
+        curvature = filter_ ? curvature_on(object.shape, surface.at.point, hit.surface) : V(T(0));
         if constexpr (!packets) {
             const bool entering = dot(surface.outward, ray.direction) < T(0);
             recorder_.surface(SurfaceRecord<T>{object.name, hit.t, surface.at.point, entering ? surface.outward : -surface.outward,
@@ -374,8 +376,8 @@ private:
     }
 
     /// Origin of a secondary ray leaving the hit `at` in `direction`, by the chosen strategy.
-    static Vec3<V> spawn(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& direction, bool error_bound) {
-        if (error_bound) return offset_ray_origin(at, normal, direction);
+    Vec3<V> spawn(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& direction) const {
+        if (error_bound_) return offset_ray_origin(at, normal, direction);
         return offset_ray_origin(at.point, normal, direction);
     }
 
@@ -394,6 +396,8 @@ private:
     const SceneT& scene_;
     const Settings& settings_;
     Recorder& recorder_;
+    const bool filter_;       ///< materials filter over footprints: ray cones are followed
+    const bool error_bound_;  ///< secondary rays start by the error bound (else fixed epsilons)
 };
 
 /// The packet walk's sink: the shaded branch is stack[top]; its reflected rays take its place,

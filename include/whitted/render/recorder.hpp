@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <numeric>
 #include <string_view>
 
 #include "../material/lighting_properties.hpp"
@@ -119,8 +120,14 @@ struct alignas(64) LaneOccupancy : NoRecorder {
         rays[std::size_t(kind)][std::size_t(depth)] += n;
         ++packets[std::size_t(kind)][std::size_t(depth)];
     }
-    std::uint64_t rays_of(RayKind kind) const { return sum(rays[std::size_t(kind)]); }
-    std::uint64_t packets_of(RayKind kind) const { return sum(packets[std::size_t(kind)]); }
+    std::uint64_t rays_of(RayKind kind) const {
+        const auto& n = rays[std::size_t(kind)];
+        return std::accumulate(n.begin(), n.end(), std::uint64_t{0});
+    }
+    std::uint64_t packets_of(RayKind kind) const {
+        const auto& n = packets[std::size_t(kind)];
+        return std::accumulate(n.begin(), n.end(), std::uint64_t{0});
+    }
     /// Mean share of a packet's lanes alive, for packets `width` lanes wide (0 if none was traced).
     double occupancy(RayKind kind, int depth, int width) const {
         const std::uint64_t p = packets[std::size_t(kind)][std::size_t(depth)];
@@ -141,13 +148,6 @@ struct alignas(64) LaneOccupancy : NoRecorder {
                 packets[k][d] += o.packets[k][d];
             }
         return *this;
-    }
-
-private:
-    static std::uint64_t sum(const std::array<std::uint64_t, depths>& a) {
-        std::uint64_t n = 0;
-        for (const std::uint64_t x : a) n += x;
-        return n;
     }
 };
 

@@ -42,7 +42,7 @@ public:
 
     auto spans(const Ray<T>& ray) const {
         const Approach<T> a = approach(ray);
-        auto list = shape_.spans(to_world_.ray_to_local(Ray<T>{a.origin, ray.direction}));
+        auto list = shape_.spans(to_world_.ray_to_local(a.moved(ray)));
         if (a.shift > T(0)) {
             for (std::size_t i = 0; i < list.count; ++i) {
                 list.spans[i].enter.t += a.shift;  // ±∞ stay what they are
@@ -57,7 +57,7 @@ public:
         if (!(a.shift > T(0))) return shape_.intersect(to_world_.ray_to_local(ray), tmax);
         // The bound is checked on the distance returned, not on tmax − shift, whose rounding
         // could exclude the very hit an earlier query returned.
-        ShapeHit<T> h = shape_.intersect(to_world_.ray_to_local(Ray<T>{a.origin, ray.direction}), infinity<T>());
+        ShapeHit<T> h = shape_.intersect(to_world_.ray_to_local(a.moved(ray)), infinity<T>());
         h.t += a.shift;
         return h.t <= tmax ? h : ShapeHit<T>{};
     }
@@ -67,7 +67,7 @@ public:
         requires LaneSpanned<S, U>
     auto lane_spans(const Ray<U>& ray) const {
         const Approach<U> a = approach(ray);
-        auto list = lane_spans_of(shape_, to_world_.ray_to_local(Ray<U>{a.origin, ray.direction}));
+        auto list = lane_spans_of(shape_, to_world_.ray_to_local(a.moved(ray)));
         const MaskOf<U> shifted = a.shift > T(0);
         for (LaneSpan<U>& span : list) {
             span.enter = select(shifted, span.enter + a.shift, span.enter);
@@ -106,6 +106,9 @@ public:
                          ///< Ray of float packets is copied by a libc call)
         U shift = U(T(0));
         MaskOf<U> misses = MaskOf<U>(false);
+
+        /// The caller's ray moved to `origin`.
+        Ray<U> moved(const Ray<U>& caller) const { return {origin, caller.direction}; }
     };
 
     // The geometry at a point, for a point of this scalar type or a packet of points (U); a

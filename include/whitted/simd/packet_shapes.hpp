@@ -67,7 +67,7 @@ WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Transformed<S>& shape, c
     const auto a = shape.approach(ray);
     if (all(a.misses || !active)) return {inf, P(T(0))};
     const MaskOf<P> shifted = a.shift > T(0);
-    PacketHit<P> h = intersect_packet(shape.shape(), shape.to_world().ray_to_local(Ray<P>{a.origin, ray.direction}), select(shifted, inf, tmax), active && !a.misses);
+    PacketHit<P> h = intersect_packet(shape.shape(), shape.to_world().ray_to_local(a.moved(ray)), select(shifted, inf, tmax), active && !a.misses);
     const P t = select(shifted, h.t + a.shift, h.t);
     return {select(!a.misses && t <= tmax, t, inf), h.surface};
 }
