@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "../math/lanes.hpp"
 #include "../math/vec3.hpp"
@@ -116,14 +117,14 @@ private:
         return {to_unsigned<V>(index) * step, to_unsigned<V>((index + 1) & 255) * step, x - base};
     }
 
-    /// Wellons' lowbias32: every input bit affects every output bit.
+    /// Wellons' lowbias32, whose every input bit affects every output bit, less its last step
+    /// (h ^= h >> 16): that changes only the low 16 bits, and the gradients read the top four.
     template <class U>
     WHITTED_LANE_INLINE static U mix(U h) {
         h ^= h >> 16;
         h *= 0x7feb352du;
         h ^= h >> 15;
         h *= 0x846ca68bu;
-        h ^= h >> 16;
         return h;
     }
 
@@ -206,15 +207,19 @@ private:
     WHITTED_LANE_INLINE static V grad3(const typename Lanes<V>::UInt& hash, const V& x, const V& y, const V& z) {
         if constexpr (is_packet_v<V> && sizeof(T) == sizeof(std::int32_t)) {
             // Branch-free over lanes: the gradient is ±u ± v with u, v two of x, y, z, chosen by
-            // bits of the code (u = x for codes 0–7, v = y for 0–3 and x for 12 and 14) and
-            // signed by flipping sign bits, all in the integer lanes.
+            // the code's bits b3 b2 b1 b0 (the hash's top four: u = x for codes 0–7, v = y for
+            // 0–3 and x for 12 and 14, b0 and b1 the signs). Each bit is read where a select
+            // and a sign flip look, in the sign bit: shifted there, not extracted and compared.
             using Int = typename Lanes<V>::Int;
-            const Int h = to_signed<V>(hash >> 28);
-            auto real_mask = [](const auto& m) { return stdx::__proposed::static_simd_cast<V>(m); };
-            const V u = select(real_mask((h & 8) == 0), x, y);
-            const V v = select(real_mask((h & 12) == 0), y, select(real_mask((h & 13) == 12), x, z));
-            return lane_bit_cast<V>(lane_bit_cast<Int>(u) ^ ((h & 1) << 31)) +
-                   lane_bit_cast<V>(lane_bit_cast<Int>(v) ^ ((h & 2) << 30));
+            const Int b3 = to_signed<V>(hash), b2 = b3 << 1, b1 = b3 << 2, b0 = b3 << 3;
+            auto set = [](const Int& sign_bit) { return stdx::__proposed::static_simd_cast<V>(sign_bit < 0); };
+            const Int sign_only(std::numeric_limits<std::int32_t>::min());
+            auto signed_by = [&](const V& a, const Int& sign_bit) {
+                return lane_bit_cast<V>(lane_bit_cast<Int>(a) ^ (sign_bit & sign_only));
+            };
+            const V u = select(set(b3), y, x);
+            const V v = select(set(b3 & b2 & ~b0), x, select(set(b3 | b2), z, y));
+            return signed_by(u, b0) + signed_by(v, b1);
         } else if constexpr (is_packet_v<V>) {
             const auto h = to_signed<V>(hash >> 28);
             const V code = to_real<V>(h);

@@ -27,7 +27,7 @@ struct QuadraticRoots {
 
 /// h² − a·c with the rounding error of the products compensated.
 template <class T>
-T discriminant(T a, T h, T c) {
+WHITTED_LANE_INLINE T discriminant(T a, T h, T c) {
     const T ac = a * c;
     const T ac_error = exact_fma(a, c, T(-ac));  // exact: a·c = ac + ac_error
     return exact_fma(h, h, T(-ac)) - ac_error;
@@ -36,7 +36,7 @@ T discriminant(T a, T h, T c) {
 /// For scalars and packets alike: every case is computed and the lane's own selected, so a
 /// packet's lanes get exactly the scalar answer.
 template <class T>
-QuadraticRoots<T> solve_quadratic(T a, T h, T c) {
+WHITTED_LANE_INLINE QuadraticRoots<T> solve_quadratic(T a, T h, T c) {
     using std::copysign;
     using S = typename Lanes<T>::Scalar;
     const T disc = discriminant(a, h, c);

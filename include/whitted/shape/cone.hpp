@@ -75,15 +75,8 @@ public:
         const U z_hi = select(d.z < T(0), cut, inf);
 
         U enter = inf, exit = minus_inf;
-        const auto add_piece = [&](const U& lo, const U& hi) {
-            const U piece_lo = select(lo > z_lo, lo, z_lo);
-            const U piece_hi = select(hi < z_hi, hi, z_hi);
-            const Mask kept = piece_lo <= piece_hi;
-            enter = select(kept && piece_lo < enter, piece_lo, enter);
-            exit = select(kept && piece_hi > exit, piece_hi, exit);
-        };
-        add_piece(lo0, hi0);
-        add_piece(lo1, hi1);
+        hull_of_cut_piece(lo0, hi0, z_lo, z_hi, enter, exit);
+        hull_of_cut_piece(lo1, hi1, z_lo, z_hi, enter, exit);
 
         // A NaN would fail every comparison above and leave the whole line "inside" (the pieces
         // start as ±∞): a ray that is not valid meets nothing.
@@ -94,6 +87,20 @@ public:
     }
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
+
+private:
+    /// Widens [enter, exit] to take in the piece [lo, hi] cut to [z_lo, z_hi], if any of it is
+    /// left. (A function, not a lambda: GCC would not inline the lambda into a packet frame.)
+    template <class U>
+    WHITTED_LANE_INLINE static void hull_of_cut_piece(const U& lo, const U& hi, const U& z_lo, const U& z_hi, U& enter, U& exit) {
+        const U piece_lo = select(lo > z_lo, lo, z_lo);
+        const U piece_hi = select(hi < z_hi, hi, z_hi);
+        const MaskOf<U> kept = piece_lo <= piece_hi;
+        enter = select(kept && piece_lo < enter, piece_lo, enter);
+        exit = select(kept && piece_hi > exit, piece_hi, exit);
+    }
+
+public:
 
     /// Mean curvature: 0 along a generator, 1/(√2·ρ) around the axis at distance ρ from it
     /// (half-angle 45°), positive since the surface bends away from its outward normal. At the

@@ -315,7 +315,7 @@ protected:
     }
 
     template <class U>
-    auto right_lane_spans(const Ray<U>& ray) const {
+    WHITTED_LANE_INLINE auto right_lane_spans(const Ray<U>& ray) const {
         auto list = lane_spans_of(b_, ray);
         for (LaneSpan<U>& span : list) span = csg_detail::renumbered(span, SurfaceId(A::surface_count));
         return list;
