@@ -118,7 +118,7 @@ private:
     }
 
     /// Wellons' lowbias32, whose every input bit affects every output bit, less its last step
-    /// (h ^= h >> 16): that changes only the low 16 bits, and the gradients read the top four.
+    /// (h ^= h >> 16), which changes only the low 16 bits: the gradients read only the top four.
     template <class U>
     WHITTED_LANE_INLINE static U mix(U h) {
         h ^= h >> 16;

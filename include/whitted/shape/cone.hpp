@@ -88,20 +88,6 @@ public:
 
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return first_hit(spans(ray), tmax); }
 
-private:
-    /// Widens [enter, exit] to take in the piece [lo, hi] cut to [z_lo, z_hi], if any of it is
-    /// left. (A function, not a lambda: GCC would not inline the lambda into a packet frame.)
-    template <class U>
-    WHITTED_LANE_INLINE static void hull_of_cut_piece(const U& lo, const U& hi, const U& z_lo, const U& z_hi, U& enter, U& exit) {
-        const U piece_lo = select(lo > z_lo, lo, z_lo);
-        const U piece_hi = select(hi < z_hi, hi, z_hi);
-        const MaskOf<U> kept = piece_lo <= piece_hi;
-        enter = select(kept && piece_lo < enter, piece_lo, enter);
-        exit = select(kept && piece_hi > exit, piece_hi, exit);
-    }
-
-public:
-
     /// Mean curvature: 0 along a generator, 1/(√2·ρ) around the axis at distance ρ from it
     /// (half-angle 45°), positive since the surface bends away from its outward normal. At the
     /// apex it is unbounded; there it is capped at that of ρ = 1e-6.
@@ -147,6 +133,18 @@ public:
         if (!(slope > T(0))) return std::nullopt;
         const T z_max = (d > T(0) ? d : T(0)) / slope;
         return Bounds3<T>{{-z_max, -z_max, T(0)}, {z_max, z_max, z_max}};
+    }
+
+private:
+    /// Widens [enter, exit] to take in the piece [lo, hi] cut to [z_lo, z_hi], if any of it is
+    /// left. (A function, not a lambda: GCC would not inline the lambda into a packet frame.)
+    template <class U>
+    WHITTED_LANE_INLINE static void hull_of_cut_piece(const U& lo, const U& hi, const U& z_lo, const U& z_hi, U& enter, U& exit) {
+        const U piece_lo = select(lo > z_lo, lo, z_lo);
+        const U piece_hi = select(hi < z_hi, hi, z_hi);
+        const MaskOf<U> kept = piece_lo <= piece_hi;
+        enter = select(kept && piece_lo < enter, piece_lo, enter);
+        exit = select(kept && piece_hi > exit, piece_hi, exit);
     }
 };
 
