@@ -62,6 +62,27 @@ TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the p
     }
 }
 
+TEMPLATE_TEST_CASE("on a lattice plane z = k the noise is the limit of the noise beside it", "[noise]", WHITTED_TEST_SCALARS) {
+    // Exactly on the plane the far corners are not evaluated (their weight is 0): the value
+    // must be the one continuity gives from either side, within the Lipschitz bound above.
+    using T = TestType;
+    const PerlinNoise<T> noise(9);
+    test::Rng rng(10);
+    const T lipschitz = T(12);
+    const T h = std::is_same_v<T, float> ? T(1e-3) : T(1e-5);
+    std::size_t not_zero = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3<T> q = rng.in_box<T>(300);
+        const T k = std::round(q.z);
+        const T on = noise(q.x, q.y, k);
+        CHECK(std::fabs(noise(q.x, q.y, k + h) - on) <= lipschitz * h * T(1.01) + T(1e-5));
+        CHECK(std::fabs(noise(q.x, q.y, k - h) - on) <= lipschitz * h * T(1.01) + T(1e-5));
+        // k − h lies in the cell below, evaluated with all eight corners at weight near 1.
+        not_zero += std::fabs(on) > T(1e-3);
+    }
+    CHECK(not_zero > 15000);  // the plane's noise is not trivially 0 (a wrong skip could make it so)
+}
+
 TEMPLATE_TEST_CASE("the 1-D noise slope is at most 1.35, which bounds the wood jitter", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(7);  // the wood's default seed

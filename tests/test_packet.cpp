@@ -81,6 +81,10 @@ TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-
         if (n % 50 == 0) xs[1 % width] = T(3e9 + 0.25);  // needs the period reduction
         if (n % 70 == 0) ys[2 % width] = nan;
         if (n % 90 == 0) zs[0] = -inf;
+        // On a lattice plane z = k (every lane: the far corners skipped; one lane: the packet
+        // evaluates them at weight 0 where the scalar skips them; both must agree).
+        if (n % 4 == 1) for (T& z : zs) z = std::round(z);
+        if (n % 4 == 2) zs[0] = std::round(zs[0]);
         const P v = noise(packet_of<P>(xs, 0), packet_of<P>(ys, 0), packet_of<P>(zs, 0));
         for (int i = 0; i < Lanes<P>::size; ++i) {
             const auto k = std::size_t(i);

@@ -148,11 +148,7 @@ private:
     LightingProperties<V> faded_to_average(const V& value, const V& detail) const {
         LightingProperties<V> point = map_(value);
         const auto faded = detail < T(1);
-        if constexpr (is_packet_v<V>) {
-            if (any(faded)) point = select(faded, blend(splat<V>(band_average_), point, detail), point);
-        } else {
-            if (faded) point = blend(band_average_, point, detail);
-        }
+        if (any(faded)) point = select(faded, blend(splat<V>(band_average_), point, detail), point);
         return point;
     }
 

@@ -162,12 +162,17 @@ private:
         const V x1 = x0 - T(1), y1 = y0 - T(1), z1 = z0 - T(1);
         // The y and z parts of the corner hashes, shared by the x pairs.
         const auto yz00 = cy.lo + cz.lo + seed_, yz10 = cy.hi + cz.lo + seed_;
+        const V near = mix_lerp(mix_lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
+                                mix_lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v);
+        // Points on a lattice plane z = k weigh the far corners by exactly 0 (fma(b − a, 0, a)
+        // is a): skipped, the value unchanged. Every axis-aligned plane is one in its own frame
+        // (Plane::local_point's height is exactly 0 there), so a marble floor's noise is 2-D.
+        if (all(w == T(0))) return near;
         const auto yz01 = cy.lo + cz.hi + seed_, yz11 = cy.hi + cz.hi + seed_;
-        return mix_lerp(mix_lerp(mix_lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
-                         mix_lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v),
-                    mix_lerp(mix_lerp(corner3(cx.lo, yz01, x0, y0, z1), corner3(cx.hi, yz01, x1, y0, z1), u),
-                         mix_lerp(corner3(cx.lo, yz11, x0, y1, z1), corner3(cx.hi, yz11, x1, y1, z1), u), v),
-                    w);
+        return mix_lerp(near,
+                        mix_lerp(mix_lerp(corner3(cx.lo, yz01, x0, y0, z1), corner3(cx.hi, yz01, x1, y0, z1), u),
+                                 mix_lerp(corner3(cx.lo, yz11, x0, y1, z1), corner3(cx.hi, yz11, x1, y1, z1), u), v),
+                        w);
     }
 
     /// One corner's term: its gradient (from the hash of its x part and its y, z and seed part)
@@ -212,13 +217,13 @@ private:
             // and a sign flip look, in the sign bit: shifted there, not extracted and compared.
             using Int = typename Lanes<V>::Int;
             const Int b3 = to_signed<V>(hash), b2 = b3 << 1, b1 = b3 << 2, b0 = b3 << 3;
-            auto set = [](const Int& sign_bit) { return stdx::__proposed::static_simd_cast<V>(sign_bit < 0); };
+            auto sign_set = [](const Int& sign_bit) { return stdx::__proposed::static_simd_cast<V>(sign_bit < 0); };
             const Int sign_only(std::numeric_limits<std::int32_t>::min());
             auto signed_by = [&](const V& a, const Int& sign_bit) {
                 return lane_bit_cast<V>(lane_bit_cast<Int>(a) ^ (sign_bit & sign_only));
             };
-            const V u = select(set(b3), y, x);
-            const V v = select(set(b3 & b2 & ~b0), x, select(set(b3 | b2), z, y));
+            const V u = select(sign_set(b3), y, x);
+            const V v = select(sign_set(b3 & b2 & ~b0), x, select(sign_set(b3 | b2), z, y));
             return signed_by(u, b0) + signed_by(v, b1);
         } else if constexpr (is_packet_v<V>) {
             const auto h = to_signed<V>(hash >> 28);

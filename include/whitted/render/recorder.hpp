@@ -120,14 +120,8 @@ struct alignas(64) LaneOccupancy : NoRecorder {
         rays[std::size_t(kind)][std::size_t(depth)] += n;
         ++packets[std::size_t(kind)][std::size_t(depth)];
     }
-    std::uint64_t rays_of(RayKind kind) const {
-        const auto& n = rays[std::size_t(kind)];
-        return std::accumulate(n.begin(), n.end(), std::uint64_t{0});
-    }
-    std::uint64_t packets_of(RayKind kind) const {
-        const auto& n = packets[std::size_t(kind)];
-        return std::accumulate(n.begin(), n.end(), std::uint64_t{0});
-    }
+    std::uint64_t rays_of(RayKind kind) const { return total(rays[std::size_t(kind)]); }
+    std::uint64_t packets_of(RayKind kind) const { return total(packets[std::size_t(kind)]); }
     /// Mean share of a packet's lanes alive, for packets `width` lanes wide (0 if none was traced).
     double occupancy(RayKind kind, int depth, int width) const {
         const std::uint64_t p = packets[std::size_t(kind)][std::size_t(depth)];
@@ -148,6 +142,11 @@ struct alignas(64) LaneOccupancy : NoRecorder {
                 packets[k][d] += o.packets[k][d];
             }
         return *this;
+    }
+
+private:
+    static std::uint64_t total(const std::array<std::uint64_t, depths>& by_depth) {
+        return std::accumulate(by_depth.begin(), by_depth.end(), std::uint64_t{0});
     }
 };
 
