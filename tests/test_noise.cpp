@@ -44,13 +44,19 @@ TEMPLATE_TEST_CASE("noise stays within its stated range and uses most of it", "[
     CHECK(lo3 < T(-0.7));
 }
 
+/// Whether two noise values a distance h apart differ by no more than the noise's Lipschitz
+/// bound allows (with room for rounding). Each corner term is bounded by 2 and has gradient norm
+/// <= 2·sqrt(2); the fade weights have slope <= 15/8 in each axis: 12 is a safe bound for the
+/// 3-D gradient norm.
+template <class T>
+bool within_lipschitz_bound(T a, T b, T h) {
+    return std::fabs(a - b) <= T(12) * h * T(1.01) + T(1e-5);
+}
+
 TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the period", "[noise]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     const PerlinNoise<T> noise(5);
     test::Rng rng(8);
-    // Each corner term is bounded by 2 and has gradient norm <= 2·sqrt(2); the fade weights
-    // have slope <= 15/8 in each axis. 12 is a safe bound for the 3-D gradient norm.
-    const T lipschitz = T(12);
     const T h = std::is_same_v<T, float> ? T(1e-2) : T(1e-4);
     for (int i = 0; i < 20000; ++i) {
         // Include points straddling lattice planes, negative coordinates and the wrap at 256.
@@ -58,25 +64,24 @@ TEMPLATE_TEST_CASE("noise is Lipschitz-continuous, across cells and across the p
         if (i % 3 == 0) p.x = T(std::round(p.x)) - h / T(2);
         if (i % 5 == 0) p.y = T(256) - h / T(2);
         const Vec3<T> step = rng.unit_vector<T>() * h;
-        CHECK(std::fabs(noise(p + step) - noise(p)) <= lipschitz * h * T(1.01) + T(1e-5));
+        CHECK(within_lipschitz_bound(noise(p + step), noise(p), h));
     }
 }
 
 TEMPLATE_TEST_CASE("on a lattice plane z = k the noise is the limit of the noise beside it", "[noise]", WHITTED_TEST_SCALARS) {
     // Exactly on the plane the far corners are not evaluated (their weight is 0): the value
-    // must be the one continuity gives from either side, within the Lipschitz bound above.
+    // must be the one continuity gives from either side.
     using T = TestType;
     const PerlinNoise<T> noise(9);
     test::Rng rng(10);
-    const T lipschitz = T(12);
     const T h = std::is_same_v<T, float> ? T(1e-3) : T(1e-5);
     std::size_t not_zero = 0;
     for (int i = 0; i < 20000; ++i) {
         const Vec3<T> q = rng.in_box<T>(300);
         const T k = std::round(q.z);
         const T on = noise(q.x, q.y, k);
-        CHECK(std::fabs(noise(q.x, q.y, k + h) - on) <= lipschitz * h * T(1.01) + T(1e-5));
-        CHECK(std::fabs(noise(q.x, q.y, k - h) - on) <= lipschitz * h * T(1.01) + T(1e-5));
+        CHECK(within_lipschitz_bound(noise(q.x, q.y, k + h), on, h));
+        CHECK(within_lipschitz_bound(noise(q.x, q.y, k - h), on, h));
         // k − h lies in the cell below, evaluated with all eight corners at weight near 1.
         not_zero += std::fabs(on) > T(1e-3);
     }
