@@ -54,6 +54,29 @@ TEMPLATE_TEST_CASE("a plane's normal, inside test and local frame", "[plane]", W
     CHECK_FALSE(p.bounds().has_value());
 }
 
+TEMPLATE_TEST_CASE("an axis-aligned plane's refined hit points lie at local height exactly 0", "[plane]", WHITTED_TEST_SCALARS) {
+    // What lets a procedural material on a floor or wall evaluate 2-D noise (the lookups on a
+    // lattice plane skip its far corners, material/noise.hpp): refine() puts the hit on the
+    // plane exactly, at any offset, from any ray.
+    using T = TestType;
+    test::Rng rng(21);
+    const Vec3<T> axes[] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, -1, 0}};
+    for (const Vec3<T>& n : axes)
+        for (const T offset : {T(0), T(-1), T(0.37), T(1000), T(-12345.6), T(1e6)}) {
+            const Vec3<T> anchor = n * offset;
+            const Plane<T> plane(n, anchor);
+            int hits = 0;
+            for (int i = 0; i < 2000; ++i) {
+                const Ray<T> ray{anchor + n * T(5) + rng.in_box<T>(10), rng.unit_vector<T>()};
+                const ShapeHit<T> h = plane.intersect(ray, infinity<T>());
+                if (!(h.t < infinity<T>())) continue;
+                ++hits;
+                CHECK(plane.local_point(plane.refine(ray.at(h.t)).point).z == T(0));
+            }
+            CHECK(hits > 500);
+        }
+}
+
 TEMPLATE_TEST_CASE("a plane with a zero normal is rejected", "[plane]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     CHECK_THROWS_WITH(Plane<T>({0, 0, 0}, {0, 0, 0}), Catch::Contains("normal"));
