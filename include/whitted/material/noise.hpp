@@ -165,8 +165,9 @@ private:
         const V near = mix_lerp(mix_lerp(corner3(cx.lo, yz00, x0, y0, z0), corner3(cx.hi, yz00, x1, y0, z0), u),
                                 mix_lerp(corner3(cx.lo, yz10, x0, y1, z0), corner3(cx.hi, yz10, x1, y1, z0), u), v);
         // Points on a lattice plane z = k weigh the far corners by exactly 0 (fma(b − a, 0, a)
-        // is a): skipped, the value unchanged. Every axis-aligned plane is one in its own frame
-        // (Plane::local_point's height is exactly 0 there), so a marble floor's noise is 2-D.
+        // is a): skipped, the value unchanged. An axis-aligned plane's refined hit points (the
+        // default, error-bound offsets) are at height exactly 0 in its own frame
+        // (tests/test_plane.cpp), so a marble floor's noise is 2-D.
         if (all(w == T(0))) return near;
         const auto yz01 = cy.lo + cz.hi + seed_, yz11 = cy.hi + cz.hi + seed_;
         return mix_lerp(near,
