@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake ninja-build pkg-config
+  g++ clang cmake ninja-build pkg-config  # clang: the release build; g++: the sanitizer build
   catch2                     # tests (Catch2 v2)
   libcli11-dev               # the programs' command line
   libopenimageio-dev         # whitted::image_io (EXR/PNG)

@@ -42,7 +42,7 @@ Ray<T> aimed_ray(test::Rng& rng, const Vec3<T>& target, T distance, T direction_
 
 TEMPLATE_TEST_CASE("sphere hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Reference u = unit_roundoff<T>();
+    const Reference u = Reference(unit_roundoff<T>());
     test::Rng rng(61);
     ErrorStats stats;
     int undecidable = 0;
@@ -88,7 +88,7 @@ TEMPLATE_TEST_CASE("sphere hit distances stay within the claimed error bound ove
 
 TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Reference u = unit_roundoff<T>();
+    const Reference u = Reference(unit_roundoff<T>());
     test::Rng rng(62);
     ErrorStats stats;
     for (double offset : {1e-4, 1.0, 1e4})
@@ -121,7 +121,7 @@ TEMPLATE_TEST_CASE("plane hit distances stay within the claimed error bound over
 
 TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over magnitude sweeps", "[accuracy][cone]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Reference u = unit_roundoff<T>();
+    const Reference u = Reference(unit_roundoff<T>());
     test::Rng rng(63);
     const Cone<T> cone;
     int checked = 0;
@@ -143,7 +143,7 @@ TEMPLATE_TEST_CASE("cone hit distances stay within the claimed error bound over 
                 const Reference a = d.x * d.x + d.y * d.y - d.z * d.z, hh = o.x * d.x + o.y * d.y - o.z * d.z;
                 const Reference slope = 2 * (a * hr.t + hh);
                 // Grazing hits (|f′| tiny) are the tangent case, tested separately.
-                if (std::fabs(slope) < 1e-3 * (std::fabs(hr.t) + dot(o, o) / std::sqrt(dot(o, o) + 1e-300))) continue;
+                if (std::fabs(slope) < 1e-3L * (std::fabs(hr.t) + dot(o, o) / std::sqrt(dot(o, o) + 1e-300L))) continue;
                 const Reference A = dot(d, d);
                 const Reference H = std::fabs(o.x * d.x) + std::fabs(o.y * d.y) + std::fabs(o.z * d.z);
                 const Reference C = dot(o, o);
@@ -259,7 +259,7 @@ TEMPLATE_TEST_CASE("degenerate rays: parallel, grazing, on the surface, tiny and
     for (double len : {1e-10, 1e-5, 1.0, 1e5, 1e10}) {
         const ShapeHit<T> h = s.intersect({{0, 0, -3}, {0, 0, T(len)}}, infinity<T>());
         REQUIRE(h.hit());
-        CHECK(Reference(h.t) * len == Approx(2.0).epsilon(1e-5));
+        CHECK(Reference(h.t) * Reference(len) == Approx(2.0).epsilon(1e-5));
     }
     // A grazing ray at 1 − 1e-3 of the radius hits twice, close together and symmetric.
     const auto graze = s.spans({{T(0.999), 0, -3}, {0, 0, 1}});
@@ -346,7 +346,7 @@ Reference sphere_bound(const Sphere<Reference>& s, const Ray<Reference>& ray, Re
 /// by at most |∇f|·(δo + |t|·δd).
 template <class T>
 Reference placed_cone_bound(const Transform<Reference>& xf, const Ray<Reference>& world, Reference t) {
-    const Reference u = unit_roundoff<T>();
+    const Reference u = Reference(unit_roundoff<T>());
     const Ray<Reference> local = xf.ray_to_local(world);
     const Vec3<Reference>& o = local.origin;
     const Vec3<Reference>& d = local.direction;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include <whitted/whitted.hpp>
 
@@ -22,9 +23,12 @@ TEST_CASE("rendering a frame allocates nothing after the first", "[render][alloc
     const auto before = diagnostics::heap_allocations();
     for (int frame = 0; frame < 5; ++frame) render(lab.scene, camera, Settings{}, image);
     CHECK(diagnostics::heap_allocations() - before == 0);
-    // The counter works: a vector allocates.
+    // The counter works: a vector allocates. (Its storage escapes, or Clang elides the
+    // allocation, as a new-expression whose memory is never observed may be.)
     const auto probe = diagnostics::heap_allocations();
     std::vector<int> v(10);
+    int* volatile escaped = v.data();
+    (void)escaped;
     CHECK(diagnostics::heap_allocations() - probe >= 1);
 }
 

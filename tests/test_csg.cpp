@@ -88,8 +88,8 @@ Reference first_membership_change(const Solid& solid, const Ray<Reference>& ray,
 template <class T, class Make>
 void check_against_sampling(Make make, unsigned seed) {
     test::Rng rng(seed);
-    const Reference step = 2e-3;
-    const Reference tolerance = std::is_same_v<T, float> ? 2e-4 : 1e-9;
+    const Reference step = 2e-3L;
+    const Reference tolerance = std::is_same_v<T, float> ? 2e-4L : 1e-9L;
     int hits = 0, boundaries_sampling_skipped = 0;
     for (int i = 0; i < 600; ++i) {
         const TreeParameters params = TreeParameters::random(rng).rounded_to<T>();
@@ -109,9 +109,9 @@ void check_against_sampling(Make make, unsigned seed) {
         // Only a boundary pair closer than one sampling step may be missed by the sampling;
         // then the hit must still be a real change of membership.
         if (got.hit() && Reference(got.t) < want) {
-            const Reference t = got.t, eps = 1e-6;
+            const Reference t = Reference(got.t), eps = 1e-6L;
             const bool before = reference.contains(wide.at(t - eps)), after = reference.contains(wide.at(t + eps));
-            const bool thin = first_membership_change(reference, Ray<Reference>{wide.at(t + eps), wide.direction}, step, step * 1e-3) <= step;
+            const bool thin = first_membership_change(reference, Ray<Reference>{wide.at(t + eps), wide.direction}, step, step * 1e-3L) <= step;
             if (before != after || thin) {
                 ++boundaries_sampling_skipped;
                 continue;

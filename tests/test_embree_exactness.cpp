@@ -184,10 +184,10 @@ TEMPLATE_TEST_CASE("hits both scenes agree on are the true nearest hits (long-do
             bool ambiguous = false;
             for (std::size_t k = 0; k < balls.size(); ++k) {
                 const Vec3<T> c = balls[k].shape.center();
-                const L r = balls[k].shape.radius();
-                const L fx = L(o.x) - c.x, fy = L(o.y) - c.y, fz = L(o.z) - c.z;
-                const L a = L(d.x) * d.x + L(d.y) * d.y + L(d.z) * d.z;
-                const L h = fx * d.x + fy * d.y + fz * d.z;
+                const L r = L(balls[k].shape.radius());
+                const L fx = L(o.x) - L(c.x), fy = L(o.y) - L(c.y), fz = L(o.z) - L(c.z);
+                const L a = L(d.x) * L(d.x) + L(d.y) * L(d.y) + L(d.z) * L(d.z);
+                const L h = fx * L(d.x) + fy * L(d.y) + fz * L(d.z);
                 const L disc = h * h - a * (fx * fx + fy * fy + fz * fz - r * r);
                 if (std::fabs(disc) < 1e-3L * a * r * r) ambiguous = true;  // grazes a sphere
                 if (disc < 0) continue;
@@ -198,13 +198,13 @@ TEMPLATE_TEST_CASE("hits both scenes agree on are the true nearest hits (long-do
                 if (t < best) { second = best; best = t; best_index = k; }
                 else if (t < second) second = t;
             }
-            if (ambiguous || (second - best) < 1e-3L * scale) continue;
+            if (ambiguous || (second - best) < 1e-3L * L(scale)) continue;
             ++decided;
             const SceneHit<T> a = copy.intersect({o, d}), b = embree.intersect({o, d});
             const bool oracle_hit = best < std::numeric_limits<L>::infinity();
             wrong += a.hit() != oracle_hit || b.hit() != oracle_hit ||
                      (oracle_hit && (a.object_index != best_index || b.object_index != best_index ||
-                                     std::fabs(L(a.t) - best) > 1e-3L * scale));
+                                     std::fabs(L(a.t) - best) > 1e-3L * L(scale)));
         }
         INFO("scale " << scale << ": " << decided << " rays decided");
         CHECK(decided > 2000);

@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
+#include <vector>
 
 #include <whitted/shape/csg_tree.hpp>
 #include <whitted/whitted.hpp>
@@ -58,6 +62,34 @@ TEST_CASE("packet pow is as accurate as float evaluation of y·log2 x allows", "
     CHECK(all(pow_packet(zero, zero) == one));
     CHECK(all(pow_packet(P(0.3f), zero) == one));
     CHECK(all(pow_packet(one, P(120.0f)) == one));
+}
+
+TEMPLATE_TEST_CASE("packet copysign is std::copysign lane for lane, signed zeros, infinities and NaNs too", "[packet]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    using P = Packet<T>;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    const std::vector<T> specials = {T(0), -T(0), T(1), T(-1), T(2.5), T(-1e-30), std::numeric_limits<T>::denorm_min(),
+                                     -std::numeric_limits<T>::max(), inf, -inf, nan, -nan};
+    auto bits = [](T x) {
+        std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t> b;
+        std::memcpy(&b, &x, sizeof b);
+        return b;
+    };
+    // Every magnitude with every sign, the pairs packed lane after lane.
+    std::vector<T> magnitudes, signs;
+    for (T m : specials)
+        for (T sign : specials) magnitudes.push_back(m), signs.push_back(sign);
+    while (magnitudes.size() % std::size_t(Lanes<P>::size) != 0) magnitudes.push_back(T(3)), signs.push_back(-T(0));
+    for (std::size_t first = 0; first < magnitudes.size(); first += std::size_t(Lanes<P>::size)) {
+        const P r = lane_copysign(packet_of<P>(magnitudes, first), packet_of<P>(signs, first));
+        for (int i = 0; i < Lanes<P>::size; ++i) {
+            const std::size_t k = first + std::size_t(i);
+            INFO("copysign(" << magnitudes[k] << ", " << signs[k] << ")");
+            CHECK(bits(T(r[i])) == bits(std::copysign(magnitudes[k], signs[k])));
+            CHECK(bits(lane_copysign(magnitudes[k], signs[k])) == bits(std::copysign(magnitudes[k], signs[k])));
+        }
+    }
 }
 
 TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-finite lanes too", "[packet][noise]",
@@ -247,7 +279,7 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
         bool has_lane_code = LaneSpanned<S, P>;  // a placed shape only if what it places is
         if constexpr (requires { shape.traced_over_lanes(); }) has_lane_code = shape.traced_over_lanes();
         CHECK(has_lane_code == lane_code);
-        const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200 * Lanes<P>::size / 8);
+        const std::vector<Ray<T>> rays = probing_rays<T>(rng, 1200);  // whole packets at 2, 4, 8 or 16 lanes
         int hits = 0;
         for (std::size_t first = 0; first + std::size_t(Lanes<P>::size) <= rays.size(); first += std::size_t(Lanes<P>::size)) {
             const Ray<P> packet = gather_ray<P>([&](int i) { return rays[first + std::size_t(i)]; });

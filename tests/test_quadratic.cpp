@@ -28,7 +28,7 @@ TEMPLATE_TEST_CASE("quadratic roots of well separated equations are accurate to 
         const T h = -a * (r0 + r1) / T(2);
         const T c = a * r0 * r1;
         // Reference roots of the rounded coefficients, in long double.
-        const Reference A = a, H = h, C = c;
+        const Reference A = Reference(a), H = Reference(h), C = Reference(c);
         const Reference disc = H * H - A * C;
         REQUIRE(disc > 0);
         const Reference q = -(H + std::copysign(std::sqrt(disc), H));

@@ -72,7 +72,9 @@ TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit ve
         ++hits;
         const Vec3<T> p = ray.at(h.t);
         const test::Reference distance = length(test::widen(p) - test::widen(s.center()));
-        CHECK(std::fabs(distance - s.radius()) <= tolerance * (s.radius() + length(ray.origin - s.center())));
+        using test::Reference;
+        CHECK(std::fabs(distance - Reference(s.radius())) <=
+              Reference(tolerance) * (Reference(s.radius()) + Reference(length(ray.origin - s.center()))));
         const Vec3<T> n = s.normal(p);
         CHECK(length(n) == Approx(1.0).epsilon(1e-5));
         CHECK(dot(n, normalize(p - s.center())) == Approx(1.0).epsilon(1e-5));

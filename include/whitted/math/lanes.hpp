@@ -278,6 +278,21 @@ WHITTED_LANE_INLINE To lane_bit_cast(const From& from) {
     return to;
 }
 
+/// `magnitude` with the sign bit of `sign`, for scalars and packets alike. Packets by their
+/// bits: std::experimental's copysign does not compile with Clang 14 for 4-float (SSE) packets
+/// (its sign mask is a constexpr variable initialised by a non-constant expression).
+template <class V>
+WHITTED_LANE_INLINE V lane_copysign(const V& magnitude, const V& sign) {
+    if constexpr (is_packet_v<V>) {
+        using T = typename Lanes<V>::Scalar;
+        using Bits = stdx::rebind_simd_t<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>, V>;
+        const Bits sign_bit(typename Bits::value_type(1) << (8 * sizeof(T) - 1));
+        return lane_bit_cast<V>((lane_bit_cast<Bits>(magnitude) & ~sign_bit) | (lane_bit_cast<Bits>(sign) & sign_bit));
+    } else {
+        return std::copysign(magnitude, sign);
+    }
+}
+
 /// sin over lanes. Float packets: reduced to [−π/2, π/2] (Cody–Waite 2π in two parts, exact for
 /// |x| < 2^12) and a degree-11 Taylor polynomial, within 2e-7 of std::sin; std::experimental's
 /// own sin trips the GCC warning above in its out-of-line body. Double packets: std::sin per

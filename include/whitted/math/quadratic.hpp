@@ -37,7 +37,6 @@ WHITTED_LANE_INLINE T discriminant(T a, T h, T c) {
 /// packet's lanes get exactly the scalar answer.
 template <class T>
 WHITTED_LANE_INLINE QuadraticRoots<T> solve_quadratic(T a, T h, T c) {
-    using std::copysign;
     using S = typename Lanes<T>::Scalar;
     const T disc = discriminant(a, h, c);
     const T inf(infinity<S>());
@@ -46,7 +45,7 @@ WHITTED_LANE_INLINE QuadraticRoots<T> solve_quadratic(T a, T h, T c) {
     const MaskOf<T> linear = a == S(0);
     const T t_linear = -c / (S(2) * h);
     const MaskOf<T> two_roots = disc >= S(0);
-    const T q = -(h + copysign(lane_sqrt(select(two_roots, disc, T(S(0)))), h));
+    const T q = -(h + lane_copysign(lane_sqrt(select(two_roots, disc, T(S(0)))), h));
     // q = 0 means h = 0 and disc = 0, so c = 0: a double root at zero.
     const MaskOf<T> double_zero = q == S(0);
     const T t0 = q / a;

@@ -63,7 +63,6 @@ public:
 private:
     template <class U>
     WHITTED_LANE_INLINE QuadraticRoots<U> direct_roots(const Ray<U>& ray) const {
-        using std::copysign;
         using std::sqrt;
         // With f = o − c: a = d·d, h = f·d, c = f·f − r². The discriminant h² − a·c is computed
         // as a·(r² − |l|²), l = f − (h/a)·d being the vector from the centre to the point of the
@@ -90,7 +89,7 @@ private:
         r.real = disc >= T(0);
         if (none(r.real)) return r;  // a packet goes on while any lane meets the sphere
         const U c = ff - radius_ * radius_;
-        const U q = -(h + copysign(lane_sqrt(disc), h));
+        const U q = -(h + lane_copysign(lane_sqrt(disc), h));
         const U t0 = q / a;
         const U t1 = select(q != T(0), c / q, t0);
         const U inf(infinity<T>());
