@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -71,16 +71,13 @@ TEMPLATE_TEST_CASE("packet copysign is std::copysign lane for lane, signed zeros
     const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
     const std::vector<T> specials = {T(0), -T(0), T(1), T(-1), T(2.5), T(-1e-30), std::numeric_limits<T>::denorm_min(),
                                      -std::numeric_limits<T>::max(), inf, -inf, nan, -nan};
-    auto bits = [](T x) {
-        std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t> b;
-        std::memcpy(&b, &x, sizeof b);
-        return b;
-    };
-    // Every magnitude with every sign, the pairs packed lane after lane.
+    auto bits = [](T x) { return std::bit_cast<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>(x); };
+    // Every magnitude with every sign, the pairs packed lane after lane: 144 fill whole packets
+    // of 2, 4, 8 or 16 lanes.
     std::vector<T> magnitudes, signs;
     for (T m : specials)
         for (T sign : specials) magnitudes.push_back(m), signs.push_back(sign);
-    while (magnitudes.size() % std::size_t(Lanes<P>::size) != 0) magnitudes.push_back(T(3)), signs.push_back(-T(0));
+    REQUIRE(magnitudes.size() % std::size_t(Lanes<P>::size) == 0);
     for (std::size_t first = 0; first < magnitudes.size(); first += std::size_t(Lanes<P>::size)) {
         const P r = lane_copysign(packet_of<P>(magnitudes, first), packet_of<P>(signs, first));
         for (int i = 0; i < Lanes<P>::size; ++i) {

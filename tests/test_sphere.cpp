@@ -58,6 +58,7 @@ TEMPLATE_TEST_CASE("spheres behind the ray or beyond tmax are not hit", "[sphere
 
 TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit vectors", "[sphere]", WHITTED_TEST_SCALARS) {
     using T = TestType;
+    using test::Reference;
     test::Rng rng(4);
     const T tolerance = T(64) * std::numeric_limits<T>::epsilon();
     int hits = 0;
@@ -71,8 +72,7 @@ TEMPLATE_TEST_CASE("random hits lie on the sphere and normals are radial unit ve
         if (!h.hit()) continue;
         ++hits;
         const Vec3<T> p = ray.at(h.t);
-        const test::Reference distance = length(test::widen(p) - test::widen(s.center()));
-        using test::Reference;
+        const Reference distance = length(test::widen(p) - test::widen(s.center()));
         CHECK(std::fabs(distance - Reference(s.radius())) <=
               Reference(tolerance) * (Reference(s.radius()) + Reference(length(ray.origin - s.center()))));
         const Vec3<T> n = s.normal(p);
