@@ -26,14 +26,15 @@ const Spheres& spheres(std::size_t n) {
     return *slot;
 }
 
-Settings primary_and_shadow() {
+Settings primary_and_shadow(bool shadows = true) {
     Settings s;
     s.reflections = false;
+    s.shadows = shadows;
     return s;
 }
 
 template <class SceneT>
-void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig, bool packets = true) {
+void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig, bool packets = true, bool shadows = true) {
     Image image(640, 480);
     const Camera<T> camera = rig.camera(T(640) / T(480));
     std::vector<RayCounter> counters;
@@ -41,7 +42,7 @@ void frame(benchmark::State& state, const SceneT& scene, const OrbitRig<T>& rig,
     RenderOptions options;
     options.packets = packets;
     for (auto _ : state) {
-        render(scene, camera, primary_and_shadow(), image, options, &counters);
+        render(scene, camera, primary_and_shadow(shadows), image, options, &counters);
         for (const auto& c : counters) total += c;
         benchmark::ClobberMemory();
     }
@@ -68,6 +69,15 @@ void BM_SpheresEmbreeWidth(benchmark::State& state) {
     const Spheres& lab = spheres(n);
     const Accelerated embree(lab.scene);
     frame(state, embree, lab.rig, state.range(1) != 0);
+}
+
+/// BM_SpheresEmbreeWidth split by ray kind: arguments N, packets, shadows (0: primary rays only).
+/// The frame with shadows less the frame without is what the shadow rays cost, so packets' gain
+/// on each kind of ray is a ratio of two differences measured in one run.
+void BM_SpheresEmbreeRayKinds(benchmark::State& state) {
+    const Spheres& lab = spheres(std::size_t(state.range(0)));
+    const Accelerated embree(lab.scene);
+    frame(state, embree, lab.rig, state.range(1) != 0, state.range(2) != 0);
 }
 
 void BM_SpheresEmbreeBuild(benchmark::State& state) {
@@ -103,5 +113,6 @@ BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, double)->Arg(100000)->Unit(benchma
 BENCHMARK(BM_SpheresBruteFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeWidth)->ArgNames({"n", "packets"})->ArgsProduct({{100000, 1000000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpheresEmbreeRayKinds)->ArgNames({"n", "packets", "shadows"})->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeBuild)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
