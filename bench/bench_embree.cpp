@@ -71,13 +71,13 @@ void BM_SpheresEmbreeWidth(benchmark::State& state) {
     frame(state, embree, lab.rig, state.range(1) != 0);
 }
 
-/// BM_SpheresEmbreeWidth split by ray kind: arguments N, packets, shadows (0: primary rays only).
-/// The frame with shadows less the frame without is what the shadow rays cost, so packets' gain
-/// on each kind of ray is a ratio of two differences measured in one run.
-void BM_SpheresEmbreeRayKinds(benchmark::State& state) {
+/// BM_SpheresEmbreeWidth's frame without its shadow rays (arguments N, packets). Run beside it
+/// (--benchmark_filter='SpheresEmbree(Width|Primary)'), the difference of the two frames is what
+/// the shadow rays cost, so packets' gain on each kind of ray is a ratio from one run.
+void BM_SpheresEmbreePrimary(benchmark::State& state) {
     const Spheres& lab = spheres(std::size_t(state.range(0)));
     const Accelerated embree(lab.scene);
-    frame(state, embree, lab.rig, state.range(1) != 0, state.range(2) != 0);
+    frame(state, embree, lab.rig, state.range(1) != 0, false);
 }
 
 void BM_SpheresEmbreeBuild(benchmark::State& state) {
@@ -113,6 +113,6 @@ BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, double)->Arg(100000)->Unit(benchma
 BENCHMARK(BM_SpheresBruteFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeWidth)->ArgNames({"n", "packets"})->ArgsProduct({{100000, 1000000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SpheresEmbreeRayKinds)->ArgNames({"n", "packets", "shadows"})->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SpheresEmbreePrimary)->ArgNames({"n", "packets"})->ArgsProduct({{100000, 1000000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeBuild)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
