@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   g++ clang cmake ninja-build pkg-config  # clang: the release build; g++: the sanitizer build
+  libc++-14-dev libc++abi-14-dev          # the core tests on libc++
+  g++-aarch64-linux-gnu qemu-user         # the core tests for AArch64, run under emulation
   catch2                     # tests (Catch2 v2)
   libcli11-dev               # the programs' command line
   libopenimageio-dev         # whitted::image_io (EXR/PNG)

@@ -1,6 +1,18 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# Debian's Catch2WithMain is a library built for the host's libstdc++; builds with another
+# standard library or for another architecture compile Catch2's main themselves.
+option(WHITTED_CATCH_MAIN_FROM_SOURCE "Compile Catch2's main with this build's toolchain" OFF)
+if(WHITTED_CATCH_MAIN_FROM_SOURCE)
+    add_library(whitted_catch_main STATIC catch_main.cpp)
+    target_link_libraries(whitted_catch_main PUBLIC Catch2::Catch2)
+    target_compile_features(whitted_catch_main PUBLIC cxx_std_20)  # as the tests: Catch2 sees string_view
+    set(whitted_catch_main whitted_catch_main)
+else()
+    set(whitted_catch_main Catch2::Catch2WithMain)
+endif()
+
 # Core tests: no dependency beyond the core headers.
 add_executable(whitted-tests
     test_main_helpers.hpp
@@ -22,26 +34,40 @@ add_executable(whitted-tests
     test_frames_and_regions.cpp
     test_ray_cone.cpp
     test_csg_tree.cpp)
-target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
+
+# Builds for another standard library or architecture draw the lab's pictures and compare them
+# with the same program built by the host's compiler for x86-64 (tests/portable).
+option(WHITTED_PICTURES_AGAINST_HOST "Test that this build's pictures agree with the host's x86-64 build" OFF)
+if(WHITTED_PICTURES_AGAINST_HOST)
+    add_executable(whitted-lab-pictures portable/lab_pictures.cpp)
+    target_link_libraries(whitted-lab-pictures PRIVATE whitted::whitted whitted_scenes whitted_project_options)
+    set(WHITTED_HOST_CXX g++ CACHE STRING "The host's C++ compiler, for the reference pictures")
+    string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+    add_test(NAME "core: the lab's pictures agree with the host's x86-64 build within 2/255"
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:whitted-lab-pictures> "-DEMULATOR=${emulator}"
+            -DHOST_CXX=${WHITTED_HOST_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/portable-pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_pictures.cmake)
+endif()
 
 # The allocation counter exists only in builds without sanitizers (release, debug).
 if(TARGET whitted_allocation_counter)
     add_executable(whitted-allocation-tests test_allocations.cpp)
     target_link_libraries(whitted-allocation-tests PRIVATE whitted::whitted whitted_scenes whitted_allocation_counter
-        Catch2::Catch2WithMain whitted_project_options)
+        ${whitted_catch_main} whitted_project_options)
     catch_discover_tests(whitted-allocation-tests TEST_PREFIX "allocations: ")
 endif()
 
 if(TARGET whitted::image_io)
     add_executable(whitted-io-tests test_image_io.cpp)
-    target_link_libraries(whitted-io-tests PRIVATE whitted::image_io Catch2::Catch2WithMain whitted_project_options)
+    target_link_libraries(whitted-io-tests PRIVATE whitted::image_io ${whitted_catch_main} whitted_project_options)
     catch_discover_tests(whitted-io-tests TEST_PREFIX "io: ")
 endif()
 
 if(TARGET whitted::embree)
     add_executable(whitted-embree-tests test_embree.cpp test_embree_exactness.cpp embree_sweep.hpp)
-    target_link_libraries(whitted-embree-tests PRIVATE whitted::embree whitted_scenes Catch2::Catch2WithMain whitted_project_options)
+    target_link_libraries(whitted-embree-tests PRIVATE whitted::embree whitted_scenes ${whitted_catch_main} whitted_project_options)
     catch_discover_tests(whitted-embree-tests TEST_PREFIX "embree: ")
 endif()
 
@@ -147,7 +173,7 @@ add_test(NAME "readme: the library example is examples/hello/hello.cpp verbatim"
 
 if(TARGET whitted::scene_file)
     add_executable(whitted-scene-file-tests test_scene_file.cpp)
-    target_link_libraries(whitted-scene-file-tests PRIVATE whitted::scene_file whitted_scenes Catch2::Catch2WithMain
+    target_link_libraries(whitted-scene-file-tests PRIVATE whitted::scene_file whitted_scenes ${whitted_catch_main}
         whitted_project_options)
     # What the fuzzer found stays tested (tests/fuzz/run.sh fuzzes): its corpus is replayed through
     # the loader, builder and tracer by a case of this binary, in every build (the sanitizer

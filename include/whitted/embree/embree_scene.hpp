@@ -551,7 +551,7 @@ private:
     void test_lanes(const Shape& shape, std::uint32_t object_index, const Ray<Packet<T>>& rays, T* limits, Query* queries,
                     const MaskOf<Packet<T>>& lanes, Update&& update) const {
         using P = Packet<T>;
-        const P limit(limits, stdx::vector_aligned);
+        const P limit = load_lanes<P>(limits);
         const PacketHit<P> h = intersect_packet(shape, rays, select(lanes, limit, P(-infinity<T>())), lanes);
         const auto hit_lanes = lanes && h.t < infinity<T>();
         if (none(hit_lanes)) return;

@@ -218,7 +218,7 @@ private:
             // and a sign flip look, in the sign bit: shifted there, not extracted and compared.
             using Int = typename Lanes<V>::Int;
             const Int b3 = to_signed<V>(hash), b2 = b3 << 1, b1 = b3 << 2, b0 = b3 << 3;
-            auto sign_set = [](const Int& sign_bit) { return stdx::__proposed::static_simd_cast<V>(sign_bit < 0); };
+            auto sign_set = [](const Int& sign_bit) { return mask_as<V>(sign_bit < 0); };
             const Int sign_only(std::numeric_limits<std::int32_t>::min());
             auto signed_by = [&](const V& a, const Int& sign_bit) {
                 return lane_bit_cast<V>(lane_bit_cast<Int>(a) ^ (sign_bit & sign_only));

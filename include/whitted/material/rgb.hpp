@@ -70,7 +70,7 @@ template <class P>
 P max_channel(const Rgb<P>& c)
     requires is_packet_v<P>
 {
-    return stdx::max(c.r, stdx::max(c.g, c.b));
+    return lane_max(c.r, lane_max(c.g, c.b));
 }
 
 }  // namespace whitted

@@ -26,8 +26,8 @@ P pow_packet(const P& x, const P& y)
     P exponent = to_real<P>(((bits >> 23) & 0xff) - 127);
     P m = lane_bit_cast<P>((bits & 0x007fffff) | 0x3f800000);  // in [1, 2)
     const auto high = m > 1.41421356f;
-    where(high, m) = m * 0.5f;
-    where(high, exponent) = exponent + 1.0f;
+    m = select(high, m * 0.5f, m);
+    exponent = select(high, exponent + 1.0f, exponent);
     const P s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
     const P series = s * (2.0f + s2 * (2.0f / 3.0f + s2 * (2.0f / 5.0f + s2 * (2.0f / 7.0f + s2 * (2.0f / 9.0f)))));
     const P log2x = exponent + series * 1.44269504088896341f;
@@ -43,11 +43,11 @@ P pow_packet(const P& x, const P& y)
     const P e = 1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f + g * (1.0f / 120.0f + g * (1.0f / 720.0f + g * (1.0f / 5040.0f)))))));
     const P scale = lane_bit_cast<P>((to_int(n) + 127) << 23);
     P result = e * scale;
-    where(undefined, result) = std::numeric_limits<float>::quiet_NaN();
+    result = select(undefined, P(std::numeric_limits<float>::quiet_NaN()), result);
     // Exact special cases: x = 0 gives 0 (y > 0) or 1 (y = 0), and anything to the power 0 is 1.
-    where(x == 0.0f, result) = 0.0f;
-    where(y == 0.0f, result) = 1.0f;
-    where(z <= -126.0f, result) = 0.0f;  // below float's normal range: the term is negligible
+    result = select(x == 0.0f, P(0.0f), result);
+    result = select(y == 0.0f, P(1.0f), result);
+    result = select(z <= -126.0f, P(0.0f), result);  // below float's normal range: the term is negligible
     return result;
 }
 

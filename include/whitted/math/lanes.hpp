@@ -1,42 +1,53 @@
 #pragma once
 // Lanes: the scalar types the geometry and noise code is written for. A "lane type" V is either
-// a plain floating-point scalar (float, double: one lane) or a SIMD packet of them
-// (`Packet<T>`, std::experimental::native_simd: 8 floats with AVX2, 16 with AVX-512). Code that
-// is written with `select`, `any`, `to_int` and the std:: maths functions found by ADL compiles
-// for both, so the packet path and the scalar path are one implementation.
+// a plain floating-point scalar (float, double: one lane) or a SIMD packet of them (`Packet<T>`:
+// 4 floats with SSE or NEON, 8 with AVX2, 16 with AVX-512). Code written in the vocabulary below
+// (`select`, `any`, `lane_fma`, `to_int`, ...) compiles for both, so the packet path and the
+// scalar path are one implementation.
 //
 // `Lanes<V>` names what goes with a lane type: its scalar, its mask (bool for scalars), and the
 // integer lanes of the same width that hashing needs.
+//
+// The packets come from a backend chosen here at compile time, and only here: the standard
+// library's std::experimental::simd where it has one (libstdc++), the portable backend of plain
+// arrays elsewhere (libc++, MSVC), or everywhere when WHITTED_LANES_PORTABLE is defined. No
+// other header names a backend.
 
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <experimental/simd>
-#include <immintrin.h>
 #include <type_traits>
+#include <version>
 
+#include "lanes/attributes.hpp"
 #include "scalar.hpp"
 
-// Packet helpers are tiny but take and return whole registers; GCC's inliner gives up on them
-// inside the large packet functions, and a call then passes every operand through memory
-// (measured: a non-inlined select was 17 % of a packet frame).
-#define WHITTED_LANE_INLINE [[gnu::always_inline]] inline
+#if !defined(WHITTED_LANES_PORTABLE) && defined(__GLIBCXX__) && __has_include(<experimental/simd>)
+#include <experimental/simd>
+#endif
+#if !defined(WHITTED_LANES_PORTABLE) && defined(__cpp_lib_experimental_parallel_simd)
+#define WHITTED_LANES_STD_SIMD 1
+#include "lanes/std_simd_backend.hpp"
+#else
+#define WHITTED_LANES_STD_SIMD 0
+#include "lanes/portable_backend.hpp"
+#endif
 
 namespace whitted {
-
-namespace stdx = std::experimental;
 
 #ifdef WHITTED_PACKET_WIDTH
 /// A packet of a fixed number of lanes, chosen at configure time (measured in bench/).
 template <class T>
-using Packet = stdx::simd<T, stdx::simd_abi::deduce_t<T, WHITTED_PACKET_WIDTH>>;
+using Packet = lane_backend::FixedPacket<T, WHITTED_PACKET_WIDTH>;
 #else
 /// The widest packet the target's vector unit holds natively.
 template <class T>
-using Packet = stdx::native_simd<T>;
+using Packet = lane_backend::NativePacket<T>;
 #endif
+
+/// The lane backend in use, for programs to say which lanes they run on.
+inline constexpr const char* lane_backend_name = lane_backend::name;
 
 template <class V>
 struct Lanes {
@@ -44,20 +55,15 @@ struct Lanes {
     using Mask = bool;
     using Int = std::int32_t;
     using UInt = std::uint32_t;
+    using Bits = std::conditional_t<sizeof(V) == 4, std::uint32_t, std::uint64_t>;
     static constexpr int size = 1;
 };
-
-template <class T, class Abi>
-struct Lanes<stdx::simd<T, Abi>> {
-    using Scalar = T;
-    using Mask = stdx::simd_mask<T, Abi>;
-    using Int = stdx::rebind_simd_t<std::int32_t, stdx::simd<T, Abi>>;
-    using UInt = stdx::rebind_simd_t<std::uint32_t, stdx::simd<T, Abi>>;
-    static constexpr int size = int(stdx::simd_size_v<T, Abi>);
-};
+template <class V>
+    requires lane_backend::is_packet<V>
+struct Lanes<V> : lane_backend::Traits<V> {};
 
 template <class V>
-inline constexpr bool is_packet_v = stdx::is_simd_v<V>;
+inline constexpr bool is_packet_v = lane_backend::is_packet<V>;
 
 template <class V>
 using MaskOf = typename Lanes<V>::Mask;
@@ -70,18 +76,28 @@ using ScalarOf = typename Lanes<P>::Scalar;
 constexpr bool any(bool m) { return m; }
 constexpr bool all(bool m) { return m; }
 constexpr bool none(bool m) { return !m; }
-template <class T, class Abi>
-WHITTED_LANE_INLINE bool any(const stdx::simd_mask<T, Abi>& m) { return stdx::any_of(m); }
-template <class T, class Abi>
-WHITTED_LANE_INLINE bool all(const stdx::simd_mask<T, Abi>& m) { return stdx::all_of(m); }
-template <class T, class Abi>
-WHITTED_LANE_INLINE bool none(const stdx::simd_mask<T, Abi>& m) { return stdx::none_of(m); }
+template <class M>
+    requires lane_backend::is_mask<M>
+WHITTED_LANE_INLINE bool any(const M& m) { return lane_backend::any(m); }
+template <class M>
+    requires lane_backend::is_mask<M>
+WHITTED_LANE_INLINE bool all(const M& m) { return lane_backend::all(m); }
+template <class M>
+    requires lane_backend::is_mask<M>
+WHITTED_LANE_INLINE bool none(const M& m) { return lane_backend::none(m); }
 
 /// a || b for scalars, lane-wise a | b for masks.
 template <class M>
 WHITTED_LANE_INLINE M either(const M& a, const M& b) {
     if constexpr (std::is_same_v<M, bool>) return a || b;
     else return a | b;
+}
+
+/// A mask of one lane type (integer lanes, say) as the mask of lane type V of the same width.
+template <class V, class M>
+WHITTED_LANE_INLINE MaskOf<V> mask_as(const M& m) {
+    if constexpr (std::is_same_v<M, bool>) return m;
+    else return lane_backend::convert_mask<MaskOf<V>>(m);
 }
 
 /// Lane i of a lane type, a mask or an integer lane (a scalar is its own lane 0).
@@ -108,7 +124,7 @@ WHITTED_LANE_INLINE auto lane_flags(const M& m) {
         return std::array<bool, 1>{m};
     } else {
         std::array<bool, M::size()> flags;
-        m.copy_to(flags.data(), stdx::element_aligned);
+        lane_backend::store_mask(m, flags.data());
         return flags;
     }
 }
@@ -117,33 +133,61 @@ WHITTED_LANE_INLINE auto lane_flags(const M& m) {
 template <class M>
 WHITTED_LANE_INLINE int first_lane(const M& m) {
     if constexpr (std::is_same_v<M, bool>) return 0;
-    else return stdx::find_first_set(m);
+    else return lane_backend::first_set(m);
 }
 
 /// How many lanes of a mask are set.
 template <class M>
 WHITTED_LANE_INLINE int lane_count(const M& m) {
     if constexpr (std::is_same_v<M, bool>) return m ? 1 : 0;
-    else return stdx::popcount(m);
+    else return lane_backend::popcount(m);
 }
 
 /// Lane-wise `m ? a : b` for packets (the scalar overload lives in scalar.hpp).
-template <class T, class Abi>
-WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a,
-                          const stdx::simd<T, Abi>& b) {
-    stdx::simd<T, Abi> r = b;
-    where(m, r) = a;
-    return r;
+template <class P>
+    requires lane_backend::is_packet<P>
+WHITTED_LANE_INLINE P select(const MaskOf<P>& m, const P& a, const P& b) {
+    return lane_backend::select(m, a, b);
 }
 
-/// |x| for scalars and packets alike. Packet code calls this, never `fabs`: GCC 12's
-/// std::experimental::fabs takes each lane's fabs one at a time (its generic math fallback),
-/// while its abs clears the sign bits in one instruction (measured: the lane-by-lane form was
-/// a third of a plane's span test in a profile of lab-full, docs/performance.md).
+// --- lanes to and from memory ---------------------------------------------------------------
+
+/// Stores every lane of v to `to`, aligned to the packet's size (a scalar: *to = v).
+template <class V>
+WHITTED_LANE_INLINE void store_lanes(const V& v, ScalarOf<V>* to) {
+    if constexpr (is_packet_v<V>) lane_backend::store(v, to);
+    else *to = v;
+}
+
+/// The lanes at `from`, aligned to the packet's size.
+template <class V>
+WHITTED_LANE_INLINE V load_lanes(const ScalarOf<V>* from) {
+    if constexpr (is_packet_v<V>) return lane_backend::load<V>(from);
+    else return *from;
+}
+
+// --- arithmetic ------------------------------------------------------------------------------
+
+/// |x| for scalars and packets alike. Packet code calls this, never `fabs` (libstdc++'s packet
+/// fabs runs lane by lane).
 template <class V>
 WHITTED_LANE_INLINE V lane_abs(const V& x) {
-    if constexpr (is_packet_v<V>) return stdx::abs(x);
+    if constexpr (is_packet_v<V>) return lane_backend::abs(x);
     else return std::fabs(x);
+}
+
+/// The larger of a and b, lane by lane; b where a lane is NaN in either (the vector units'
+/// max rule, one instruction; fmax's NaN rule costs a library call per lane in libstdc++).
+template <class V>
+WHITTED_LANE_INLINE V lane_max(const V& a, const V& b) {
+    if constexpr (is_packet_v<V>) return lane_backend::max(a, b);
+    else return a > b ? a : b;
+}
+/// The smaller of a and b, lane by lane; b where a lane is NaN in either.
+template <class V>
+WHITTED_LANE_INLINE V lane_min(const V& a, const V& b) {
+    if constexpr (is_packet_v<V>) return lane_backend::min(a, b);
+    else return a < b ? a : b;
 }
 
 /// x clamped to [0, 1] (NaN gives 0), for scalars and packets alike.
@@ -158,11 +202,10 @@ WHITTED_LANE_INLINE V lane_clamp01(const V& x) {
 //
 // whitted::whitted compiles with -ffp-contract=off (the same code must round the same way
 // wherever it is inlined), so the compiler fuses nothing by itself; the hot sums (the noise's
-// interpolations, the octave sums) ask for it. std::experimental's fma runs lane by lane, hence
-// the intrinsics. Where the target has no FMA unit (no FP_FAST_FMAF), both the scalar and the
-// packet form are a·b + c, so they still agree with each other.
+// interpolations, the octave sums) ask for it. Where the target has no FMA unit, both the scalar
+// and the packet form of lane_fma are a·b + c, so they still agree with each other.
 
-#if defined(__FMA__) || defined(__AVX512F__)
+#if defined(__FMA__) || defined(__AVX512F__) || defined(__aarch64__) || defined(_M_ARM64)
 #define WHITTED_HAVE_FMA 1
 #else
 #define WHITTED_HAVE_FMA 0
@@ -172,29 +215,8 @@ WHITTED_LANE_INLINE V lane_clamp01(const V& x) {
 template <class V>
 WHITTED_LANE_INLINE V lane_fma(const V& a, const V& b, const V& c) {
 #if WHITTED_HAVE_FMA
-    if constexpr (!is_packet_v<V>) {
-        return std::fma(a, b, c);
-    } else {
-        using T = typename Lanes<V>::Scalar;
-        constexpr std::size_t bytes = sizeof(T) * std::size_t(Lanes<V>::size);
-#if defined(__AVX512F__)
-        if constexpr (bytes == 64 && std::is_same_v<T, float>)
-            return V(_mm512_fmadd_ps(static_cast<__m512>(a), static_cast<__m512>(b), static_cast<__m512>(c)));
-        else if constexpr (bytes == 64 && std::is_same_v<T, double>)
-            return V(_mm512_fmadd_pd(static_cast<__m512d>(a), static_cast<__m512d>(b), static_cast<__m512d>(c)));
-        else
-#endif
-        if constexpr (bytes == 32 && std::is_same_v<T, float>)
-            return V(_mm256_fmadd_ps(static_cast<__m256>(a), static_cast<__m256>(b), static_cast<__m256>(c)));
-        else if constexpr (bytes == 32 && std::is_same_v<T, double>)
-            return V(_mm256_fmadd_pd(static_cast<__m256d>(a), static_cast<__m256d>(b), static_cast<__m256d>(c)));
-        else if constexpr (bytes == 16 && std::is_same_v<T, float>)
-            return V(_mm_fmadd_ps(static_cast<__m128>(a), static_cast<__m128>(b), static_cast<__m128>(c)));
-        else if constexpr (bytes == 16 && std::is_same_v<T, double>)
-            return V(_mm_fmadd_pd(static_cast<__m128d>(a), static_cast<__m128d>(b), static_cast<__m128d>(c)));
-        else
-            return V([&](auto i) { return std::fma(T(a[i]), T(b[i]), T(c[i])); });
-    }
+    if constexpr (!is_packet_v<V>) return std::fma(a, b, c);
+    else return lane_backend::fma(a, b, c);
 #else
     return a * b + c;
 #endif
@@ -205,68 +227,48 @@ WHITTED_LANE_INLINE V lane_fma(const V& a, const V& b, const V& c) {
 /// lane_fma, which is a·b + c where the target cannot fuse.
 template <class V>
 WHITTED_LANE_INLINE V exact_fma(const V& a, const V& b, const V& c) {
-    if constexpr (!is_packet_v<V>) {
-        return std::fma(a, b, c);
-    } else {
-#if WHITTED_HAVE_FMA
-        return lane_fma(a, b, c);
-#else
-        using T = typename Lanes<V>::Scalar;
-        return V([&](auto i) { return std::fma(T(a[i]), T(b[i]), T(c[i])); });
-#endif
-    }
+    if constexpr (!is_packet_v<V>) return std::fma(a, b, c);
+    else return lane_backend::fma(a, b, c);
 }
-
-// --- conversions between real and integer lanes ---------------------------------------------
-//
-// GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined"
-// register that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no
-// defect of ours and is silenced for these wrappers only. Packet code calls them rather than
-// std::experimental's functions directly.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#if !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 
 template <class V>
 WHITTED_LANE_INLINE V lane_sqrt(const V& x) {
-    using std::sqrt;
-    return sqrt(x);
+    if constexpr (is_packet_v<V>) return lane_backend::sqrt(x);
+    else return std::sqrt(x);
 }
 
 template <class V>
 WHITTED_LANE_INLINE V lane_floor(const V& x) {
-    using std::floor;
-    return floor(x);
+    if constexpr (is_packet_v<V>) return lane_backend::floor(x);
+    else return std::floor(x);
 }
+
+// --- conversions between real and integer lanes ---------------------------------------------
 
 /// Truncation to 32-bit integer lanes; the caller keeps |x| < 2^31.
 template <class V>
 WHITTED_LANE_INLINE typename Lanes<V>::Int to_int(const V& x) {
-    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(x);
+    if constexpr (is_packet_v<V>) return lane_backend::convert<typename Lanes<V>::Int>(x);
     else return static_cast<std::int32_t>(x);
 }
 
 template <class V>
 WHITTED_LANE_INLINE V to_real(const typename Lanes<V>::Int& i) {
-    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<V>(i);
+    if constexpr (is_packet_v<V>) return lane_backend::convert<V>(i);
     else return static_cast<V>(i);
 }
 
 template <class V>
 WHITTED_LANE_INLINE typename Lanes<V>::UInt to_unsigned(const typename Lanes<V>::Int& i) {
-    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::UInt>(i);
+    if constexpr (is_packet_v<V>) return lane_backend::convert<typename Lanes<V>::UInt>(i);
     else return static_cast<std::uint32_t>(i);
 }
 
 template <class V>
 WHITTED_LANE_INLINE typename Lanes<V>::Int to_signed(const typename Lanes<V>::UInt& u) {
-    if constexpr (is_packet_v<V>) return stdx::static_simd_cast<typename Lanes<V>::Int>(u);
+    if constexpr (is_packet_v<V>) return lane_backend::convert<typename Lanes<V>::Int>(u);
     else return static_cast<std::int32_t>(u);
 }
-
-#pragma GCC diagnostic pop
 
 /// The bits of one lane type read as another of the same size (std::bit_cast wants trivially
 /// copyable types, which std::experimental's fixed-size packets are not).
@@ -285,7 +287,7 @@ template <class V>
 WHITTED_LANE_INLINE V lane_copysign(const V& magnitude, const V& sign) {
     if constexpr (is_packet_v<V>) {
         using T = typename Lanes<V>::Scalar;
-        using Bits = stdx::rebind_simd_t<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>, V>;
+        using Bits = typename Lanes<V>::Bits;
         const Bits sign_bit(typename Bits::value_type(1) << (8 * sizeof(T) - 1));
         return lane_bit_cast<V>((lane_bit_cast<Bits>(magnitude) & ~sign_bit) | (lane_bit_cast<Bits>(sign) & sign_bit));
     } else {
@@ -295,7 +297,7 @@ WHITTED_LANE_INLINE V lane_copysign(const V& magnitude, const V& sign) {
 
 /// sin over lanes. Float packets: reduced to [−π/2, π/2] (Cody–Waite 2π in two parts, exact for
 /// |x| < 2^12) and a degree-11 Taylor polynomial, within 2e-7 of std::sin; std::experimental's
-/// own sin trips the GCC warning above in its out-of-line body. Double packets: std::sin per
+/// own sin trips GCC's -Wuninitialized (bug 105593) in its out-of-line body. Double packets: std::sin per
 /// lane (accuracy first), scalars: std::sin.
 template <class V>
 V lane_sin(const V& x) {

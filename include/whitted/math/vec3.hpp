@@ -70,7 +70,7 @@ WHITTED_LANE_INLINE Vec3<T> normalize(const Vec3<T>& v) {
 template <class T>
 WHITTED_LANE_INLINE constexpr T max_component(const Vec3<T>& v) {
     if constexpr (is_packet_v<T>) {
-        return stdx::max(v.x, stdx::max(v.y, v.z));  // stdx::fmax runs lane by lane through libm
+        return lane_max(v.x, lane_max(v.y, v.z));
     } else {
         // fmax's rule (a NaN operand yields the other), inline: std::fmax is a libm call here,
         // 4 % of a scalar frame.

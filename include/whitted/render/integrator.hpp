@@ -161,7 +161,7 @@ private:
     /// The active lanes' local colour at what `b`'s rays hit (the background where they miss),
     /// not yet weighted by the path; the reflected and transmitted rays go to `sink`.
     template <class Sink>
-    [[gnu::always_inline]] Rgb<V> shade(const Branch& b, Sink& sink) {
+    WHITTED_FORCE_INLINE Rgb<V> shade(const Branch& b, Sink& sink) {
         const Ray<V>& ray = b.ray;
         if constexpr (packets) count(b.kind, b.depth, b.active);
         const LaneHits<V> hit = nearest_hits(scene_, ray, b.active);
@@ -316,7 +316,7 @@ private:
 
     /// Light reaching the lit lanes' points from a light at `light_position`: white if unblocked,
     /// black if an opaque object is in the way, tinted by transparent ones.
-    [[gnu::always_inline]] Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
+    WHITTED_FORCE_INLINE Rgb<V> light_through(const SurfacePosition<V>& at, const Vec3<V>& normal, const Vec3<V>& light_position, const Mask& lit,
                          int depth) {
         const Rgb<V> white(V(T(1)));
         if (!settings_.shadows) return white;
@@ -346,7 +346,7 @@ private:
     /// (placement new from the calls' results, so no copy is made: GCC copies a 320- or 480-byte
     /// result assigned to a variable the callee might see with a libc call, 4-6 % of a frame).
     template <class O>
-    [[gnu::always_inline]] void shade_object(const O& object, const Ray<V>& ray, const LaneHits<V>& hit, const Mask& lanes,
+    WHITTED_FORCE_INLINE void shade_object(const O& object, const Ray<V>& ray, const LaneHits<V>& hit, const Mask& lanes,
                                              const V& cone_width, const Vec3<V>& view, PacketSurface<V>& surface,
                                              LightingProperties<V>& props, V& curvature) {
         ::new (static_cast<void*>(&surface))

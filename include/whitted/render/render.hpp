@@ -83,10 +83,18 @@ bool parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
         return !cancelled.load();
     }
     // More threads than the machine has: start them for this call.
+    // Threads that join when the scope ends, however it ends (std::jthread's promise; libc++ 14
+    // has no jthread).
+    struct JoinedThreads {
+        std::vector<std::thread> threads;
+        ~JoinedThreads() {
+            for (std::thread& t : threads) t.join();
+        }
+    };
     {
-        std::vector<std::jthread> workers;
-        workers.reserve(std::size_t(threads - 1));
-        for (int i = 1; i < threads; ++i) workers.emplace_back(work, i);
+        JoinedThreads workers;
+        workers.threads.reserve(std::size_t(threads - 1));
+        for (int i = 1; i < threads; ++i) workers.threads.emplace_back(work, i);
         work(0);
     }
     return !cancelled.load();
@@ -135,9 +143,9 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
             const Rgb<P> mean = sum * P(T(1) / T(spp));
             // Channels out through memory: cheaper than pulling 3·W lanes out of registers.
             alignas(64) T r[width], g[width], b[width];
-            mean.r.copy_to(r, stdx::vector_aligned);
-            mean.g.copy_to(g, stdx::vector_aligned);
-            mean.b.copy_to(b, stdx::vector_aligned);
+            store_lanes(mean.r, r);
+            store_lanes(mean.g, g);
+            store_lanes(mean.b, b);
             for (int i = 0; i < width; ++i)
                 if (inside[i]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(Rgb<T>(r[i], g[i], b[i]));
         }

@@ -20,6 +20,9 @@
 #include <thread>
 #include <vector>
 
+#include "../math/lanes/neon.hpp"
+#include "../math/lanes/x86.hpp"
+
 namespace whitted {
 
 class ThreadPool {
@@ -79,8 +82,10 @@ private:
         for (;;) {
             for (int i = 0; i < 64; ++i) {
                 if (ready()) return true;
-#if defined(__x86_64__) || defined(__i386__)
-                __builtin_ia32_pause();
+#if WHITTED_X86
+                x86::cpu_relax();
+#elif WHITTED_NEON
+                neon::cpu_relax();
 #endif
             }
             if (std::chrono::steady_clock::now() > deadline) return false;

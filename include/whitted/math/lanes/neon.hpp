@@ -1,0 +1,51 @@
+#pragma once
+// The one header that names Arm NEON intrinsics (AArch64, where NEON is always present).
+// Empty on every other target; callers test `whitted::neon::has_fma<T, Bytes>`.
+
+#include <cstddef>
+
+#include "attributes.hpp"
+
+#if defined(__aarch64__) || defined(_M_ARM64)
+#define WHITTED_NEON 1
+#include <arm_neon.h>
+#else
+#define WHITTED_NEON 0
+#endif
+
+namespace whitted::neon {
+
+/// The register type of `Bytes` bytes of T that the target's vector unit holds (`exists` false if none).
+template <class T, std::size_t Bytes>
+struct RegisterOf {
+    static constexpr bool exists = false;
+};
+/// Overloads for the registers the target has follow; this one takes the rest.
+template <class R>
+R fma(R, R, R) = delete;
+
+#if WHITTED_NEON
+template <> struct RegisterOf<float, 16> { using type = float32x4_t; static constexpr bool exists = true; };
+template <> struct RegisterOf<double, 16> { using type = float64x2_t; static constexpr bool exists = true; };
+
+WHITTED_LANE_INLINE float32x4_t fma(float32x4_t a, float32x4_t b, float32x4_t c) { return vfmaq_f32(c, a, b); }
+WHITTED_LANE_INLINE float64x2_t fma(float64x2_t a, float64x2_t b, float64x2_t c) { return vfmaq_f64(c, a, b); }
+
+/// Tells a spinning core that it waits (the YIELD hint).
+WHITTED_FORCE_INLINE void cpu_relax() {
+#if defined(_MSC_VER) && !defined(__clang__)
+    __yield();
+#else
+    __asm__ __volatile__("yield");
+#endif
+}
+#endif
+
+/// Whether a fused multiply-add of `Bytes` bytes of T runs as one instruction here.
+template <class T, std::size_t Bytes>
+inline constexpr bool has_fma = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { fma(r, r, r); };
+}();
+
+}  // namespace whitted::neon

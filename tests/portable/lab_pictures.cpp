@@ -1,0 +1,98 @@
+// The lab's fixed scenes rendered by the core alone, as 8-bit sRGB PPM files: the same program
+// built by different toolchains (GCC for x86-64, Clang with libc++, GCC for AArch64) must draw
+// the same pictures, within 2/255 per channel (libm's last bits and the lanes' fused operations
+// differ between targets; see docs/portability.md).
+//
+//   whitted-lab-pictures render DIR       writes DIR/<scene>.ppm for every fixed scene
+//   whitted-lab-pictures compare DIR DIR  the largest channel difference of each pair; exit 1
+//                                         if one exceeds 2/255
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <scenes/lab_scenes.hpp>
+#include <whitted/render/srgb.hpp>
+
+namespace {
+
+constexpr int width = 160, height = 120;
+constexpr int tolerance = 2;  // of 255
+
+void write_ppm(const whitted::Image& image, const std::string& path) {
+    std::ofstream out(path, std::ios::binary);
+    out << "P6\n" << image.width() << ' ' << image.height() << "\n255\n";
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const whitted::Rgb<float> c = image.at(x, y);
+            const char rgb[3] = {char(whitted::linear_to_srgb8(c.r)), char(whitted::linear_to_srgb8(c.g)),
+                                 char(whitted::linear_to_srgb8(c.b))};
+            out.write(rgb, 3);
+        }
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::vector<unsigned char> read_ppm_pixels(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int w = 0, h = 0, max = 0;
+    in >> magic >> w >> h >> max;
+    in.get();
+    if (!in || magic != "P6" || w != width || h != height || max != 255)
+        throw std::runtime_error(path + ": not a " + std::to_string(width) + "x" + std::to_string(height) + " PPM");
+    std::vector<unsigned char> pixels(std::size_t(w) * std::size_t(h) * 3);
+    in.read(reinterpret_cast<char*>(pixels.data()), std::streamsize(pixels.size()));
+    if (!in) throw std::runtime_error(path + ": truncated");
+    return pixels;
+}
+
+int render_all(const std::string& dir) {
+    std::cout << "lanes: " << whitted::lane_backend_name << ", " << whitted::Lanes<whitted::Packet<float>>::size
+              << " float lanes\n";
+    whitted::scenes::for_each_fixed_scene([&](auto entry) {
+        auto lab = decltype(entry)::template build<float>(0.35);
+        whitted::Image image(width, height);
+        whitted::render(lab.scene, lab.rig.camera(float(width) / float(height)), whitted::Settings{}, image);
+        write_ppm(image, dir + "/" + std::string(entry.name) + ".ppm");
+    });
+    return 0;
+}
+
+int compare_all(const std::string& a, const std::string& b) {
+    int worst = 0;
+    whitted::scenes::for_each_fixed_scene([&](auto entry) {
+        const std::string name = std::string(entry.name) + ".ppm";
+        const std::vector<unsigned char> pa = read_ppm_pixels(a + "/" + name), pb = read_ppm_pixels(b + "/" + name);
+        int largest = 0;
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < pa.size(); ++i) {
+            const int d = std::abs(int(pa[i]) - int(pb[i]));
+            largest = std::max(largest, d);
+            differing += d != 0 ? 1 : 0;
+        }
+        std::cout << entry.name << ": largest channel difference " << largest << "/255, " << differing << " of "
+                  << pa.size() << " channels differ\n";
+        worst = std::max(worst, largest);
+    });
+    return worst <= tolerance ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const std::string mode = argc > 1 ? argv[1] : "";
+        if (mode == "render" && argc == 3) return render_all(argv[2]);
+        if (mode == "compare" && argc == 4) return compare_all(argv[2], argv[3]);
+        std::cerr << "usage: whitted-lab-pictures render DIR | compare DIR DIR\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "whitted-lab-pictures: " << e.what() << '\n';
+        return 2;
+    }
+}
