@@ -3,7 +3,7 @@ project(whitted VERSION 0.1.0 DESCRIPTION "Header-only Whitted-style ray tracing
 
 set(WHITTED_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(WHITTED_BUILD_TESTS "Build the Catch2 tests" ${WHITTED_TOP_LEVEL})
-option(WHITTED_BUILD_EXAMPLES "Build whitted-render (and, later, the viewer)" ${WHITTED_TOP_LEVEL})
+option(WHITTED_BUILD_EXAMPLES "Build the programs: whitted-render, whitted-viewer, the gallery and the README example" ${WHITTED_TOP_LEVEL})
 option(WHITTED_BUILD_BENCHMARKS "Build the Google Benchmark suites" ${WHITTED_TOP_LEVEL})
 option(WHITTED_NATIVE "Compile the project's own programs for this CPU (-march=native)" OFF)
 
@@ -97,13 +97,35 @@ else()
 endif()
 
 # --- Warnings as errors on the project's own targets ---------------------------------------
-add_library(whitted_project_options INTERFACE)
-target_compile_options(whitted_project_options INTERFACE
+add_library(whitted_warnings INTERFACE)
+target_compile_options(whitted_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
     -Wdouble-promotion -Wimplicit-fallthrough -Werror)
+# The project's targets: warnings, and this CPU's code when WHITTED_NATIVE is on.
+add_library(whitted_project_options INTERFACE)
+target_link_libraries(whitted_project_options INTERFACE whitted_warnings)
 if(WHITTED_NATIVE)
     target_link_libraries(whitted_project_options INTERFACE whitted_native)
 endif()
+
+# --- Programs built for several x86-64 levels, chosen at start-up ---------------------------
+# A package build (no WHITTED_NATIVE) of whitted-render and whitted-viewer for x86-64 carries a
+# build for each lane width and runs the widest this CPU has (cmake/WhittedPrograms.cmake).
+set(whitted_can_dispatch OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set(whitted_can_dispatch ON)
+endif()
+if(whitted_can_dispatch AND NOT WHITTED_NATIVE)
+    set(whitted_dispatch_default ON)
+else()
+    set(whitted_dispatch_default OFF)
+endif()
+option(WHITTED_LANE_DISPATCH "Build the programs for x86-64, x86-64-v3 and x86-64-v4 and run the widest this CPU has"
+    ${whitted_dispatch_default})
+if(WHITTED_LANE_DISPATCH AND NOT whitted_can_dispatch)
+    message(FATAL_ERROR "WHITTED_LANE_DISPATCH needs GCC or Clang targeting x86-64")
+endif()
+include(WhittedPrograms)
 
 # --- Install and export ---------------------------------------------------------------------
 # The core (whitted::whitted, whitted::native) and each optional component (image_io, embree) are

@@ -43,12 +43,26 @@ option(WHITTED_PICTURES_AGAINST_HOST "Test that this build's pictures agree with
 if(WHITTED_PICTURES_AGAINST_HOST)
     add_executable(whitted-lab-pictures portable/lab_pictures.cpp)
     target_link_libraries(whitted-lab-pictures PRIVATE whitted::whitted whitted_scenes whitted_project_options)
+    if(WHITTED_NATIVE)
+        target_compile_definitions(whitted-lab-pictures PRIVATE WHITTED_PROGRAM_LANES="native")
+    endif()
     set(WHITTED_HOST_CXX g++ CACHE STRING "The host's C++ compiler, for the reference pictures")
     string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
     add_test(NAME "core: the lab's pictures agree with the host's x86-64 build within 2/255"
         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:whitted-lab-pictures> "-DEMULATOR=${emulator}"
             -DHOST_CXX=${WHITTED_HOST_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/portable-pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_pictures.cmake)
+endif()
+
+# A program built for each x86-64 level behind its launcher, as a package builds whitted-render
+# and whitted-viewer: the lab pictures' program, which is small (tests/portable).
+option(WHITTED_TEST_LANE_DISPATCH "Test the programs' launcher with a small program built for each x86-64 level" OFF)
+if(WHITTED_TEST_LANE_DISPATCH AND whitted_can_dispatch)
+    whitted_add_program(whitted-lab-pictures-dispatch DISPATCH ON NO_INSTALL SOURCES portable/lab_pictures.cpp
+        LIBRARIES whitted::whitted whitted_scenes)
+    add_test(NAME "programs: the launcher runs the widest build this CPU has; every build draws the same pictures"
+        COMMAND ${CMAKE_COMMAND} -DLAUNCHER=$<TARGET_FILE:whitted-lab-pictures-dispatch>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lane-dispatch -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_dispatch.cmake)
 endif()
 
 # The allocation counter exists only in builds without sanitizers (release, debug).
@@ -76,7 +90,7 @@ endif()
 function(whitted_program_says_who_it_is prefix name program preset spp fresnel)
     add_test(NAME "${prefix}: --version prints the package version" COMMAND ${program} --version)
     set_tests_properties("${prefix}: --version prints the package version" PROPERTIES
-        PASS_REGULAR_EXPRESSION "^${name} ${PROJECT_VERSION}\n$")
+        PASS_REGULAR_EXPRESSION "^${name} ${PROJECT_VERSION}\nlanes: [a-z0-9-]+ \\([^,]+, [0-9]+ float lanes\\)\n$")
     set(help "${prefix}: --help shows the defaults of the ${preset} preset, which the program starts from")
     add_test(NAME "${help}" COMMAND ${program} --help)
     set_tests_properties("${help}" PROPERTIES

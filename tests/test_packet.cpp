@@ -89,6 +89,66 @@ TEMPLATE_TEST_CASE("packet copysign is std::copysign lane for lane, signed zeros
     }
 }
 
+TEMPLATE_TEST_CASE("the lane vocabulary gives each packet lane the scalar form's answer, whatever the backend", "[packet]",
+                   WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    using P = Packet<T>;
+    using Int = typename Lanes<P>::Int;
+    constexpr int W = Lanes<P>::size;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    const std::vector<T> specials = {T(0), -T(0), T(0.5), T(-0.5), T(1), T(-1.5), T(2.75), T(-3.25), T(1e6), T(-1e-20),
+                                     std::numeric_limits<T>::denorm_min(), T(7), inf, -inf, nan, T(100.5)};
+    auto bits = [](T x) { return std::bit_cast<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>(x); };
+    auto same = [&](T a, T b) { return (a != a && b != b) || bits(a) == bits(b); };
+    // Every pair of specials, packed lane after lane (256 pairs fill whole packets).
+    std::vector<T> as, bs;
+    for (T a : specials)
+        for (T b : specials) as.push_back(a), bs.push_back(b);
+    REQUIRE(as.size() % std::size_t(W) == 0);
+    for (std::size_t first = 0; first < as.size(); first += std::size_t(W)) {
+        const P a = packet_of<P>(as, first), b = packet_of<P>(bs, first);
+        const MaskOf<P> less = a < b;
+        const P min = lane_min(a, b), max = lane_max(a, b), abs = lane_abs(a), chosen = select(less, a, b);
+        const P root = lane_sqrt(lane_abs(a)), floor = lane_floor(a), fused = exact_fma(a, b, a);
+        // Truncation is defined only within int's range: the lanes that hold such a value.
+        const P small = select(lane_abs(a) < T(1e9), a, P(T(0)));
+        const Int truncated = to_int(small);
+        alignas(64) T stored[64];
+        store_lanes(a, stored);
+        const P loaded = load_lanes<P>(stored);
+        const auto flags = lane_flags(less);
+        const MaskOf<P> from_ints = mask_as<P>(truncated < 0);
+        int set = 0, first_set = W;
+        for (int i = 0; i < W; ++i) {
+            const std::size_t k = first + std::size_t(i);
+            const T x = as[k], y = bs[k];
+            INFO("lane " << i << ": a = " << x << ", b = " << y);
+            CHECK(same(T(min[i]), lane_min(x, y)));
+            CHECK(same(T(max[i]), lane_max(x, y)));
+            CHECK(same(T(abs[i]), lane_abs(x)));
+            CHECK(same(T(chosen[i]), select(x < y, x, y)));
+            CHECK(same(T(root[i]), std::sqrt(std::fabs(x))));
+            CHECK(same(T(floor[i]), std::floor(x)));
+            CHECK(same(T(fused[i]), std::fma(x, y, x)));
+            CHECK(same(T(loaded[i]), x));
+            CHECK(flags[std::size_t(i)] == (x < y));
+            CHECK(bool(less[i]) == (x < y));
+            const T s = std::fabs(x) < T(1e9) ? x : T(0);
+            CHECK(std::int32_t(truncated[i]) == std::int32_t(s));
+            CHECK(bool(from_ints[i]) == (std::int32_t(s) < 0));
+            if (x < y) {
+                ++set;
+                first_set = std::min(first_set, i);
+            }
+        }
+        CHECK(lane_count(less) == set);
+        CHECK(any(less) == (set > 0));
+        CHECK(all(less) == (set == W));
+        CHECK(none(less) == (set == 0));
+        if (set > 0) CHECK(first_lane(less) == first_set);
+    }
+}
+
 TEMPLATE_TEST_CASE("packet noise equals scalar noise lane for lane, far and non-finite lanes too", "[packet][noise]",
                    WHITTED_TEST_SCALARS) {
     using T = TestType;

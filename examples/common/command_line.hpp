@@ -21,6 +21,7 @@
 #include <whitted/scene_file/scene_file.hpp>
 #endif
 
+#include "lanes_description.hpp"
 #include "options.hpp"
 
 namespace whitted::cli {
@@ -161,14 +162,16 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
 }
 
 /// Parses the command line into the options app's table writes, then runs body() and returns
-/// its exit status; --help prints the generated help and --version "PROGRAM VERSION" (exit 0),
+/// its exit status; --help prints the generated help and --version "PROGRAM VERSION" and the
+/// lanes line (exit 0),
 /// bad usage is one line (exit 2), a failure at run time one line (exit 1).
 template <class Body>
 int run_program(const char* program, CLI::App& app, int argc, char** argv, CommonOptions& common, Body&& body) {
     return guarded_main(program, [&] {
         read_scene_file(argc, argv, common);
         // In command-line order, not the table's: --preset replaces the settings it finds.
-        app.set_version_flag("--version", std::string(program) + " " + WHITTED_VERSION_STRING, "the version");
+        app.set_version_flag("--version", std::string(program) + " " + WHITTED_VERSION_STRING + "\nlanes: " + lanes_description(),
+                             "the version, and the lanes this build renders with");
         for (CLI::Option* option : app.get_options()) option->trigger_on_parse();
         try {
             app.parse(argc, argv);

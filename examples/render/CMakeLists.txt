@@ -1,7 +1,8 @@
-add_executable(whitted-render main.cpp)
-target_link_libraries(whitted-render PRIVATE whitted::image_io whitted_scenes whitted_command_line whitted_project_options)
+set(libraries whitted::image_io whitted_scenes whitted_command_line)
+set(definitions "")
 if(TARGET whitted::embree)
-    target_link_libraries(whitted-render PRIVATE whitted::embree)
-    target_compile_definitions(whitted-render PRIVATE WHITTED_HAVE_EMBREE)
+    list(APPEND libraries whitted::embree)
+    list(APPEND definitions WHITTED_HAVE_EMBREE)
 endif()
-install(TARGETS whitted-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+whitted_add_program(whitted-render DISPATCH ${WHITTED_LANE_DISPATCH} SOURCES main.cpp
+    LIBRARIES ${libraries} DEFINITIONS ${definitions})

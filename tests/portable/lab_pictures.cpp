@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <common/lanes_description.hpp>
 #include <scenes/lab_scenes.hpp>
 #include <whitted/render/srgb.hpp>
 
@@ -52,8 +53,7 @@ std::vector<unsigned char> read_ppm_pixels(const std::string& path) {
 }
 
 int render_all(const std::string& dir) {
-    std::cout << "lanes: " << whitted::lane_backend_name << ", " << whitted::Lanes<whitted::Packet<float>>::size
-              << " float lanes\n";
+    std::cout << "lanes: " << whitted::cli::lanes_description() << '\n';
     whitted::scenes::for_each_fixed_scene([&](auto entry) {
         auto lab = decltype(entry)::template build<float>(0.35);
         whitted::Image image(width, height);

@@ -21,6 +21,8 @@
 #include <version>
 
 #include "lanes/attributes.hpp"
+#include "lanes/neon.hpp"
+#include "lanes/x86.hpp"
 #include "scalar.hpp"
 
 #if !defined(WHITTED_LANES_PORTABLE) && defined(__GLIBCXX__) && __has_include(<experimental/simd>)
@@ -176,18 +178,19 @@ WHITTED_LANE_INLINE V lane_abs(const V& x) {
     else return std::fabs(x);
 }
 
-/// The larger of a and b, lane by lane; b where a lane is NaN in either (the vector units'
-/// max rule, one instruction; fmax's NaN rule costs a library call per lane in libstdc++).
+/// The larger of a and b lane by lane, by std::max's rule: a unless a < b (so a where either
+/// is NaN, and a of two zeros). One instruction over packets, where fmax's NaN rule costs a
+/// library call per lane in libstdc++.
 template <class V>
 WHITTED_LANE_INLINE V lane_max(const V& a, const V& b) {
     if constexpr (is_packet_v<V>) return lane_backend::max(a, b);
-    else return a > b ? a : b;
+    else return a < b ? b : a;
 }
-/// The smaller of a and b, lane by lane; b where a lane is NaN in either.
+/// The smaller of a and b lane by lane, by std::min's rule: a unless b < a.
 template <class V>
 WHITTED_LANE_INLINE V lane_min(const V& a, const V& b) {
     if constexpr (is_packet_v<V>) return lane_backend::min(a, b);
-    else return a < b ? a : b;
+    else return b < a ? b : a;
 }
 
 /// x clamped to [0, 1] (NaN gives 0), for scalars and packets alike.
@@ -205,7 +208,7 @@ WHITTED_LANE_INLINE V lane_clamp01(const V& x) {
 // interpolations, the octave sums) ask for it. Where the target has no FMA unit, both the scalar
 // and the packet form of lane_fma are a·b + c, so they still agree with each other.
 
-#if defined(__FMA__) || defined(__AVX512F__) || defined(__aarch64__) || defined(_M_ARM64)
+#if WHITTED_X86_FMA || WHITTED_NEON
 #define WHITTED_HAVE_FMA 1
 #else
 #define WHITTED_HAVE_FMA 0

@@ -20,9 +20,13 @@ template <class T, std::size_t Bytes>
 struct RegisterOf {
     static constexpr bool exists = false;
 };
-/// Overloads for the registers the target has follow; this one takes the rest.
+/// Overloads for the registers the target has follow; these take the rest.
 template <class R>
 R fma(R, R, R) = delete;
+template <class R>
+R sqrt(R) = delete;
+template <class R>
+R floor(R) = delete;
 
 #if WHITTED_NEON
 template <> struct RegisterOf<float, 16> { using type = float32x4_t; static constexpr bool exists = true; };
@@ -30,6 +34,10 @@ template <> struct RegisterOf<double, 16> { using type = float64x2_t; static con
 
 WHITTED_LANE_INLINE float32x4_t fma(float32x4_t a, float32x4_t b, float32x4_t c) { return vfmaq_f32(c, a, b); }
 WHITTED_LANE_INLINE float64x2_t fma(float64x2_t a, float64x2_t b, float64x2_t c) { return vfmaq_f64(c, a, b); }
+WHITTED_LANE_INLINE float32x4_t sqrt(float32x4_t x) { return vsqrtq_f32(x); }
+WHITTED_LANE_INLINE float64x2_t sqrt(float64x2_t x) { return vsqrtq_f64(x); }
+WHITTED_LANE_INLINE float32x4_t floor(float32x4_t x) { return vrndmq_f32(x); }
+WHITTED_LANE_INLINE float64x2_t floor(float64x2_t x) { return vrndmq_f64(x); }
 
 /// Tells a spinning core that it waits (the YIELD hint).
 WHITTED_FORCE_INLINE void cpu_relax() {
@@ -41,11 +49,22 @@ WHITTED_FORCE_INLINE void cpu_relax() {
 }
 #endif
 
-/// Whether a fused multiply-add of `Bytes` bytes of T runs as one instruction here.
+/// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
+/// instruction here.
 template <class T, std::size_t Bytes>
 inline constexpr bool has_fma = [] {
     if constexpr (!RegisterOf<T, Bytes>::exists) return false;
     else return requires(typename RegisterOf<T, Bytes>::type r) { fma(r, r, r); };
+}();
+template <class T, std::size_t Bytes>
+inline constexpr bool has_sqrt = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { sqrt(r); };
+}();
+template <class T, std::size_t Bytes>
+inline constexpr bool has_floor = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
 }();
 
 }  // namespace whitted::neon

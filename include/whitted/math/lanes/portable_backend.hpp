@@ -1,8 +1,11 @@
 #pragma once
-// The portable lane backend: packets of N lanes as plain arrays, every operation a loop over the
-// lanes that the optimiser turns into vector instructions. Standard C++20 only, for standard
-// libraries without std::experimental::simd (libc++, MSVC's) and for any target; lanes.hpp
-// chooses it there, or everywhere when WHITTED_LANES_PORTABLE is defined.
+// The portable lane backend, for standard libraries without std::experimental::simd (libc++,
+// MSVC's) and for any target; lanes.hpp chooses it there, or everywhere when
+// WHITTED_LANES_PORTABLE is defined. A packet of N lanes is one fixed-size vector: GCC's and
+// Clang's vector extensions, whose operators are the target's vector instructions, or an array
+// whose every operation is a loop (array_vector.hpp) for compilers without them. Square root,
+// floor and fused multiply-add go to the instruction set's own instructions where x86.hpp or
+// neon.hpp has them, and to the C library lane by lane where not.
 //
 // Masks hold one integer of the scalar's size per lane, all bits set or none, so that a
 // comparison, a select and a mask operation are each one vector instruction and a mask converts
@@ -10,24 +13,86 @@
 
 #include <bit>
 #include <cmath>
-#include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
+#include "array_vector.hpp"
 #include "attributes.hpp"
 #include "neon.hpp"
 #include "x86.hpp"
 
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(WHITTED_LANES_ARRAY_VECTORS)
+#define WHITTED_VECTOR_EXTENSIONS 1
+#else
+#define WHITTED_VECTOR_EXTENSIONS 0
+#endif
+
 namespace whitted::lane_backend {
 
-inline constexpr const char* name = "portable";
+#if WHITTED_VECTOR_EXTENSIONS
+inline constexpr const char* name = "portable, vector extensions";
+// A typedef inside a class template: GCC drops the attribute from an alias template's
+// dependent type, but keeps it here.
+template <class T, int N>
+struct VectorOf {
+    typedef T type __attribute__((vector_size(sizeof(T) * N)));  // NOLINT(modernize-use-using)
+};
+template <class T, int N>
+using Vector = typename VectorOf<T, N>::type;
+
+template <class V, class T>
+WHITTED_LANE_INLINE V splat(T x) { return V{} + x; }
+/// Lane-wise value conversion (truncation towards zero from real to integer lanes).
+template <class To, class From>
+WHITTED_LANE_INLINE To convert_vector(const From& x) { return __builtin_convertvector(x, To); }
+#else
+inline constexpr const char* name = "portable, arrays";
+template <class T, int N>
+using Vector = ArrayVector<T, N>;
+
+template <class V, class T>
+WHITTED_LANE_INLINE V splat(T x) { return V::splat(x); }
+template <class To, class From>
+WHITTED_LANE_INLINE To convert_vector(const From& x) {
+    return To::of([&](int i) { return static_cast<typename To::value_type>(x[i]); });
+}
+#endif
+
+/// The bits of one vector (or register) as another of the same size.
+template <class To, class From>
+WHITTED_LANE_INLINE To bits_as(const From& x) {
+    static_assert(sizeof(To) == sizeof(From));
+    To to;
+    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&x), sizeof(To));
+    return to;
+}
 
 template <class T>
 using MaskBits = std::conditional_t<sizeof(T) == 8, std::int64_t,
-                                    std::conditional_t<sizeof(T) == 4, std::int32_t,
-                                                       std::conditional_t<sizeof(T) == 2, std::int16_t, std::int8_t>>>;
+                                    std::conditional_t<sizeof(T) == 4, std::int32_t, std::int16_t>>;
+
+/// One lane of a vector, writable (a vector extension's lane has no address of its own).
+template <class Vec, class T>
+class LaneReference {
+public:
+    WHITTED_LANE_INLINE LaneReference(Vec& v, int i) : v_(v), i_(i) {}
+    WHITTED_LANE_INLINE operator T() const { return v_[i_]; }  // NOLINT: reads as the lane's value
+    WHITTED_LANE_INLINE LaneReference& operator=(T x) {
+        v_[i_] = x;
+        return *this;
+    }
+    WHITTED_LANE_INLINE LaneReference& operator=(const LaneReference& other) { return *this = T(other); }
+    WHITTED_LANE_INLINE LaneReference& operator+=(T x) { return *this = T(*this) + x; }
+    WHITTED_LANE_INLINE LaneReference& operator-=(T x) { return *this = T(*this) - x; }
+    WHITTED_LANE_INLINE LaneReference& operator*=(T x) { return *this = T(*this) * x; }
+
+private:
+    Vec& v_;
+    int i_;
+};
 
 template <class T, int N>
 class Packet;
@@ -38,51 +103,48 @@ class Mask {
 public:
     using value_type = bool;
     using Bits = MaskBits<T>;
+    using BitsVector = Vector<Bits, N>;
     static constexpr std::size_t size() { return std::size_t(N); }
 
     Mask() = default;
-    WHITTED_LANE_INLINE explicit Mask(bool b) {
-        for (int i = 0; i < N; ++i) bits_[i] = b ? Bits(-1) : Bits(0);
+    WHITTED_LANE_INLINE explicit Mask(bool b) : bits_(splat<BitsVector>(b ? Bits(-1) : Bits(0))) {}
+    WHITTED_LANE_INLINE static Mask of_bits(const BitsVector& bits) {
+        Mask m;
+        m.bits_ = bits;
+        return m;
     }
+    WHITTED_LANE_INLINE const BitsVector& bits() const { return bits_; }
 
     /// One lane, writable as a bool.
     class Reference {
     public:
-        WHITTED_LANE_INLINE explicit Reference(Bits& bits) : bits_(bits) {}
+        WHITTED_LANE_INLINE Reference(BitsVector& bits, int i) : bits_(bits), i_(i) {}
         WHITTED_LANE_INLINE Reference& operator=(bool b) {
-            bits_ = b ? Bits(-1) : Bits(0);
+            bits_[i_] = b ? Bits(-1) : Bits(0);
             return *this;
         }
-        WHITTED_LANE_INLINE operator bool() const { return bits_ != 0; }
+        WHITTED_LANE_INLINE operator bool() const { return bits_[i_] != 0; }  // NOLINT
 
     private:
-        Bits& bits_;
+        BitsVector& bits_;
+        int i_;
     };
     WHITTED_LANE_INLINE bool operator[](int i) const { return bits_[i] != 0; }
-    WHITTED_LANE_INLINE Reference operator[](int i) { return Reference(bits_[i]); }
-    WHITTED_LANE_INLINE Bits bits(int i) const { return bits_[i]; }
-    WHITTED_LANE_INLINE Bits& bits(int i) { return bits_[i]; }
+    WHITTED_LANE_INLINE Reference operator[](int i) { return Reference(bits_, i); }
 
-    template <class F>
-    WHITTED_LANE_INLINE static Mask from_bits(F&& bits_of_lane) {
-        Mask m;
-        for (int i = 0; i < N; ++i) m.bits_[i] = bits_of_lane(i);
-        return m;
-    }
-
-    WHITTED_LANE_INLINE friend Mask operator&&(const Mask& a, const Mask& b) { return from_bits([&](int i) { return Bits(a.bits_[i] & b.bits_[i]); }); }
-    WHITTED_LANE_INLINE friend Mask operator||(const Mask& a, const Mask& b) { return from_bits([&](int i) { return Bits(a.bits_[i] | b.bits_[i]); }); }
+    WHITTED_LANE_INLINE friend Mask operator&&(const Mask& a, const Mask& b) { return of_bits(a.bits_ & b.bits_); }
+    WHITTED_LANE_INLINE friend Mask operator||(const Mask& a, const Mask& b) { return of_bits(a.bits_ | b.bits_); }
     WHITTED_LANE_INLINE friend Mask operator&(const Mask& a, const Mask& b) { return a && b; }
     WHITTED_LANE_INLINE friend Mask operator|(const Mask& a, const Mask& b) { return a || b; }
-    WHITTED_LANE_INLINE friend Mask operator^(const Mask& a, const Mask& b) { return from_bits([&](int i) { return Bits(a.bits_[i] ^ b.bits_[i]); }); }
-    WHITTED_LANE_INLINE friend Mask operator!(const Mask& a) { return from_bits([&](int i) { return Bits(~a.bits_[i]); }); }
+    WHITTED_LANE_INLINE friend Mask operator^(const Mask& a, const Mask& b) { return of_bits(a.bits_ ^ b.bits_); }
+    WHITTED_LANE_INLINE friend Mask operator!(const Mask& a) { return of_bits(~a.bits_); }
     WHITTED_LANE_INLINE friend Mask operator==(const Mask& a, const Mask& b) { return !(a ^ b); }
     WHITTED_LANE_INLINE friend Mask operator!=(const Mask& a, const Mask& b) { return a ^ b; }
     WHITTED_LANE_INLINE Mask& operator&=(const Mask& b) { return *this = *this && b; }
     WHITTED_LANE_INLINE Mask& operator|=(const Mask& b) { return *this = *this || b; }
 
 private:
-    alignas(sizeof(Bits) * N) Bits bits_[N];
+    BitsVector bits_;
 };
 
 /// N lanes of T.
@@ -91,46 +153,42 @@ class Packet {
 public:
     using value_type = T;
     using mask_type = Mask<T, N>;
+    using Vec = Vector<T, N>;
     static constexpr std::size_t size() { return std::size_t(N); }
 
     Packet() = default;
     /// Every lane x (any arithmetic value converts, as it would to T).
     template <class U>
         requires std::is_arithmetic_v<U>
-    WHITTED_LANE_INLINE Packet(U x) {  // NOLINT: implicit, as a scalar operand of packet arithmetic
-        for (int i = 0; i < N; ++i) lanes_[i] = T(x);
-    }
+    WHITTED_LANE_INLINE Packet(U x) : v_(splat<Vec>(T(x))) {}  // NOLINT: implicit, as a scalar operand of packet arithmetic
     /// Lane i is lane_value(std::integral_constant<std::size_t, i>{}).
     template <class F>
         requires std::is_invocable_v<F&, std::integral_constant<std::size_t, 0>>
     WHITTED_LANE_INLINE explicit Packet(F&& lane_value) {
         generate(lane_value, std::make_index_sequence<std::size_t(N)>{});
     }
-
-    WHITTED_LANE_INLINE T operator[](int i) const { return lanes_[i]; }
-    WHITTED_LANE_INLINE T& operator[](int i) { return lanes_[i]; }
-    WHITTED_LANE_INLINE const T* data() const { return lanes_; }
-    WHITTED_LANE_INLINE T* data() { return lanes_; }
-
-    template <class F>
-    WHITTED_LANE_INLINE static Packet from_lanes(F&& value_of_lane) {
+    WHITTED_LANE_INLINE static Packet of_vector(const Vec& v) {
         Packet p;
-        for (int i = 0; i < N; ++i) p.lanes_[i] = value_of_lane(i);
+        p.v_ = v;
         return p;
     }
+    WHITTED_LANE_INLINE const Vec& vector() const { return v_; }
 
-    WHITTED_LANE_INLINE Packet operator-() const { return from_lanes([&](int i) { return T(-lanes_[i]); }); }
+    WHITTED_LANE_INLINE T operator[](int i) const { return v_[i]; }
+    WHITTED_LANE_INLINE LaneReference<Vec, T> operator[](int i) { return {v_, i}; }
+
+    WHITTED_LANE_INLINE Packet operator-() const { return of_vector(-v_); }
     WHITTED_LANE_INLINE Packet operator+() const { return *this; }
     WHITTED_LANE_INLINE Packet operator~() const
         requires std::is_integral_v<T>
     {
-        return from_lanes([&](int i) { return T(~lanes_[i]); });
+        return of_vector(~v_);
     }
 
-#define WHITTED_PORTABLE_ARITHMETIC(op)                                                                   \
-    WHITTED_LANE_INLINE friend Packet operator op(const Packet& a, const Packet& b) {                     \
-        return from_lanes([&](int i) { return T(a.lanes_[i] op b.lanes_[i]); });                          \
-    }                                                                                                     \
+#define WHITTED_PORTABLE_ARITHMETIC(op)                                                               \
+    WHITTED_LANE_INLINE friend Packet operator op(const Packet& a, const Packet& b) {                 \
+        return of_vector(a.v_ op b.v_);                                                               \
+    }                                                                                                 \
     WHITTED_LANE_INLINE Packet& operator op##=(const Packet& b) { return *this = *this op b; }
     WHITTED_PORTABLE_ARITHMETIC(+)
     WHITTED_PORTABLE_ARITHMETIC(-)
@@ -138,16 +196,16 @@ public:
     WHITTED_PORTABLE_ARITHMETIC(/)
 #undef WHITTED_PORTABLE_ARITHMETIC
 
-#define WHITTED_PORTABLE_BITWISE(op)                                                                      \
-    WHITTED_LANE_INLINE friend Packet operator op(const Packet& a, const Packet& b)                       \
-        requires std::is_integral_v<T>                                                                    \
-    {                                                                                                     \
-        return from_lanes([&](int i) { return T(a.lanes_[i] op b.lanes_[i]); });                          \
-    }                                                                                                     \
-    WHITTED_LANE_INLINE Packet& operator op##=(const Packet& b)                                           \
-        requires std::is_integral_v<T>                                                                    \
-    {                                                                                                     \
-        return *this = *this op b;                                                                        \
+#define WHITTED_PORTABLE_BITWISE(op)                                                                  \
+    WHITTED_LANE_INLINE friend Packet operator op(const Packet& a, const Packet& b)                   \
+        requires std::is_integral_v<T>                                                                \
+    {                                                                                                 \
+        return of_vector(a.v_ op b.v_);                                                               \
+    }                                                                                                 \
+    WHITTED_LANE_INLINE Packet& operator op##=(const Packet& b)                                       \
+        requires std::is_integral_v<T>                                                                \
+    {                                                                                                 \
+        return *this = *this op b;                                                                    \
     }
     WHITTED_PORTABLE_BITWISE(&)
     WHITTED_PORTABLE_BITWISE(|)
@@ -155,23 +213,22 @@ public:
 #undef WHITTED_PORTABLE_BITWISE
 
     /// Shifts by one count for every lane (arithmetic right shifts for signed lanes, as C++20
-    /// defines them).
+    /// defines them; left shifts through the unsigned lanes, where no shift overflows).
     WHITTED_LANE_INLINE friend Packet operator<<(const Packet& a, int count)
         requires std::is_integral_v<T>
     {
-        using U = std::make_unsigned_t<T>;
-        return from_lanes([&](int i) { return T(U(a.lanes_[i]) << count); });
+        using Unsigned = Vector<std::make_unsigned_t<T>, N>;
+        return of_vector(bits_as<Vec>(bits_as<Unsigned>(a.v_) << count));
     }
     WHITTED_LANE_INLINE friend Packet operator>>(const Packet& a, int count)
         requires std::is_integral_v<T>
     {
-        return from_lanes([&](int i) { return T(a.lanes_[i] >> count); });
+        return of_vector(a.v_ >> count);
     }
 
-#define WHITTED_PORTABLE_COMPARISON(op)                                                                   \
-    WHITTED_LANE_INLINE friend mask_type operator op(const Packet& a, const Packet& b) {                  \
-        using Bits = typename mask_type::Bits;                                                            \
-        return mask_type::from_bits([&](int i) { return a.lanes_[i] op b.lanes_[i] ? Bits(-1) : Bits(0); }); \
+#define WHITTED_PORTABLE_COMPARISON(op)                                                               \
+    WHITTED_LANE_INLINE friend mask_type operator op(const Packet& a, const Packet& b) {              \
+        return mask_type::of_bits(bits_as<typename mask_type::BitsVector>(a.v_ op b.v_));             \
     }
     WHITTED_PORTABLE_COMPARISON(<)
     WHITTED_PORTABLE_COMPARISON(<=)
@@ -184,10 +241,10 @@ public:
 private:
     template <class F, std::size_t... I>
     WHITTED_LANE_INLINE void generate(F& lane_value, std::index_sequence<I...>) {
-        ((lanes_[I] = T(lane_value(std::integral_constant<std::size_t, I>{}))), ...);
+        v_ = Vec{T(lane_value(std::integral_constant<std::size_t, I>{}))...};
     }
 
-    alignas(sizeof(T) * N) T lanes_[N];
+    Vec v_;
 };
 
 /// The widest packet of T the target's vector unit holds natively (16 bytes where nothing wider
@@ -231,13 +288,13 @@ struct Traits<Packet<T, N>> {
 template <class T, int N>
 WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
     typename Mask<T, N>::Bits all_or = 0;
-    for (int i = 0; i < N; ++i) all_or |= m.bits(i);
+    for (int i = 0; i < N; ++i) all_or |= m.bits()[i];
     return all_or != 0;
 }
 template <class T, int N>
 WHITTED_LANE_INLINE bool all(const Mask<T, N>& m) {
     typename Mask<T, N>::Bits all_and = -1;
-    for (int i = 0; i < N; ++i) all_and &= m.bits(i);
+    for (int i = 0; i < N; ++i) all_and &= m.bits()[i];
     return all_and != 0;
 }
 template <class T, int N>
@@ -262,29 +319,69 @@ WHITTED_LANE_INLINE void store_mask(const Mask<T, N>& m, bool* flags) {
 /// Lane-wise m ? a : b, by the mask's bits (a blend, no branch).
 template <class T, int N>
 WHITTED_LANE_INLINE Packet<T, N> select(const Mask<T, N>& m, const Packet<T, N>& a, const Packet<T, N>& b) {
-    return Packet<T, N>::from_lanes([&](int i) { return m.bits(i) ? a[i] : b[i]; });
+    using Bits = typename Mask<T, N>::BitsVector;
+    using Vec = typename Packet<T, N>::Vec;
+    const Bits& take_a = m.bits();
+    return Packet<T, N>::of_vector(bits_as<Vec>((bits_as<Bits>(a.vector()) & take_a) | (bits_as<Bits>(b.vector()) & ~take_a)));
+}
+
+/// |x| by clearing the sign bits.
+template <class P>
+WHITTED_LANE_INLINE P abs(const P& x) {
+    using T = typename P::value_type;
+    using Bits = typename P::mask_type::BitsVector;
+    const Bits magnitude = splat<Bits>(~(typename P::mask_type::Bits(1) << (8 * sizeof(T) - 1)));
+    return P::of_vector(bits_as<typename P::Vec>(bits_as<Bits>(x.vector()) & magnitude));
+}
+/// std::max's and std::min's rules, lane by lane.
+template <class P>
+WHITTED_LANE_INLINE P max(const P& a, const P& b) { return select(a < b, b, a); }
+template <class P>
+WHITTED_LANE_INLINE P min(const P& a, const P& b) { return select(b < a, b, a); }
+
+/// op on the packets' lanes as registers R of an instruction set (the same bits).
+template <class R, class P, class Op, class... Ps>
+WHITTED_LANE_INLINE P in_registers(Op op, const P& x, const Ps&... xs) {
+    return P::of_vector(bits_as<typename P::Vec>(op(bits_as<R>(x.vector()), bits_as<R>(xs.vector())...)));
 }
 
 template <class P>
-WHITTED_LANE_INLINE P abs(const P& x) {
-    return P::from_lanes([&](int i) { return std::abs(x[i]); });
-}
-/// The larger of a and b, or b where either is NaN (x86's max rule, one instruction there).
-template <class P>
-WHITTED_LANE_INLINE P max(const P& a, const P& b) {
-    return P::from_lanes([&](int i) { return a[i] > b[i] ? a[i] : b[i]; });
-}
-template <class P>
-WHITTED_LANE_INLINE P min(const P& a, const P& b) {
-    return P::from_lanes([&](int i) { return a[i] < b[i] ? a[i] : b[i]; });
-}
-template <class P>
 WHITTED_LANE_INLINE P sqrt(const P& x) {
-    return P::from_lanes([&](int i) { return std::sqrt(x[i]); });
+    using T = typename P::value_type;
+    constexpr std::size_t bytes = sizeof(T) * P::size();
+    if constexpr (x86::has_sqrt<T, bytes>) {
+        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto r) { return x86::sqrt(r); }, x);
+    } else if constexpr (neon::has_sqrt<T, bytes>) {
+        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto r) { return neon::sqrt(r); }, x);
+    } else {
+        return P([&](auto i) { return std::sqrt(x[int(i)]); });
+    }
 }
 template <class P>
 WHITTED_LANE_INLINE P floor(const P& x) {
-    return P::from_lanes([&](int i) { return std::floor(x[i]); });
+    using T = typename P::value_type;
+    constexpr std::size_t bytes = sizeof(T) * P::size();
+    if constexpr (x86::has_floor<T, bytes>) {
+        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto r) { return x86::floor(r); }, x);
+    } else if constexpr (neon::has_floor<T, bytes>) {
+        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto r) { return neon::floor(r); }, x);
+    } else {
+        return P([&](auto i) { return std::floor(x[int(i)]); });
+    }
+}
+/// a·b + c rounded once: one instruction where the target has it, std::fma lane by lane where
+/// not.
+template <class P>
+WHITTED_LANE_INLINE P fma(const P& a, const P& b, const P& c) {
+    using T = typename P::value_type;
+    constexpr std::size_t bytes = sizeof(T) * P::size();
+    if constexpr (x86::has_fma<T, bytes>) {
+        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto x, auto y, auto z) { return x86::fma(x, y, z); }, a, b, c);
+    } else if constexpr (neon::has_fma<T, bytes>) {
+        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto x, auto y, auto z) { return neon::fma(x, y, z); }, a, b, c);
+    } else {
+        return P([&](auto i) { return std::fma(a[int(i)], b[int(i)], c[int(i)]); });
+    }
 }
 
 /// Lane-wise value conversion between packets of the same width (truncation towards zero from
@@ -292,38 +389,26 @@ WHITTED_LANE_INLINE P floor(const P& x) {
 template <class To, class From>
 WHITTED_LANE_INLINE To convert(const From& x) {
     static_assert(To::size() == From::size());
-    using U = typename To::value_type;
-    return To::from_lanes([&](int i) { return static_cast<U>(x[i]); });
+    return To::of_vector(convert_vector<typename To::Vec>(x.vector()));
 }
 
 /// A mask of one lane type as the mask of another of the same width.
 template <class ToMask, class T, int N>
 WHITTED_LANE_INLINE ToMask convert_mask(const Mask<T, N>& m) {
     static_assert(ToMask::size() == std::size_t(N));
-    using Bits = typename ToMask::Bits;
-    return ToMask::from_bits([&](int i) { return Bits(m.bits(i)); });
+    return ToMask::of_bits(convert_vector<typename ToMask::BitsVector>(m.bits()));
 }
 
 /// Lanes to and from memory aligned to the packet's size.
 template <class P, class T>
 WHITTED_LANE_INLINE void store(const P& v, T* to) {
-    for (int i = 0; i < int(P::size()); ++i) to[i] = v[i];
+    std::memcpy(static_cast<void*>(to), static_cast<const void*>(&v), sizeof(P));
 }
 template <class P, class T>
 WHITTED_LANE_INLINE P load(const T* from) {
-    return P::from_lanes([&](int i) { return from[i]; });
-}
-
-/// a·b + c rounded once. The loop of std::fma becomes vector FMA instructions where the target
-/// has them (the optimiser knows std::fma), and lane-by-lane library calls where it does not.
-template <class P>
-inline constexpr bool fused_in_registers =
-    x86::has_fma<typename P::value_type, sizeof(typename P::value_type) * P::size()> ||
-    neon::has_fma<typename P::value_type, sizeof(typename P::value_type) * P::size()>;
-
-template <class P>
-WHITTED_LANE_INLINE P fma(const P& a, const P& b, const P& c) {
-    return P::from_lanes([&](int i) { return std::fma(a[i], b[i], c[i]); });
+    P p;
+    std::memcpy(static_cast<void*>(&p), static_cast<const void*>(from), sizeof(P));
+    return p;
 }
 
 }  // namespace whitted::lane_backend

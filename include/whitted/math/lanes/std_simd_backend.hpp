@@ -72,11 +72,14 @@ WHITTED_LANE_INLINE stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, 
 /// form was a third of a plane's span test in a profile of lab-full, docs/performance.md).
 template <class P>
 WHITTED_LANE_INLINE P abs(const P& x) { return stdx::abs(x); }
-/// stdx::fmax runs lane by lane through libm; max and min are one instruction each.
+/// std::max's and std::min's rules, lane by lane, written out: stdx::max follows std::max
+/// when GCC compiles it and x86's maxps operand order (b where either lane is NaN or both are
+/// zeros) when Clang does, and stdx::fmax runs lane by lane through libm. The compare and
+/// blend is one max or min instruction once the optimiser sees it.
 template <class P>
-WHITTED_LANE_INLINE P max(const P& a, const P& b) { return stdx::max(a, b); }
+WHITTED_LANE_INLINE P max(const P& a, const P& b) { return select(a < b, b, a); }
 template <class P>
-WHITTED_LANE_INLINE P min(const P& a, const P& b) { return stdx::min(a, b); }
+WHITTED_LANE_INLINE P min(const P& a, const P& b) { return select(b < a, b, a); }
 
 // GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined"
 // register that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no
@@ -116,12 +119,7 @@ template <class P, class T>
 WHITTED_LANE_INLINE P load(const T* from) { return P(from, stdx::vector_aligned); }
 
 /// a·b + c rounded once, in one instruction where the target has it (std::experimental's fma
-/// runs lane by lane through libm); `fused_in_registers<P>` says where.
-template <class P>
-inline constexpr bool fused_in_registers =
-    x86::has_fma<typename P::value_type, sizeof(typename P::value_type) * P::size()> ||
-    neon::has_fma<typename P::value_type, sizeof(typename P::value_type) * P::size()>;
-
+/// runs lane by lane through libm).
 template <class P>
 WHITTED_LANE_INLINE P fma(const P& a, const P& b, const P& c) {
     using T = typename P::value_type;

@@ -14,6 +14,13 @@
 #define WHITTED_X86 0
 #endif
 
+// FMA3: GCC and Clang say so by __FMA__; MSVC defines no such macro, and /arch:AVX2 implies it.
+#if WHITTED_X86 && (defined(__FMA__) || defined(__AVX512F__) || (defined(_MSC_VER) && defined(__AVX2__)))
+#define WHITTED_X86_FMA 1
+#else
+#define WHITTED_X86_FMA 0
+#endif
+
 namespace whitted::x86 {
 
 /// The register type of `Bytes` bytes of T that the target's vector unit holds (`exists` false if none).
@@ -21,9 +28,13 @@ template <class T, std::size_t Bytes>
 struct RegisterOf {
     static constexpr bool exists = false;
 };
-/// Overloads for the registers the target has follow; this one takes the rest.
+/// Overloads for the registers the target has follow; these take the rest.
 template <class R>
 R fma(R, R, R) = delete;
+template <class R>
+R sqrt(R) = delete;
+template <class R>
+R floor(R) = delete;
 
 #if WHITTED_X86
 template <> struct RegisterOf<float, 16> { using type = __m128; static constexpr bool exists = true; };
@@ -37,7 +48,7 @@ template <> struct RegisterOf<float, 64> { using type = __m512; static constexpr
 template <> struct RegisterOf<double, 64> { using type = __m512d; static constexpr bool exists = true; };
 #endif
 
-#if defined(__FMA__) || defined(__AVX512F__)
+#if WHITTED_X86_FMA
 WHITTED_LANE_INLINE __m128 fma(__m128 a, __m128 b, __m128 c) { return _mm_fmadd_ps(a, b, c); }
 WHITTED_LANE_INLINE __m128d fma(__m128d a, __m128d b, __m128d c) { return _mm_fmadd_pd(a, b, c); }
 WHITTED_LANE_INLINE __m256 fma(__m256 a, __m256 b, __m256 c) { return _mm256_fmadd_ps(a, b, c); }
@@ -48,15 +59,57 @@ WHITTED_LANE_INLINE __m512 fma(__m512 a, __m512 b, __m512 c) { return _mm512_fma
 WHITTED_LANE_INLINE __m512d fma(__m512d a, __m512d b, __m512d c) { return _mm512_fmadd_pd(a, b, c); }
 #endif
 
+WHITTED_LANE_INLINE __m128 sqrt(__m128 x) { return _mm_sqrt_ps(x); }
+WHITTED_LANE_INLINE __m128d sqrt(__m128d x) { return _mm_sqrt_pd(x); }
+#if defined(__SSE4_1__) || defined(__AVX__)
+WHITTED_LANE_INLINE __m128 floor(__m128 x) { return _mm_floor_ps(x); }
+WHITTED_LANE_INLINE __m128d floor(__m128d x) { return _mm_floor_pd(x); }
+#endif
+#if defined(__AVX__)
+WHITTED_LANE_INLINE __m256 sqrt(__m256 x) { return _mm256_sqrt_ps(x); }
+WHITTED_LANE_INLINE __m256d sqrt(__m256d x) { return _mm256_sqrt_pd(x); }
+WHITTED_LANE_INLINE __m256 floor(__m256 x) { return _mm256_floor_ps(x); }
+WHITTED_LANE_INLINE __m256d floor(__m256d x) { return _mm256_floor_pd(x); }
+#endif
+#if defined(__AVX512F__)
+// GCC 12's AVX-512 intrinsics start from an "undefined" register that -Wuninitialized reports
+// once inlined (GCC bug 105593); the warning names no defect and is silenced for these only.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#if !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#endif
+WHITTED_LANE_INLINE __m512 sqrt(__m512 x) { return _mm512_sqrt_ps(x); }
+WHITTED_LANE_INLINE __m512d sqrt(__m512d x) { return _mm512_sqrt_pd(x); }
+WHITTED_LANE_INLINE __m512 floor(__m512 x) { return _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+WHITTED_LANE_INLINE __m512d floor(__m512d x) { return _mm512_roundscale_pd(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+#endif
+
 /// Tells a spinning core to yield its pipeline to the other hyperthread.
 WHITTED_FORCE_INLINE void cpu_relax() { _mm_pause(); }
 #endif
 
-/// Whether a fused multiply-add of `Bytes` bytes of T runs as one instruction here.
+/// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
+/// instruction here.
 template <class T, std::size_t Bytes>
 inline constexpr bool has_fma = [] {
     if constexpr (!RegisterOf<T, Bytes>::exists) return false;
     else return requires(typename RegisterOf<T, Bytes>::type r) { fma(r, r, r); };
+}();
+template <class T, std::size_t Bytes>
+inline constexpr bool has_sqrt = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { sqrt(r); };
+}();
+template <class T, std::size_t Bytes>
+inline constexpr bool has_floor = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
 }();
 
 }  // namespace whitted::x86
