@@ -35,7 +35,7 @@ for march in x86-64 native; do
     for name in "${names[@]}"; do
       line=$("${out}/${name}-${march}" "${repeats}")
       times[${name}]+="$(sed -n 's/.*: \([0-9.]*\) ms.*/\1/p' <<<"${line}") "
-      label[${name}]=${line%%:*}
+      label[${name}]=$(sed "s/: [0-9.]* ms.*//" <<<"${line}")
     done
   done
   echo "-march=${march}"

@@ -63,6 +63,15 @@ if(WHITTED_TEST_LANE_DISPATCH AND whitted_can_dispatch)
     add_test(NAME "programs: the launcher runs the widest build this CPU has; every build draws the same pictures"
         COMMAND ${CMAKE_COMMAND} -DLAUNCHER=$<TARGET_FILE:whitted-lab-pictures-dispatch>
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lane-dispatch -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_dispatch.cmake)
+    # qemu-user emulates an older CPU's instruction set (and its CPUID), so the launcher and the
+    # baseline build can be run on a CPU without AVX.
+    find_program(WHITTED_QEMU_X86_64 qemu-x86_64)
+    if(WHITTED_QEMU_X86_64)
+        add_test(NAME "programs: on a CPU without AVX (qemu's Nehalem) the launcher picks the baseline build, which runs there"
+            COMMAND ${CMAKE_COMMAND} -DLAUNCHER=$<TARGET_FILE:whitted-lab-pictures-dispatch>
+                -DQEMU_X86_64=${WHITTED_QEMU_X86_64} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lane-dispatch-no-avx
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_no_avx.cmake)
+    endif()
 endif()
 
 # The allocation counter exists only in builds without sanitizers (release, debug).

@@ -6,7 +6,11 @@
 //   whitted-lab-pictures render DIR       writes DIR/<scene>.ppm for every fixed scene
 //   whitted-lab-pictures compare DIR DIR  the largest channel difference of each pair; exit 1
 //                                         if one exceeds 2/255
+//   whitted-lab-pictures time FRAMES      the median time of FRAMES 640×480 frames of each
+//                                         scene (bench/lane_backends.sh compares toolchains)
 #include <algorithm>
+#include <chrono>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -82,6 +86,26 @@ int compare_all(const std::string& a, const std::string& b) {
     return worst <= tolerance ? 0 : 1;
 }
 
+int time_all(int frames) {
+    if (frames < 1) throw std::runtime_error("time: FRAMES must be a positive count");
+    constexpr int timed_width = 640, timed_height = 480;
+    std::cout << "lanes: " << whitted::cli::lanes_description() << '\n';
+    whitted::scenes::for_each_fixed_scene([&](auto entry) {
+        auto lab = decltype(entry)::template build<float>(0.35);
+        whitted::Image image(timed_width, timed_height);
+        const auto camera = lab.rig.camera(float(timed_width) / float(timed_height));
+        std::vector<double> ms;
+        for (int f = 0; f < frames; ++f) {
+            const auto start = std::chrono::steady_clock::now();
+            whitted::render(lab.scene, camera, whitted::Settings{}, image);
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
+        std::cout << entry.name << ": " << ms[ms.size() / 2] << " ms\n";
+    });
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,7 +113,8 @@ int main(int argc, char** argv) {
         const std::string mode = argc > 1 ? argv[1] : "";
         if (mode == "render" && argc == 3) return render_all(argv[2]);
         if (mode == "compare" && argc == 4) return compare_all(argv[2], argv[3]);
-        std::cerr << "usage: whitted-lab-pictures render DIR | compare DIR DIR\n";
+        if (mode == "time" && argc == 3) return time_all(std::atoi(argv[2]));
+        std::cerr << "usage: whitted-lab-pictures render DIR | compare DIR DIR | time FRAMES\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "whitted-lab-pictures: " << e.what() << '\n';

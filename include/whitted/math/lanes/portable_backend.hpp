@@ -285,32 +285,49 @@ struct Traits<Packet<T, N>> {
     static constexpr int size = N;
 };
 
+/// The lanes of a mask as the bits of one integer (bit i: lane i), in one instruction where the
+/// instruction set gathers sign bits (x86), by a loop elsewhere.
+template <class T, int N>
+WHITTED_LANE_INLINE std::uint64_t lane_bits(const Mask<T, N>& m) {
+    static_assert(N <= 64);
+    constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
+    if constexpr (x86::has_sign_bits<T, bytes>) {
+        return x86::sign_bits(bits_as<typename x86::RegisterOf<T, bytes>::type>(m.bits()));
+    } else {
+        std::uint64_t bits = 0;
+        for (int i = 0; i < N; ++i) bits |= std::uint64_t(m.bits()[i] & 1) << i;
+        return bits;
+    }
+}
 template <class T, int N>
 WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
-    typename Mask<T, N>::Bits all_or = 0;
-    for (int i = 0; i < N; ++i) all_or |= m.bits()[i];
-    return all_or != 0;
+    if constexpr (x86::has_sign_bits<T, sizeof(T) * std::size_t(N)>) {
+        return lane_bits(m) != 0;
+    } else {
+        typename Mask<T, N>::Bits all_or = 0;
+        for (int i = 0; i < N; ++i) all_or |= m.bits()[i];
+        return all_or != 0;
+    }
 }
 template <class T, int N>
 WHITTED_LANE_INLINE bool all(const Mask<T, N>& m) {
-    typename Mask<T, N>::Bits all_and = -1;
-    for (int i = 0; i < N; ++i) all_and &= m.bits()[i];
-    return all_and != 0;
+    if constexpr (x86::has_sign_bits<T, sizeof(T) * std::size_t(N)>) {
+        return lane_bits(m) == (std::uint64_t(-1) >> (64 - N));
+    } else {
+        typename Mask<T, N>::Bits all_and = -1;
+        for (int i = 0; i < N; ++i) all_and &= m.bits()[i];
+        return all_and != 0;
+    }
 }
 template <class T, int N>
 WHITTED_LANE_INLINE bool none(const Mask<T, N>& m) { return !any(m); }
 template <class T, int N>
 WHITTED_LANE_INLINE int first_set(const Mask<T, N>& m) {
-    for (int i = 0; i < N; ++i)
-        if (m[i]) return i;
-    return N;
+    const std::uint64_t bits = lane_bits(m);
+    return bits != 0 ? std::countr_zero(bits) : N;
 }
 template <class T, int N>
-WHITTED_LANE_INLINE int popcount(const Mask<T, N>& m) {
-    int count = 0;
-    for (int i = 0; i < N; ++i) count += m[i] ? 1 : 0;
-    return count;
-}
+WHITTED_LANE_INLINE int popcount(const Mask<T, N>& m) { return std::popcount(lane_bits(m)); }
 template <class T, int N>
 WHITTED_LANE_INLINE void store_mask(const Mask<T, N>& m, bool* flags) {
     for (int i = 0; i < N; ++i) flags[i] = m[i];

@@ -35,6 +35,8 @@ template <class R>
 R sqrt(R) = delete;
 template <class R>
 R floor(R) = delete;
+template <class R>
+unsigned sign_bits(R) = delete;
 
 #if WHITTED_X86
 template <> struct RegisterOf<float, 16> { using type = __m128; static constexpr bool exists = true; };
@@ -90,6 +92,22 @@ WHITTED_LANE_INLINE __m512d floor(__m512d x) { return _mm512_roundscale_pd(x, _M
 #endif
 #endif
 
+/// Bit i set where lane i's sign bit is: a mask of all-ones lanes read as one integer.
+WHITTED_LANE_INLINE unsigned sign_bits(__m128 x) { return unsigned(_mm_movemask_ps(x)); }
+WHITTED_LANE_INLINE unsigned sign_bits(__m128d x) { return unsigned(_mm_movemask_pd(x)); }
+#if defined(__AVX__)
+WHITTED_LANE_INLINE unsigned sign_bits(__m256 x) { return unsigned(_mm256_movemask_ps(x)); }
+WHITTED_LANE_INLINE unsigned sign_bits(__m256d x) { return unsigned(_mm256_movemask_pd(x)); }
+#endif
+#if defined(__AVX512F__)
+WHITTED_LANE_INLINE unsigned sign_bits(__m512 x) {
+    return unsigned(_mm512_cmplt_epi32_mask(_mm512_castps_si512(x), _mm512_setzero_si512()));
+}
+WHITTED_LANE_INLINE unsigned sign_bits(__m512d x) {
+    return unsigned(_mm512_cmplt_epi64_mask(_mm512_castpd_si512(x), _mm512_setzero_si512()));
+}
+#endif
+
 /// Tells a spinning core to yield its pipeline to the other hyperthread.
 WHITTED_FORCE_INLINE void cpu_relax() { _mm_pause(); }
 #endif
@@ -110,6 +128,12 @@ template <class T, std::size_t Bytes>
 inline constexpr bool has_floor = [] {
     if constexpr (!RegisterOf<T, Bytes>::exists) return false;
     else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
+}();
+/// Whether the sign bits of `Bytes` bytes of T gather into an integer in one instruction.
+template <class T, std::size_t Bytes>
+inline constexpr bool has_sign_bits = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { sign_bits(r); };
 }();
 
 }  // namespace whitted::x86
