@@ -27,6 +27,10 @@ template <class R>
 R sqrt(R) = delete;
 template <class R>
 R floor(R) = delete;
+template <class R>
+bool any_set(R) = delete;
+template <class R>
+bool all_set(R) = delete;
 
 #if WHITTED_NEON
 template <> struct RegisterOf<float, 16> { using type = float32x4_t; static constexpr bool exists = true; };
@@ -38,6 +42,13 @@ WHITTED_LANE_INLINE float32x4_t sqrt(float32x4_t x) { return vsqrtq_f32(x); }
 WHITTED_LANE_INLINE float64x2_t sqrt(float64x2_t x) { return vsqrtq_f64(x); }
 WHITTED_LANE_INLINE float32x4_t floor(float32x4_t x) { return vrndmq_f32(x); }
 WHITTED_LANE_INLINE float64x2_t floor(float64x2_t x) { return vrndmq_f64(x); }
+
+/// Whether any, or every, lane of a mask (all-ones or zero lanes, in a register) is set: the
+/// largest or smallest of its 32-bit parts, in one instruction.
+WHITTED_LANE_INLINE bool any_set(float32x4_t m) { return vmaxvq_u32(vreinterpretq_u32_f32(m)) != 0; }
+WHITTED_LANE_INLINE bool any_set(float64x2_t m) { return vmaxvq_u32(vreinterpretq_u32_f64(m)) != 0; }
+WHITTED_LANE_INLINE bool all_set(float32x4_t m) { return vminvq_u32(vreinterpretq_u32_f32(m)) != 0; }
+WHITTED_LANE_INLINE bool all_set(float64x2_t m) { return vminvq_u32(vreinterpretq_u32_f64(m)) != 0; }
 
 /// Tells a spinning core that it waits (the YIELD hint).
 WHITTED_FORCE_INLINE void cpu_relax() {
@@ -65,6 +76,12 @@ template <class T, std::size_t Bytes>
 inline constexpr bool has_floor = [] {
     if constexpr (!RegisterOf<T, Bytes>::exists) return false;
     else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
+}();
+/// Whether any_set and all_set take a mask of `Bytes` bytes of T.
+template <class T, std::size_t Bytes>
+inline constexpr bool has_mask_reduction = [] {
+    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
+    else return requires(typename RegisterOf<T, Bytes>::type r) { any_set(r); all_set(r); };
 }();
 
 }  // namespace whitted::neon

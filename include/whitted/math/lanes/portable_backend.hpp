@@ -286,7 +286,8 @@ struct Traits<Packet<T, N>> {
 };
 
 /// The lanes of a mask as the bits of one integer (bit i: lane i), in one instruction where the
-/// instruction set gathers sign bits (x86), by a loop elsewhere.
+/// instruction set gathers sign bits (x86), by a loop elsewhere. any and all reduce in one
+/// instruction on NEON too.
 template <class T, int N>
 WHITTED_LANE_INLINE std::uint64_t lane_bits(const Mask<T, N>& m) {
     static_assert(N <= 64);
@@ -301,8 +302,11 @@ WHITTED_LANE_INLINE std::uint64_t lane_bits(const Mask<T, N>& m) {
 }
 template <class T, int N>
 WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
-    if constexpr (x86::has_sign_bits<T, sizeof(T) * std::size_t(N)>) {
+    constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
+    if constexpr (x86::has_sign_bits<T, bytes>) {
         return lane_bits(m) != 0;
+    } else if constexpr (neon::has_mask_reduction<T, bytes>) {
+        return neon::any_set(bits_as<typename neon::RegisterOf<T, bytes>::type>(m.bits()));
     } else {
         typename Mask<T, N>::Bits all_or = 0;
         for (int i = 0; i < N; ++i) all_or |= m.bits()[i];
@@ -311,8 +315,11 @@ WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
 }
 template <class T, int N>
 WHITTED_LANE_INLINE bool all(const Mask<T, N>& m) {
-    if constexpr (x86::has_sign_bits<T, sizeof(T) * std::size_t(N)>) {
+    constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
+    if constexpr (x86::has_sign_bits<T, bytes>) {
         return lane_bits(m) == (std::uint64_t(-1) >> (64 - N));
+    } else if constexpr (neon::has_mask_reduction<T, bytes>) {
+        return neon::all_set(bits_as<typename neon::RegisterOf<T, bytes>::type>(m.bits()));
     } else {
         typename Mask<T, N>::Bits all_and = -1;
         for (int i = 0; i < N; ++i) all_and &= m.bits()[i];
