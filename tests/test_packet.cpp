@@ -89,6 +89,37 @@ TEMPLATE_TEST_CASE("packet copysign is std::copysign lane for lane, signed zeros
     }
 }
 
+// The backends reach for an instruction only where these traits find it; a trait that finds
+// nothing sends every packet operation down the lane-by-lane fallback, correct but slow, so the
+// traits are pinned to what the compiler's target macros promise.
+TEST_CASE("the instruction-set headers find the square roots, floors, FMAs and mask reductions the target has", "[packet]") {
+#if WHITTED_X86
+    STATIC_REQUIRE(x86::has_sqrt<float, 16> && x86::has_sqrt<double, 16>);
+    STATIC_REQUIRE(x86::has_sign_bits<float, 16> && x86::has_sign_bits<double, 16>);
+    STATIC_REQUIRE(x86::has_fma<float, 16> == bool(WHITTED_X86_FMA));
+#if defined(__SSE4_1__)
+    STATIC_REQUIRE(x86::has_floor<float, 16>);
+#endif
+#if defined(__AVX__)
+    STATIC_REQUIRE(x86::has_sqrt<float, 32> && x86::has_floor<double, 32> && x86::has_sign_bits<float, 32>);
+#else
+    STATIC_REQUIRE(!x86::has_sqrt<float, 32>);
+#endif
+#if defined(__AVX512F__)
+    STATIC_REQUIRE(x86::has_fma<float, 64> && x86::has_sqrt<double, 64> && x86::has_sign_bits<float, 64>);
+#endif
+    STATIC_REQUIRE(!x86::has_sqrt<float, 8>);  // no register holds two floats
+    STATIC_REQUIRE(!neon::has_fma<float, 16>);
+#endif
+#if WHITTED_NEON
+    STATIC_REQUIRE(neon::has_fma<float, 16> && neon::has_sqrt<double, 16> && neon::has_floor<float, 16>);
+    STATIC_REQUIRE(neon::has_mask_reduction<float, 16> && neon::has_mask_reduction<double, 16>);
+    STATIC_REQUIRE(!neon::has_sqrt<float, 32>);
+    STATIC_REQUIRE(!x86::has_sqrt<float, 16>);
+#endif
+    SUCCEED("checked at compile time");
+}
+
 TEMPLATE_TEST_CASE("the lane vocabulary gives each packet lane the scalar form's answer, whatever the backend", "[packet]",
                    WHITTED_TEST_SCALARS) {
     using T = TestType;

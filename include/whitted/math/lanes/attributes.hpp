@@ -14,3 +14,21 @@
 #endif
 
 #define WHITTED_LANE_INLINE WHITTED_FORCE_INLINE
+
+// GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined" register
+// that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no defect of
+// ours and is silenced only between these two macros, around the wrappers of such intrinsics.
+#if defined(__GNUC__) && !defined(__clang__)
+#define WHITTED_BEGIN_AVX512_INTRINSICS                                  \
+    _Pragma("GCC diagnostic push")                                       \
+    _Pragma("GCC diagnostic ignored \"-Wuninitialized\"")                \
+    _Pragma("GCC diagnostic ignored \"-Wmaybe-uninitialized\"")
+#define WHITTED_END_AVX512_INTRINSICS _Pragma("GCC diagnostic pop")
+#elif defined(__clang__)
+#define WHITTED_BEGIN_AVX512_INTRINSICS \
+    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wuninitialized\"")
+#define WHITTED_END_AVX512_INTRINSICS _Pragma("GCC diagnostic pop")
+#else
+#define WHITTED_BEGIN_AVX512_INTRINSICS
+#define WHITTED_END_AVX512_INTRINSICS
+#endif

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "attributes.hpp"
+#include "registers.hpp"
 
 #if defined(__aarch64__) || defined(_M_ARM64)
 #define WHITTED_NEON 1
@@ -63,25 +64,17 @@ WHITTED_FORCE_INLINE void cpu_relax() {
 /// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
 /// instruction here.
 template <class T, std::size_t Bytes>
-inline constexpr bool has_fma = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { fma(r, r, r); };
-}();
+inline constexpr bool has_fma =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(fma(r, r, r)) { return fma(r, r, r); });
 template <class T, std::size_t Bytes>
-inline constexpr bool has_sqrt = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { sqrt(r); };
-}();
+inline constexpr bool has_sqrt =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sqrt(r)) { return sqrt(r); });
 template <class T, std::size_t Bytes>
-inline constexpr bool has_floor = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
-}();
+inline constexpr bool has_floor =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(floor(r)) { return floor(r); });
 /// Whether any_set and all_set take a mask of `Bytes` bytes of T.
 template <class T, std::size_t Bytes>
-inline constexpr bool has_mask_reduction = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { any_set(r); all_set(r); };
-}();
+inline constexpr bool has_mask_reduction = lane_registers::supports<RegisterOf<T, Bytes>>(
+    [](auto r) -> decltype(any_set(r) && all_set(r)) { return any_set(r) && all_set(r); });
 
 }  // namespace whitted::neon

@@ -81,17 +81,8 @@ WHITTED_LANE_INLINE P max(const P& a, const P& b) { return select(a < b, b, a); 
 template <class P>
 WHITTED_LANE_INLINE P min(const P& a, const P& b) { return select(b < a, b, a); }
 
-// GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined"
-// register that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no
-// defect of ours and is silenced for these wrappers only.
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#if !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#endif
-
+// Silenced for GCC 12's AVX-512 intrinsics, which these inline (attributes.hpp).
+WHITTED_BEGIN_AVX512_INTRINSICS
 template <class P>
 WHITTED_LANE_INLINE P sqrt(const P& x) { return stdx::sqrt(x); }
 template <class P>
@@ -101,9 +92,7 @@ WHITTED_LANE_INLINE P floor(const P& x) { return stdx::floor(x); }
 template <class To, class From>
 WHITTED_LANE_INLINE To convert(const From& x) { return stdx::static_simd_cast<To>(x); }
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+WHITTED_END_AVX512_INTRINSICS
 
 /// A mask of one lane type as the mask of another of the same width.
 template <class ToMask, class T, class Abi>

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "attributes.hpp"
+#include "registers.hpp"
 
 #if defined(__x86_64__) || defined(__i386__) || defined(_M_X64) || defined(_M_IX86)
 #define WHITTED_X86 1
@@ -74,22 +75,12 @@ WHITTED_LANE_INLINE __m256 floor(__m256 x) { return _mm256_floor_ps(x); }
 WHITTED_LANE_INLINE __m256d floor(__m256d x) { return _mm256_floor_pd(x); }
 #endif
 #if defined(__AVX512F__)
-// GCC 12's AVX-512 intrinsics start from an "undefined" register that -Wuninitialized reports
-// once inlined (GCC bug 105593); the warning names no defect and is silenced for these only.
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#if !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#endif
+WHITTED_BEGIN_AVX512_INTRINSICS
 WHITTED_LANE_INLINE __m512 sqrt(__m512 x) { return _mm512_sqrt_ps(x); }
 WHITTED_LANE_INLINE __m512d sqrt(__m512d x) { return _mm512_sqrt_pd(x); }
 WHITTED_LANE_INLINE __m512 floor(__m512 x) { return _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
 WHITTED_LANE_INLINE __m512d floor(__m512d x) { return _mm512_roundscale_pd(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+WHITTED_END_AVX512_INTRINSICS
 #endif
 
 /// Bit i set where lane i's sign bit is: a mask of all-ones lanes read as one integer.
@@ -115,25 +106,17 @@ WHITTED_FORCE_INLINE void cpu_relax() { _mm_pause(); }
 /// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
 /// instruction here.
 template <class T, std::size_t Bytes>
-inline constexpr bool has_fma = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { fma(r, r, r); };
-}();
+inline constexpr bool has_fma =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(fma(r, r, r)) { return fma(r, r, r); });
 template <class T, std::size_t Bytes>
-inline constexpr bool has_sqrt = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { sqrt(r); };
-}();
+inline constexpr bool has_sqrt =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sqrt(r)) { return sqrt(r); });
 template <class T, std::size_t Bytes>
-inline constexpr bool has_floor = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { floor(r); };
-}();
+inline constexpr bool has_floor =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(floor(r)) { return floor(r); });
 /// Whether the sign bits of `Bytes` bytes of T gather into an integer in one instruction.
 template <class T, std::size_t Bytes>
-inline constexpr bool has_sign_bits = [] {
-    if constexpr (!RegisterOf<T, Bytes>::exists) return false;
-    else return requires(typename RegisterOf<T, Bytes>::type r) { sign_bits(r); };
-}();
+inline constexpr bool has_sign_bits =
+    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sign_bits(r)) { return sign_bits(r); });
 
 }  // namespace whitted::x86
