@@ -85,20 +85,28 @@ Reference first_membership_change(const Solid& solid, const Ray<Reference>& ray,
     return std::numeric_limits<Reference>::infinity();
 }
 
+enum class Origins { anywhere, inside };
+
 template <class T, class Make>
-void check_against_sampling(Make make, unsigned seed) {
+void check_against_sampling(Make make, unsigned seed, Origins origins = Origins::anywhere, int rays = 600) {
     test::Rng rng(seed);
     const Reference step = 2e-3L;
     const Reference tolerance = std::is_same_v<T, float> ? 2e-4L : 1e-9L;
     int hits = 0, boundaries_sampling_skipped = 0;
-    for (int i = 0; i < 600; ++i) {
+    for (int i = 0; i < rays; ++i) {
         const TreeParameters params = TreeParameters::random(rng).rounded_to<T>();
         const auto solid = make.template operator()<T>(params);
         const auto reference = make.template operator()<Reference>(params);
         // Origins inside and outside the operands, aimed near the first one so most rays meet
-        // the solid; unit directions.
-        const Vec3<T> origin = rng.in_box<T>(2.5);
-        const Vec3<T> aim = Vec3<T>(params.c1) + rng.in_box<T>(1);
+        // the solid; or origins inside the solid, in any direction. Unit directions.
+        Vec3<T> origin = rng.in_box<T>(2.5);
+        Vec3<T> aim = Vec3<T>(params.c1) + rng.in_box<T>(1);
+        if (origins == Origins::inside) {
+            int tries = 0;
+            while (!reference.contains(test::widen(origin)) && ++tries < 1000) origin = rng.in_box<T>(2.5);
+            if (tries == 1000) continue;  // an empty solid (an intersection of disjoint balls)
+            aim = origin + rng.unit_vector<T>();
+        }
         const Ray<T> ray{origin, normalize(aim - origin)};
         const Ray<Reference> wide{test::widen(ray.origin), test::widen(ray.direction)};
         const ShapeHit<T> got = solid.intersect(ray, infinity<T>());
@@ -133,6 +141,17 @@ TEMPLATE_TEST_CASE("CSG hits equal the first membership change found by dense sa
     SECTION("difference") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_difference<U>(p); }, 33); }
     SECTION("finite cone minus sphere") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_cone_cut<U>(p); }, 34); }
     SECTION("three-level nesting") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_nested<U>(p); }, 35); }
+}
+
+TEMPLATE_TEST_CASE("a ray starting inside a CSG solid leaves it where membership first changes", "[csg]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    constexpr auto inside = Origins::inside;
+    constexpr int rays = 5000;  // cheap: most rays leave within a few hundred samples
+    SECTION("intersection") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_intersection<U>(p); }, 41, inside, rays); }
+    SECTION("union") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_union<U>(p); }, 42, inside, rays); }
+    SECTION("difference") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_difference<U>(p); }, 43, inside, rays); }
+    SECTION("finite cone minus sphere") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_cone_cut<U>(p); }, 44, inside, rays); }
+    SECTION("three-level nesting") { check_against_sampling<T>([]<class U>(const TreeParameters& p) { return make_nested<U>(p); }, 45, inside, rays); }
 }
 
 TEMPLATE_TEST_CASE("CSG laws: A − A is empty, A ∩ A is A, A ∪ B is B ∪ A", "[csg]", WHITTED_TEST_SCALARS) {
