@@ -3,6 +3,7 @@
 // has it: libstdc++ on x86-64 (SSE, AVX2, AVX-512) and on AArch64 (NEON). lanes.hpp chooses the
 // backend; nothing else includes this header or names std::experimental.
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -85,8 +86,22 @@ WHITTED_LANE_INLINE P min(const P& a, const P& b) { return select(b < a, b, a); 
 WHITTED_BEGIN_AVX512_INTRINSICS
 template <class P>
 WHITTED_LANE_INLINE P sqrt(const P& x) { return stdx::sqrt(x); }
+/// std::floor lane by lane. Without SSE4.1's roundps, libstdc++ floors through integer
+/// conversion and loses the sign of −0 (floor(−0) must be −0); floor(x) has the sign of x for
+/// every x, so the sign is put back.
 template <class P>
-WHITTED_LANE_INLINE P floor(const P& x) { return stdx::floor(x); }
+WHITTED_LANE_INLINE P floor(const P& x) {
+    using T = typename P::value_type;
+    constexpr std::size_t bytes = sizeof(T) * P::size();
+    if constexpr (x86::has_floor<T, bytes> || neon::has_floor<T, bytes>) {
+        return stdx::floor(x);
+    } else {
+        using Bits = stdx::rebind_simd_t<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>, P>;
+        const typename Bits::value_type sign = typename Bits::value_type(1) << (8 * sizeof(T) - 1);
+        const Bits floored = std::bit_cast<Bits>(P(stdx::floor(x)));
+        return std::bit_cast<P>((floored & ~Bits(sign)) | (std::bit_cast<Bits>(x) & Bits(sign)));
+    }
+}
 /// Lane-wise value conversion between packets of the same width (truncation towards zero
 /// from real to integer lanes).
 template <class To, class From>
