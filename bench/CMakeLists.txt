@@ -1,3 +1,8 @@
+# Every benchmark renders the lab scenes, which are scene files (libyaml reads them).
+if(NOT TARGET whitted_scenes)
+    message(STATUS "whitted: libyaml not found; the benchmarks are not built")
+    return()
+endif()
 # The speed/accuracy study (bench/tradeoff.sh runs it and adds FLIP); needs only image_io.
 if(TARGET whitted::image_io)
     add_executable(whitted-tradeoff tradeoff.cpp)
@@ -5,7 +10,7 @@ if(TARGET whitted::image_io)
 endif()
 
 if(TARGET whitted::embree)
-    # Mismatch counts of EmbreeScene against Scene (issue 14's sweeps), for before/after notes.
+    # Mismatch counts of EmbreeScene against Scene (tests/embree_sweep.hpp's sweeps), for before/after notes.
     add_executable(whitted-embree-exactness embree_exactness.cpp)
     target_link_libraries(whitted-embree-exactness PRIVATE whitted::embree whitted_project_options)
 endif()

@@ -15,7 +15,7 @@ using namespace whitted;
 
 /// Renders one frame with a ray counter per thread, then times frames without one (as the
 /// viewer renders): returns the rays of the counted frame. By default with the realtime preset:
-/// the viewer's setting, and the one the performance bars are set at.
+/// the viewer's setting, and the one docs/performance.md quotes.
 template <class SceneT>
 RayCounter time_frames(benchmark::State& state, const SceneT& scene, const Camera<typename SceneT::Scalar>& camera,
                        Image& image, const RenderOptions& options, const Settings& settings = preset("realtime")) {
@@ -50,7 +50,7 @@ void with_fixed_scene(benchmark::State& state, int width, F&& f) {
 template <class T>
 void BM_LabDemoFrame(benchmark::State& state) {
     const int width = int(state.range(0)), height = int(state.range(1));
-    const auto lab = scenes::make_lab_demo<T>(0.35);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.35);
     const Camera<T> camera = lab.rig.camera(T(width) / T(height));
     Image image(width, height);
     RenderOptions options;
@@ -71,7 +71,7 @@ void BM_LabDemoFrame(benchmark::State& state) {
 /// times over differences of the ray counts give seconds per ray of each kind.
 void BM_LabDemoRayKinds(benchmark::State& state) {
     using T = float;
-    const auto lab = scenes::make_lab_demo<T>(0.35);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.35);
     const Camera<T> camera = lab.rig.camera(T(640) / T(480));
     Image image(640, 480);
     Settings settings;
@@ -93,13 +93,12 @@ void BM_LabDemoRayKinds(benchmark::State& state) {
 BENCHMARK(BM_LabDemoRayKinds)->ArgName("kinds")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The opaque lab-demo with the transmission path compiled out (its own scene type) and
-/// compiled in (the same scene built with a transmissive material type, all transparencies 0):
+/// compiled in (the same description built as a transmissive scene type, nothing transparent):
 /// the same image, so the ratio is the cost of carrying a path the scene does not need.
 template <bool CompiledIn>
 void BM_LabDemoTransmissionPath(benchmark::State& state) {
     using T = float;
-    using BallMaterial = std::conditional_t<CompiledIn, GlassMaterial<T>, SimpleMaterial<T>>;
-    const auto lab = scenes::make_lab_demo<T, BallMaterial>(0.35);
+    const auto lab = scenes::lab_scene<T, CompiledIn>("lab-demo", 0.35);
     static_assert(decltype(lab.scene)::may_transmit == CompiledIn);
     const Camera<T> camera = lab.rig.camera(T(640) / T(480));
     Image image(640, 480);
@@ -113,7 +112,7 @@ BENCHMARK_TEMPLATE(BM_LabDemoTransmissionPath, true)->Unit(benchmark::kMilliseco
 
 template <class T>
 void BM_LabGlassFrame(benchmark::State& state) {
-    const auto lab = scenes::make_lab_glass<T>(0.35);
+    const auto lab = scenes::lab_scene<T, true>("lab-glass", 0.35);
     const Camera<T> camera = lab.rig.camera(T(640) / T(480));
     Image image(640, 480);
     std::vector<RayCounter> counters;
@@ -154,7 +153,7 @@ void BM_SceneFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneFrame)
     ->ArgNames({"scene", "packets"})
-    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(scenes::fixed_scene_names().size()) - 1, 1), {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Lane occupancy by ray kind and depth (packets, 640×480, realtime preset, all cores): for every
 /// (kind, depth) with rays, `occ.<kind>.<depth>` = rays / (packets × width) and `rays.<kind>.<depth>`
@@ -183,11 +182,10 @@ void BM_LaneOccupancy(benchmark::State& state) {
 }
 BENCHMARK(BM_LaneOccupancy)
     ->ArgName("scene")
-    ->DenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->DenseRange(0, int(scenes::fixed_scene_names().size()) - 1, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// What texture filtering costs or saves: the realtime frame of a fixed scene (index as in
-/// BM_SceneFrame), packets, all cores, with filtering off (0) and on (1), at 320×240 (the size
-/// issue 16's bar is set at) and 640×480. Far and grazing floor stops summing octaves the
+/// BM_SceneFrame), packets, all cores, with filtering off (0) and on (1), at 320×240 and 640×480. Far and grazing floor stops summing octaves the
 /// footprint fades; near floor pays for the fade weights.
 void BM_TextureFilterFrame(benchmark::State& state) {
     Settings settings = preset("realtime");
@@ -198,7 +196,7 @@ void BM_TextureFilterFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_TextureFilterFrame)
     ->ArgNames({"scene", "filter", "w"})
-    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}, {320, 640}})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, int(scenes::fixed_scene_names().size()) - 1, 1), {0, 1}, {320, 640}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

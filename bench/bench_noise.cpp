@@ -41,7 +41,7 @@ void BM_Turbulence(benchmark::State& state) {
 
 template <class T>
 void BM_LabDemoOctaves(benchmark::State& state) {
-    const auto lab = scenes::make_lab_demo<T>(0.35);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.35);
     Image image(640, 480);
     const Camera<T> camera = lab.rig.camera(T(640) / T(480));
     Settings settings;

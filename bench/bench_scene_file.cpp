@@ -1,5 +1,5 @@
-// Scene files: how long a big file takes to read and to build (issue 17's scale bar: 100 000
-// spheres in at most 2 s), and a file scene's frame against its compiled twin's.
+// Scene files: how long a big file takes to read and to build (100 000 spheres), and a file
+// scene's frame against its compiled twin's.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -57,30 +57,5 @@ void BM_SceneFileBuild(benchmark::State& state) {
         with_described_scene<float>(loaded.scene, 0.0, [](const auto& scene) { benchmark::DoNotOptimize(scene.object_count()); });
 }
 BENCHMARK(BM_SceneFileBuild)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-
-/// One 640×480 realtime frame of a lab scene (index as in BM_SceneFrame) built in (0) or read
-/// from its file in examples/scenes (1), packets, all cores: the ratio is what the file costs.
-void BM_SceneFileFrame(benchmark::State& state) {
-    const std::string name(scenes::lab_scene_list()[std::size_t(state.range(0))].name);
-    state.SetLabel(name);
-    const bool from_file = state.range(1) != 0;
-    const auto described = from_file ? std::make_shared<const SceneDescription>(
-                                           scene_file::load(std::string(WHITTED_EXAMPLE_SCENES) + "/" + name + ".yaml").scene)
-                                     : nullptr;
-    scenes::with_scene<float>(name, described, 0.35, [&](const auto& lab) {
-        const Camera<float> camera = lab.rig.camera(640.0f / 480.0f);
-        Image image(640, 480);
-        const Settings settings;
-        for (auto _ : state) {
-            render(lab.scene, camera, settings, image);
-            benchmark::ClobberMemory();
-        }
-    });
-}
-BENCHMARK(BM_SceneFileFrame)
-    ->ArgNames({"scene", "file"})
-    ->ArgsProduct({benchmark::CreateDenseRange(0, int(std::tuple_size_v<scenes::FixedScenes>) - 1, 1), {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Counts where EmbreeScene and Scene disagree over the sweeps of tests/embree_sweep.hpp, by the
-// classes of issue 14, for whatever version of the library it is compiled against: build it
+// classes of disagreement, for whatever version of the library it is compiled against: build it
 // against an older include tree to quote "before" (define WHITTED_SWEEP_NO_LONG_DIRECTIONS there:
 // directions of 1.8e18 and more aborted inside Embree).
 //

@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include <whitted/whitted.hpp>
@@ -73,7 +75,7 @@ void cone_mesh(std::FILE* f, const Transformed<FiniteCone<T>>& cone, const Light
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int write_scene(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr, "usage: whitted-tachyon-scene OUT.dat [time] [width height]\n");
         return 2;
@@ -85,7 +87,7 @@ int main(int argc, char** argv) {
         std::perror(argv[1]);
         return 1;
     }
-    const auto lab = scenes::make_lab_full<T>(time);
+    const auto lab = scenes::lab_scene<T, true>("lab-full", time);
     const auto& s = lab.scene;
     const Vec3<T> eye = mirrored(lab.rig.position());
     const Vec3<T> view = normalize(mirrored(lab.rig.target) - eye);
@@ -107,10 +109,9 @@ int main(int argc, char** argv) {
     s.for_each_type([&]<std::size_t I>() {
         for (const auto& o : s.template objects<I>()) {
             using Shape = std::remove_cvref_t<decltype(o.shape)>;
-            using Material = std::remove_cvref_t<decltype(o.material)>;
             const LightingProperties<T> p = o.material.properties(anywhere, MaterialOptions{});
             const bool transparent = max_channel(p.transparency) > 0;
-            const int texfunc = std::is_same_v<Material, Marble<T>> ? 3 : std::is_same_v<Material, Wood<T>> ? 4 : 0;
+            const int texfunc = o.material.template is<Marble<T>>() ? 3 : o.material.template is<Wood<T>>() ? 4 : 0;
             if constexpr (std::is_same_v<Shape, Plane<T>>) {
                 const Vec3<T> n = mirrored(o.shape.unit_normal());
                 const Vec3<T> c = mirrored(o.shape.unit_normal() * o.shape.offset());
@@ -126,8 +127,8 @@ int main(int argc, char** argv) {
                 texture(f, p, 1.0, texfunc);
             } else if constexpr (std::is_same_v<Shape, Transformed<FiniteCone<T>>>) {
                 cone_mesh(f, o.shape, p);
-            } else {
-                static_assert(sizeof(Shape) == 0, "a shape lab-full does not have");
+            } else {  // a run-time CSG tree: lab-full has none
+                throw std::runtime_error("whitted-tachyon-scene: no Tachyon form for '" + o.name + "'");
             }
         }
     });
@@ -137,4 +138,13 @@ int main(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+int main(int argc, char** argv) {
+    try {
+        return write_scene(argc, argv);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    }
 }

@@ -79,7 +79,7 @@ std::vector<Config> configurations() {
         c.settings.min_contribution = 0.03;
         c.settings.material.noise_octaves = 2;
     });
-    // Around the realtime preset (min contribution 0.1, session 9).
+    // Around the realtime preset (min contribution 0.1).
     for (int d : {2, 3})
         add("joint", "min0.1+depth" + std::to_string(d), [d](Config& c) {
             c.settings.min_contribution = 0.1;
@@ -139,13 +139,7 @@ Image render_scene(const std::string& name, const Settings& settings, int width,
     });
 }
 
-bool scene_has_glass(const std::string& name) {
-    bool glass = false;
-    scenes::for_each_fixed_scene([&](auto entry) {
-        if (entry.name == name) glass = scenes::has_glass<decltype(entry)>;
-    });
-    return glass;
-}
+bool scene_has_glass(const std::string& name) { return scenes::lab_description(name)->transmits(); }
 
 }  // namespace
 
@@ -156,9 +150,8 @@ int main(int argc, char** argv) {
         int width = 160, height = 120, repeats = 5;
         // The lab's four scenes of the registry (csg is a gallery of solids, not the lab's picture).
         std::vector<std::string> scene_names;
-        scenes::for_each_fixed_scene([&](auto entry) {
-            if (entry.name != scenes::CsgEntry::name) scene_names.emplace_back(entry.name);
-        });
+        for (const std::string_view name : scenes::fixed_scene_names())
+            if (name != "csg") scene_names.emplace_back(name);
         for (int i = 2; i + 1 < argc; i += 2) {
             const std::string_view flag = argv[i], value = argv[i + 1];
             if (flag == "--width") width = cli::parse_number<int>(flag, value);

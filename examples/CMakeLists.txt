@@ -1,8 +1,12 @@
 if(NOT TARGET whitted::image_io)
     return()
 endif()
-add_subdirectory(gallery)
 add_subdirectory(hello)
+# The rest show the lab scenes, which are scene files (libyaml reads them).
+if(NOT TARGET whitted_scenes)
+    return()
+endif()
+add_subdirectory(gallery)
 # The programs' command line: Debian's libcli11-dev (header-only).
 find_package(CLI11 2 CONFIG QUIET)
 if(TARGET CLI11::CLI11)

@@ -7,6 +7,7 @@ packages=(
   g++ clang cmake ninja-build pkg-config  # clang: the release build; g++: the sanitizer build
   libc++-14-dev libc++abi-14-dev          # the core tests on libc++
   g++-aarch64-linux-gnu qemu-user         # the core tests for AArch64, run under emulation
+  libyaml-dev:arm64          # ... which read the lab's scene files (Debian's arm64 packages)
   catch2                     # tests (Catch2 v2)
   libcli11-dev               # the programs' command line
   libopenimageio-dev         # whitted::image_io (EXR/PNG)
@@ -35,5 +36,9 @@ echo "setup: installing ${missing[*]}" >&2
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
+# The arm64 packages (multiarch) come from the same Debian archive.
+if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  "${sudo_cmd[@]}" dpkg --add-architecture arm64
+fi
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -13,7 +13,12 @@ else()
     set(whitted_catch_main Catch2::Catch2WithMain)
 endif()
 
-# Core tests: no dependency beyond the core headers.
+# Core tests: no dependency beyond the core headers and the lab scenes, which are scene files
+# (libyaml reads them).
+if(NOT TARGET whitted_scenes)
+    message(WARNING "whitted: libyaml not found; the tests are not built (install libyaml-dev, or run scripts/setup.sh)")
+    return()
+endif()
 add_executable(whitted-tests
     test_main_helpers.hpp
     test_vec_transform.cpp
@@ -33,24 +38,27 @@ add_executable(whitted-tests
     test_frame_budget.cpp
     test_frames_and_regions.cpp
     test_ray_cone.cpp
-    test_csg_tree.cpp)
+    test_csg_tree.cpp
+    test_scene_file.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
+# The scene-file tests read the example scenes from disk, and replay what the fuzzer found
+# (tests/fuzz/run.sh fuzzes) through the loader, builder and tracer, in every build (the
+# sanitizer build's run is the one that matters).
+target_compile_definitions(whitted-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
+    WHITTED_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 
 # Builds for another standard library or architecture draw the lab's pictures and compare them
 # with the same program built by the host's compiler for x86-64 (tests/portable).
 option(WHITTED_PICTURES_AGAINST_HOST "Test that this build's pictures agree with the host's x86-64 build" OFF)
 if(WHITTED_PICTURES_AGAINST_HOST)
-    add_executable(whitted-lab-pictures portable/lab_pictures.cpp)
-    target_link_libraries(whitted-lab-pictures PRIVATE whitted::whitted whitted_scenes whitted_project_options)
-    if(WHITTED_NATIVE)
-        target_compile_definitions(whitted-lab-pictures PRIVATE WHITTED_PROGRAM_LANES="native")
-    endif()
+    whitted_add_program(whitted-lab-pictures NO_INSTALL SOURCES portable/lab_pictures.cpp
+        LIBRARIES whitted::whitted whitted_scenes)
     set(WHITTED_HOST_CXX g++ CACHE STRING "The host's C++ compiler, for the reference pictures")
     string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
     add_test(NAME "core: the lab's pictures agree with the host's x86-64 build within 2/255"
         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:whitted-lab-pictures> "-DEMULATOR=${emulator}"
-            -DHOST_CXX=${WHITTED_HOST_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DHOST_CXX=${WHITTED_HOST_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGENERATED_DIR=${WHITTED_SCENES_GENERATED_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/portable-pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_pictures.cmake)
 endif()
 
@@ -194,14 +202,3 @@ add_test(NAME "readme: the library example is examples/hello/hello.cpp verbatim"
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)
 
-if(TARGET whitted::scene_file)
-    add_executable(whitted-scene-file-tests test_scene_file.cpp)
-    target_link_libraries(whitted-scene-file-tests PRIVATE whitted::scene_file whitted_scenes ${whitted_catch_main}
-        whitted_project_options)
-    # What the fuzzer found stays tested (tests/fuzz/run.sh fuzzes): its corpus is replayed through
-    # the loader, builder and tracer by a case of this binary, in every build (the sanitizer
-    # build's run is the one that matters), sharing the described scenes' code with the rest.
-    target_compile_definitions(whitted-scene-file-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
-        WHITTED_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
-    catch_discover_tests(whitted-scene-file-tests TEST_PREFIX "scene file: ")
-endif()

@@ -1,5 +1,5 @@
 #pragma once
-// Sweeps that hold EmbreeScene to Scene, hit for hit, at the extremes (issue 14): random scenes
+// Sweeps that hold EmbreeScene to Scene, hit for hit, at the extremes: random scenes
 // of spheres, rotated finite cones, a plane and an unbounded cone, at scales 1e-4…1e7, rays from
 // near and from 1e7 away, direction lengths 1e-30…1e30. Shared by tests/test_embree_exactness.cpp
 // (which requires zero mismatches) and bench/embree_exactness.cpp (which counts them, for any

@@ -16,7 +16,7 @@
 using namespace whitted;
 
 TEST_CASE("rendering a frame allocates nothing after the first", "[render][allocations]") {
-    const auto lab = scenes::make_lab_glass<float>(0.3);
+    const auto lab = scenes::lab_scene<float, true>("lab-glass", 0.3);
     const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
     Image image(64, 48);
     render(lab.scene, camera, Settings{}, image);  // warm-up: the shared thread pool starts here
@@ -33,7 +33,7 @@ TEST_CASE("rendering a frame allocates nothing after the first", "[render][alloc
 }
 
 TEST_CASE("an animated frame in packets allocates nothing: the scene moves in place", "[render][allocations]") {
-    auto lab = scenes::make_lab_demo<float>(0.0);
+    auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
     REQUIRE(lab.animated());
     const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
     Image image(64, 48), first(64, 48);
@@ -45,7 +45,7 @@ TEST_CASE("an animated frame in packets allocates nothing: the scene moves in pl
     }
     CHECK(diagnostics::heap_allocations() - before == 0);
     // The balls did move: the scene rebuilt at the last time renders the same image.
-    const auto rebuilt = scenes::make_lab_demo<float>(0.5);
+    const auto rebuilt = scenes::lab_scene<float>("lab-demo", 0.5);
     Image expected(64, 48);
     render(rebuilt.scene, camera, Settings{}, expected);
     CHECK(expected.pixels() == image.pixels());

@@ -118,10 +118,9 @@ void check_packet_queries_per_lane(const EmbreeT& embree, const Vec3<typename Em
 
 TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    test::for_each_tested_scene([](auto entry) {
-        using Entry = decltype(entry);
-        INFO(Entry::name);
-        CHECK(differing_pixels(Entry::template build<T>(0.3)) == 0);
+    test::for_each_tested_scene<T>(0.3, [](std::string_view name, auto lab) {
+        INFO(name);
+        CHECK(differing_pixels(std::move(lab)) == 0);
     });
 }
 
@@ -136,7 +135,7 @@ TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embr
 TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     {
-        auto lab = scenes::make_lab_full<T>(0.3);
+        auto lab = scenes::lab_scene<T, true>("lab-full", 0.3);
         const auto copy = lab.scene;
         const EmbreeScene embree(std::move(lab.scene));
         CHECK(embree.unbounded_count() == 1);  // the floor
@@ -194,7 +193,7 @@ TEMPLATE_TEST_CASE("Embree's packet queries answer each lane as one ray, unbound
     using P = Packet<T>;
     if constexpr (embree_packet_width<P>) {
         SECTION("lab-full: the floor unbounded, a glass ball") {
-            const EmbreeScene embree(scenes::make_lab_full<T>(0.3).scene);
+            const EmbreeScene embree(scenes::lab_scene<T, true>("lab-full", 0.3).scene);
             check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 61, 5);
         }
         SECTION("two glass planes and an opaque one, all unbounded, among glass balls") {

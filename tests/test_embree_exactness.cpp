@@ -1,4 +1,4 @@
-// EmbreeScene answers every query as Scene does, at every scale (issue 14). The sweeps compare
+// EmbreeScene answers every query as Scene does, at every scale. The sweeps compare
 // them hit for hit; the cases after them are the reported reproducers, each standing for a class
 // of failures, and a long-double oracle checks that the hits both agree on are the true ones.
 #include <catch2/catch.hpp>

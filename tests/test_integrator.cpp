@@ -79,7 +79,7 @@ TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its refl
 
 TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflections off", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_demo<T>(0.3);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     Settings none;
     none.reflections = false;
@@ -103,7 +103,7 @@ TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "
     test::Rng rng(6);
     Image image(24, 18);
     for (int i = 0; i < 40; ++i) {
-        const auto lab = scenes::make_lab_demo<T>(rng.uniform(0, 10));
+        const auto lab = scenes::lab_scene<T>("lab-demo", rng.uniform(0, 10));
         OrbitRig<T> rig = lab.rig;
         rig.yaw = T(rng.uniform(-4, 4));
         rig.pitch = T(rng.uniform(-1.5, 1.5));
@@ -121,7 +121,7 @@ TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "
 
 TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the tile size", "[render]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_demo<T>(0.7);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.7);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     Image one(64, 48), many(64, 48);
     render(lab.scene, cam, Settings{}, one, {.threads = 1, .tile_size = 64});
@@ -130,7 +130,7 @@ TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the ti
 }
 
 TEST_CASE("ray counters see one primary ray per pixel and a shadow ray per lit light", "[render]") {
-    const auto lab = scenes::make_lab_demo<float>(0.0);
+    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
     Image image(32, 24);
     std::vector<RayCounter> counters;
     Settings no_reflections;
@@ -147,7 +147,7 @@ TEST_CASE("ray counters see one primary ray per pixel and a shadow ray per lit l
 TEST_CASE("an image rendered as a window of a picture equals that part of the whole, bit for bit", "[render]") {
     // Unaligned windows regroup the pixels into other packets and tiles; every pixel must still
     // be traced with the same rays, in packets and one ray at a time.
-    const auto lab = scenes::make_lab_glass<float>(0.3);
+    const auto lab = scenes::lab_scene<float, true>("lab-glass", 0.3);
     const Camera<float> camera = lab.rig.camera(61.0f / 45.0f);
     Settings settings;
     settings.samples_per_pixel = 2;
@@ -168,7 +168,7 @@ TEST_CASE("an image rendered as a window of a picture equals that part of the wh
 }
 
 TEST_CASE("a raised cancel flag stops a render before its tiles, and render says so", "[render]") {
-    const auto lab = scenes::make_lab_demo<float>(0.0);
+    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
     Image image(64, 64);
     image.at(10, 10) = {7.0f, 7.0f, 7.0f};
     const std::atomic<bool> cancel{true};
@@ -180,7 +180,7 @@ TEST_CASE("a raised cancel flag stops a render before its tiles, and render says
 }
 
 TEST_CASE("invalid settings are rejected before rendering", "[render]") {
-    const auto lab = scenes::make_lab_demo<float>(0.0);
+    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
     Image image(4, 4);
     Settings bad;
     bad.max_depth = -1;
@@ -233,7 +233,7 @@ void check_sums(const typename RayTree<T>::Node& n, std::size_t light_count, int
 TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes, ray by ray", "[render][ray_tree]",
                    WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_glass<T>(0.3);
+    const auto lab = scenes::lab_scene<T, true>("lab-glass", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     test::Rng rng(40);
     int with_children = 0, internal_hits = 0, behind = 0;
@@ -293,10 +293,8 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes
 
 TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    test::for_each_tested_scene<"lab-glass", "lab-full", "csg">([&](auto entry) {
-        using Entry = decltype(entry);
-        const std::string_view name = Entry::name;
-        const auto lab = Entry::template build<T>(name == "lab-full" ? 0.7 : name == "lab-glass" ? 0.3 : 0.0);
+    for (const auto& [name, time] : {std::pair<std::string_view, double>{"lab-glass", 0.3}, {"lab-full", 0.7}, {"csg", 0.0}}) {
+      scenes::with_lab_scene<T>(name, time, [&, name = name](const auto& lab) {
         const int w = 48, h = 36;
         const Camera<T> cam = lab.rig.camera(T(w) / T(h));
         Settings settings;  // one sample per pixel, at its centre
@@ -317,14 +315,15 @@ TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[rend
             INFO(name << (packets ? " packets" : " one ray at a time") << ": " << off << " pixels off by more than 1e-5");
             CHECK(off <= (packets ? w * h / 200 : 0));
         }
-    });
-    const auto lab = scenes::make_lab_demo<T>(0.0);
+      });
+    }
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.0);
     CHECK_THROWS_WITH(explain_pixel(lab.scene, lab.rig.camera(T(1)), Settings{}, 10, 10, 10, 3), Catch::Contains("outside the 10x10"));
 }
 
 TEMPLATE_TEST_CASE("the ray tree's JSON reads back as the same tree", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_glass<T>(0.3);
+    const auto lab = scenes::lab_scene<T, true>("lab-glass", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     test::Rng rng(41);
     auto triple = [](const test::Json& j) {
@@ -398,7 +397,7 @@ TEST_CASE("pixel samples are stratified, deterministic and centred for one sampl
 
 TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample image", "[render][spp]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_demo<T>(0.3);
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     auto image_with = [&](int spp) {
         Settings s;
@@ -465,8 +464,8 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
     deeper.max_depth = 40;
     deeper.min_contribution = 1e-8;
     const double per_depth = 3.0 / reference.min_contribution;
-    for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::make_lab_full<double>(0.3), reference, deeper)},
-                                        std::pair{"lab-glass", worst_pixel(scenes::make_lab_glass<double>(0.3), reference, deeper)}}) {
+    for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::lab_scene<double, true>("lab-full", 0.3), reference, deeper)},
+                                        std::pair{"lab-glass", worst_pixel(scenes::lab_scene<double, true>("lab-glass", 0.3), reference, deeper)}}) {
         INFO(name << ": worst pixel " << result.first << " rays, largest difference from depth 40 / 1e-8 " << result.second);
         CHECK(double(result.first) <= (1.0 + reference.max_depth * per_depth) * 2.0);  // each traced ray: one shadow ray per light (one light)
         CHECK(result.first < 1000);  // measured 80 here, 204 at 160×120; without a cut-off 1207 at depth 20

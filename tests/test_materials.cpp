@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <variant>
 
 #include <whitted/whitted.hpp>
 
@@ -10,6 +11,29 @@
 using namespace whitted;
 
 namespace {
+/// The lab's materials, as its scene files give them.
+const WoodDescription& lab_wood_description() {
+    static const auto d = scenes::lab_description("lab-demo");
+    return std::get<WoodDescription>(d->materials[d->material_index("wood")].model);
+}
+
+/// The lab's wood with its own ring parameters, or with `params`.
+template <class T>
+Wood<T> lab_wood() {
+    return to_wood<T>(lab_wood_description());
+}
+template <class T>
+Wood<T> lab_wood(const WoodParameters<T>& params) {
+    return Wood<T>(splat<T>(lab_wood_description().dark), splat<T>(lab_wood_description().light), params);
+}
+
+/// The lab's marble floor.
+template <class T>
+Marble<T> lab_marble() {
+    const auto room = scenes::lab_room();
+    return to_marble<T>(std::get<MarbleDescription>(room->materials[room->material_index("marble")].model));
+}
+
 template <class T>
 LightingProperties<T> props(T grey, T shininess, T reflectivity) {
     LightingProperties<T> p;
@@ -102,7 +126,7 @@ TEMPLATE_TEST_CASE("the wood blend rises inside a ring and drops at ring boundar
     for (T jitter : {T(0), T(0.25), T(0.7)}) {
         WoodParameters<T> params = clean_rings<T>();
         params.year_jitter = jitter;
-        const Wood<T> wood = scenes::lab_wood<T>(params);
+        const Wood<T> wood = lab_wood<T>(params);
         // March outward along a radius: s increases, so b rises until it wraps from ~1 to ~0.
         int drops = 0;
         T previous_s = wood.ring_coordinate({0, 0, 0}, 4);
@@ -131,7 +155,7 @@ TEMPLATE_TEST_CASE("ring boundaries follow the profile c·r^p, narrower towards 
     using T = TestType;
     WoodParameters<T> params = clean_rings<T>(T(6));
     params.ring_exponent = T(0.7);
-    const Wood<T> wood = scenes::lab_wood<T>(params);
+    const Wood<T> wood = lab_wood<T>(params);
     // Without jitter and grain, ring k ends where c·r^p = k + ½ − ½ ... find b's drops by bisection.
     std::vector<T> boundaries;
     T previous = wood.blend_weight({T(1e-6), 0, 0}, 4);
@@ -157,7 +181,7 @@ TEMPLATE_TEST_CASE("year jitter makes ring widths vary around the profile", "[ma
     WoodParameters<T> params = clean_rings<T>(T(8));
     params.ring_exponent = T(1);  // equal rings of width 1/8 without jitter
     params.year_jitter = T(0.4);
-    const Wood<T> wood = scenes::lab_wood<T>(params);
+    const Wood<T> wood = lab_wood<T>(params);
     std::vector<T> boundaries;
     T previous = wood.blend_weight({T(1e-6), 0, 0}, 4);
     for (T r = T(1e-4); r < T(6); r += T(1e-4)) {
@@ -180,7 +204,7 @@ TEMPLATE_TEST_CASE("year jitter makes ring widths vary around the profile", "[ma
 
 TEMPLATE_TEST_CASE("wood rings follow the object when it is moved and rotated", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Wood<T> wood = scenes::lab_wood<T>();
+    const Wood<T> wood = lab_wood<T>();
     const Transform<T> place = Transform<T>::translation({5, -2, 1}) * Transform<T>::rotation({1, 2, 3}, T(0.9));
     const Transformed<Sphere<T>> placed(Sphere<T>({}, T(1)), place);
     const Sphere<T> unplaced({}, T(1));
@@ -198,7 +222,7 @@ TEMPLATE_TEST_CASE("wood rings follow the object when it is moved and rotated", 
 
 TEMPLATE_TEST_CASE("the sawtooth holds for negative coordinates", "[materials][wood]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Wood<T> wood = scenes::lab_wood<T>(clean_rings<T>());
+    const Wood<T> wood = lab_wood<T>(clean_rings<T>());
     test::Rng rng(14);
     for (int i = 0; i < 1000; ++i) {
         const Vec3<T> p = rng.in_box<T>(5);
@@ -213,10 +237,10 @@ TEMPLATE_TEST_CASE("the sawtooth holds for negative coordinates", "[materials][w
 TEST_CASE("invalid wood parameters are rejected", "[materials][wood]") {
     WoodParameters<double> p;
     p.year_jitter = 1.5;
-    CHECK_THROWS_WITH(scenes::lab_wood<double>(p), Catch::Contains("year_jitter"));
+    CHECK_THROWS_WITH(lab_wood<double>(p), Catch::Contains("year_jitter"));
     p = {};
     p.ring_constant = -1;
-    CHECK_THROWS_WITH(scenes::lab_wood<double>(p), Catch::Contains("ring_constant"));
+    CHECK_THROWS_WITH(lab_wood<double>(p), Catch::Contains("ring_constant"));
 }
 
 TEMPLATE_TEST_CASE("filtered wood is the box average of the point-sampled rings over the footprint", "[materials][filter]",
@@ -225,7 +249,7 @@ TEMPLATE_TEST_CASE("filtered wood is the box average of the point-sampled rings 
     WoodParameters<T> params;
     params.grain_amplitude = T(0);  // rings alone: the footprint's span of s is then exact
     params.year_jitter = T(0);
-    const Wood<T> wood = scenes::lab_wood<T>(params);
+    const Wood<T> wood = lab_wood<T>(params);
     test::Rng rng(94);
     for (int i = 0; i < 100; ++i) {
         const T r = T(rng.uniform(0.3, 1.0)), footprint = T(rng.uniform(0.01, 0.1));
@@ -246,7 +270,7 @@ TEMPLATE_TEST_CASE("filtered wood is the box average of the point-sampled rings 
 TEMPLATE_TEST_CASE("filtered marble fades to the spatial average of its point-sampled properties, not to the colour of the mean value",
                    "[materials][filter]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const Marble<T> marble = scenes::lab_marble<T>();
+    const Marble<T> marble = lab_marble<T>();
     const MaterialOptions filtered{4}, point{4, false};
     REQUIRE(filtered.texture_filter);
     // The independent truth: the mean diffuse colour of the point-sampled floor over a patch of

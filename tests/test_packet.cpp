@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -18,8 +20,6 @@
 #include "tested_scenes.hpp"
 
 using namespace whitted;
-using whitted::scenes::with_lab_scene;
-using whitted::scenes::standing_cone;
 namespace scenes = whitted::scenes;
 
 namespace {
@@ -93,29 +93,32 @@ TEMPLATE_TEST_CASE("packet copysign is std::copysign lane for lane, signed zeros
 // nothing sends every packet operation down the lane-by-lane fallback, correct but slow, so the
 // traits are pinned to what the compiler's target macros promise.
 TEST_CASE("the instruction-set headers find the square roots, floors, FMAs and mask reductions the target has", "[packet]") {
+    using namespace lane_registers;
 #if WHITTED_X86
-    STATIC_REQUIRE(x86::has_sqrt<float, 16> && x86::has_sqrt<double, 16>);
-    STATIC_REQUIRE(x86::has_sign_bits<float, 16> && x86::has_sign_bits<double, 16>);
-    STATIC_REQUIRE(x86::has_fma<float, 16> == bool(WHITTED_X86_FMA));
+    STATIC_REQUIRE(has_sqrt<float, 16> && has_sqrt<double, 16>);
+    STATIC_REQUIRE(has_sign_bits<float, 16> && has_sign_bits<double, 16>);
+    STATIC_REQUIRE(!has_mask_reduction<float, 16>);  // x86 answers any and all by its sign bits
+    STATIC_REQUIRE(has_fma<float, 16> == bool(WHITTED_X86_FMA));
 #if defined(__SSE4_1__)
-    STATIC_REQUIRE(x86::has_floor<float, 16>);
+    STATIC_REQUIRE(has_floor<float, 16>);
 #endif
 #if defined(__AVX__)
-    STATIC_REQUIRE(x86::has_sqrt<float, 32> && x86::has_floor<double, 32> && x86::has_sign_bits<float, 32>);
+    STATIC_REQUIRE(has_sqrt<float, 32> && has_floor<double, 32> && has_sign_bits<float, 32>);
 #else
-    STATIC_REQUIRE(!x86::has_sqrt<float, 32>);
+    STATIC_REQUIRE(!has_sqrt<float, 32>);
 #endif
 #if defined(__AVX512F__)
-    STATIC_REQUIRE(x86::has_fma<float, 64> && x86::has_sqrt<double, 64> && x86::has_sign_bits<float, 64>);
+    STATIC_REQUIRE(has_fma<float, 64> && has_sqrt<double, 64> && has_sign_bits<float, 64>);
 #endif
-    STATIC_REQUIRE(!x86::has_sqrt<float, 8>);  // no register holds two floats
-    STATIC_REQUIRE(!neon::has_fma<float, 16>);
+    STATIC_REQUIRE(!has_sqrt<float, 8>);  // no register holds two floats
+    STATIC_REQUIRE(!neon::RegisterOf<float, 16>::exists);
 #endif
 #if WHITTED_NEON
-    STATIC_REQUIRE(neon::has_fma<float, 16> && neon::has_sqrt<double, 16> && neon::has_floor<float, 16>);
-    STATIC_REQUIRE(neon::has_mask_reduction<float, 16> && neon::has_mask_reduction<double, 16>);
-    STATIC_REQUIRE(!neon::has_sqrt<float, 32>);
-    STATIC_REQUIRE(!x86::has_sqrt<float, 16>);
+    STATIC_REQUIRE(has_fma<float, 16> && has_sqrt<double, 16> && has_floor<float, 16>);
+    STATIC_REQUIRE(has_mask_reduction<float, 16> && has_mask_reduction<double, 16>);
+    STATIC_REQUIRE(!has_sign_bits<float, 16>);
+    STATIC_REQUIRE(!has_sqrt<float, 32>);
+    STATIC_REQUIRE(!x86::RegisterOf<float, 16>::exists);
 #endif
     SUCCEED("checked at compile time");
 }
@@ -162,6 +165,7 @@ TEMPLATE_TEST_CASE("the lane vocabulary gives each packet lane the scalar form's
             CHECK(same(T(floor[i]), std::floor(x)));
             CHECK(same(T(fused[i]), std::fma(x, y, x)));
             CHECK(same(T(loaded[i]), x));
+            CHECK(same(T(P(x)[i]), x));  // a broadcast keeps −0 and NaN
             CHECK(flags[std::size_t(i)] == (x < y));
             CHECK(bool(less[i]) == (x < y));
             const T s = std::fabs(x) < T(1e9) ? x : T(0);
@@ -253,15 +257,16 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
     check_shape(sphere);
     check_shape(plane);
     check_shape(moved);
-    check_shape(standing_cone<T>({}, T(1)));  // lane by lane through the scalar code
+    // The lab's finite cone standing on its base: lane by lane through the scalar code.
+    check_shape(Transformed<FiniteCone<T>>(finite_cone<T>(T(1)), Transform<T>::translation({T(0), T(0), T(1)}) *
+                                                                  Transform<T>::rotation({T(1), T(0), T(0)}, std::numbers::pi_v<T>)));
 }
 
 TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, glass included", "[packet][render]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     // Otherwise render() would quietly take the scalar path twice and this test could not fail.
-    static_assert(PacketTraceable<scenes::DemoScene<T>> && PacketTraceable<scenes::ConeScene<T>> &&
-                  PacketTraceable<scenes::CsgScene<T>> && PacketTraceable<scenes::GlassScene<T>> &&
-                  PacketTraceable<scenes::FullScene<T>>);
+    static_assert(PacketTraceable<DescribedScene<T, false>> && PacketTraceable<DescribedScene<T, true>> &&
+                  PacketTraceable<scenes::SpheresScene<T>>);
     auto check = [&](const char* name, const auto& lab, const Settings& settings, const char* what) {
         const Camera<T> camera = lab.rig.camera(T(160) / T(120));
         Image scalar(160, 120), packets(160, 120);
@@ -303,10 +308,7 @@ TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, g
         }
     };
     // Every scene of the registry (tests/tested_scenes.hpp), and spheres:N with N = 40.
-    test::for_each_tested_scene([&](auto entry) {
-        using Entry = decltype(entry);
-        check_scene(std::string(Entry::name), Entry::template build<T>(0.35));
-    });
+    test::for_each_tested_scene<T>(0.35, [&](std::string_view name, const auto& lab) { check_scene(std::string(name), lab); });
     check_scene("spheres:40", scenes::make_spheres<T>(40));
 }
 
@@ -431,7 +433,7 @@ TEMPLATE_TEST_CASE("cones, placed shapes and CSG solids answer packets with the 
 
 TEST_CASE("lane occupancy by kind and depth adds up to the packet path's ray counts", "[packet][render]") {
     // lab-glass: reflections, refraction and tinted shadows down to the depth limit.
-    const auto lab = scenes::make_lab_glass<float>(0.35);
+    const auto lab = scenes::lab_scene<float, true>("lab-glass", 0.35);
     const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
     constexpr int width = 64, height = 48;
     constexpr int lanes = Lanes<Packet<float>>::size;

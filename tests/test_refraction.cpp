@@ -174,11 +174,14 @@ TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount
 
 TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transparency weights", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::make_lab_demo<T>(0.3);
-    Scene<T, scenes::MirrorBall<T>, scenes::MarbleFloor<T>, scenes::WoodBall<T>, Glass<T>> with;
-    scenes::add_lab_room(with);
-    scenes::add_demo_objects(with, 0.3);
-    with.add(Glass<T>{Sphere<T>({T(0.3), T(-1.5), T(1)}, T(0.9)), GlassMaterial<T>(pure_glass<T>(T(1))), "air ball"});
+    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
+    SceneDescription described = *scenes::lab_description("lab-demo");
+    ShapeDescription ball;
+    ball.centre = {0.3, -1.5, 1};
+    ball.radius = 0.9;
+    described.objects.push_back({"air ball", ball, described.materials.size(), {}});
+    described.materials.push_back({"air", pure_glass<double>(1)});
+    const auto with = scenes::build_lab<T, true>(described, 0.3).scene;
     Settings settings;
     settings.max_depth = 12;  // two levels are spent going through the ball
     settings.min_contribution = 0;
@@ -325,12 +328,15 @@ TEST_CASE("an opaque material type rejects transparency", "[refraction]") {
 }
 
 TEST_CASE("only scenes with a transmissive material type compile the transmission path", "[refraction]") {
-    static_assert(!scenes::DemoScene<float>::may_transmit);
-    static_assert(scenes::GlassScene<float>::may_transmit);
-    static_assert(scenes::DemoScene<float, GlassMaterial<float>>::may_transmit);
+    static_assert(!DescribedScene<float, false>::may_transmit);
+    static_assert(DescribedScene<float, true>::may_transmit);
+    static_assert(!scenes::SpheresScene<float>::may_transmit);
+    // A scene file with glass gets the transmissive type, one without it the opaque type.
+    CHECK(scenes::with_lab_scene<float>("lab-glass", 0, [](const auto& lab) { return lab.scene.may_transmit; }));
+    CHECK(!scenes::with_lab_scene<float>("lab-demo", 0, [](const auto& lab) { return lab.scene.may_transmit; }));
     // Forcing the path on for the opaque lab-demo changes nothing in the image.
-    const auto opaque = scenes::make_lab_demo<float>(0.4);
-    const auto forced = scenes::make_lab_demo<float, GlassMaterial<float>>(0.4);
+    const auto opaque = scenes::lab_scene<float, false>("lab-demo", 0.4);
+    const auto forced = scenes::lab_scene<float, true>("lab-demo", 0.4);
     Image a(40, 30), b(40, 30);
     RenderOptions scalar;
     scalar.packets = false;  // compare scalar path with scalar path

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <variant>
+#include <vector>
 #include <string>
 #include <tuple>
 
@@ -31,28 +34,147 @@ Image render_at(const SceneT& scene, const OrbitRig<T>& rig, int width, int heig
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("each lab scene's file renders the image of its built-in twin", "[scene_file]", WHITTED_TEST_SCALARS) {
-    using T = TestType;
-    const Settings settings;  // realtime: one sample, filtered textures
-    // Every lab scene in the release build (tests/tested_scenes.hpp).
-    test::for_each_tested_scene([&](auto twin) {
-        using Entry = decltype(twin);
-        const std::string name(Entry::name);
+TEST_CASE("the built-in scenes are the scene files beside them, and read the same from disk", "[scene_file]") {
+    for (const std::string_view name : scenes::fixed_scene_names()) {
         INFO(name);
-        const scene_file::LoadedScene loaded = scene_file::load(scene_dir / (name + ".yaml"));
-        for (const double time : {0.0, 0.35, 0.9}) {
-            INFO("time " << time);
-            const auto lab = Entry::template build<T>(time);
-            const Image built_in = render_at<T>(lab.scene, lab.rig, 160, 120, settings);
-            const Image from_file = with_described_scene<T>(loaded.scene, time, [&](const auto& scene) {
-                CHECK(std::remove_cvref_t<decltype(scene)>::may_transmit == scenes::has_glass<Entry>);
-                return render_at<T>(scene, rig_cast<T>(loaded.scene.camera), 160, 120, settings);
-            });
-            const ImageDifference d = difference(from_file, built_in);
-            INFO("max " << d.max << ", mean " << d.mean);
-            CHECK(d.mean <= 1e-5);
+        const std::filesystem::path path = scene_dir / (std::string(name) + ".yaml");
+        std::ifstream in(path, std::ios::binary);
+        const std::string on_disk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        CHECK(on_disk == scenes::built_in_file(name)->text);
+        // From disk, its includes come from the files beside it.
+        const SceneDescription from_disk = scene_file::load(path).scene;
+        const SceneDescription& built_in = *scenes::lab_description(name);
+        REQUIRE(from_disk.objects.size() == built_in.objects.size());
+        for (std::size_t i = 0; i < built_in.objects.size(); ++i) CHECK(from_disk.objects[i].name == built_in.objects[i].name);
+        CHECK(from_disk.materials.size() == built_in.materials.size());
+        CHECK(from_disk.lights.size() == 1);
+        CHECK(from_disk.camera.distance == built_in.camera.distance);
+    }
+    // lab-glass is lab-demo with the glass ball, lab-full lab-glass with the cone: each includes
+    // the one before, and all include the room with its marble floor.
+    const auto names = [](std::string_view scene) {
+        std::vector<std::string> out;
+        for (const ObjectDescription& o : scenes::lab_description(scene)->objects) out.push_back(o.name);
+        return out;
+    };
+    using V = std::vector<std::string>;
+    CHECK(names("lab-demo") == V{"marble floor", "red ball", "blue ball", "wood ball"});
+    CHECK(names("lab-glass") == V{"marble floor", "red ball", "blue ball", "wood ball", "glass ball"});
+    CHECK(names("lab-full") == V{"marble floor", "red ball", "blue ball", "wood ball", "glass ball", "finite cone"});
+    CHECK(names("csg") == V{"marble floor", "finite cone", "lens", "bitten sphere"});
+    CHECK_THROWS_WITH(scenes::lab_description("lab-room"), Catch::Contains("unknown scene 'lab-room'") && Catch::Contains("lab-demo"));
+    CHECK_NOTHROW(scenes::lab_room());
+}
+
+namespace {
+const std::string one_object = "objects:\n  - {name: ball, shape: {sphere: {radius: 1}}, material: {phong: {diffuse: 0.5}}}\n";
+
+/// A resolver over files held in memory, by name.
+scene_file::IncludeResolver in_memory(std::map<std::string, std::string> files) {
+    return [files = std::move(files)](const std::string& name, const std::string&) {
+        const auto it = files.find(name);
+        if (it == files.end()) throw scene_file::SceneFileError(name, 0, 0, "no such scene file");
+        return scene_file::IncludedFile{it->first, it->second};
+    };
+}
+}  // namespace
+
+TEST_CASE("an included file adds its materials, lights and objects; the including file's camera and background win", "[scene_file]") {
+    const auto resolve = in_memory({{"room.yaml", R"(
+camera: {target: [0, 0, 0], distance: 5}
+background: [0.1, 0.2, 0.3]
+lights: [{position: [1, 2, 3]}]
+materials:
+  stone: {phong: {diffuse: 0.7}}
+  veined: {marble: {map: [{at: 0, material: stone}, {at: 1, material: {phong: {diffuse: 0.1}}}]}}
+objects:
+  - {name: floor, shape: {plane: {normal: [0, 0, 1]}}, material: veined}
+)"},
+                                      {"props.yaml", "materials:\n  paint: {phong: {diffuse: [1, 0, 0]}}\n"}});
+    const scene_file::LoadedScene s = scene_file::parse(R"(
+include: [room.yaml, props.yaml]
+camera: {target: [0, 0, 1], distance: 9}
+lights: [{position: [4, 5, 6]}]
+objects:
+  - {name: ball, shape: {sphere: {radius: 1}}, material: stone}
+  - {name: red ball, shape: {sphere: {centre: [2, 0, 0], radius: 1}}, material: paint}
+)",
+                                                        "scene.yaml", resolve);
+    REQUIRE(s.scene.objects.size() == 3);
+    CHECK(s.scene.objects[0].name == "floor");
+    CHECK(s.scene.materials.at(s.scene.objects[1].material).name == "stone");
+    CHECK(s.scene.materials.at(s.scene.objects[2].material).name == "paint");
+    CHECK(std::holds_alternative<MarbleDescription>(s.scene.materials.at(s.scene.objects[0].material).model));
+    CHECK(s.scene.lights.size() == 2);
+    CHECK(s.scene.camera.distance == 9);
+    CHECK(s.scene.background == Rgb<double>(0.1, 0.2, 0.3));
+    CHECK(!s.has_settings);
+}
+
+TEST_CASE("a bad include is refused where it is written: missing, cyclic, too deep, or clashing", "[scene_file]") {
+    const auto resolve = in_memory({{"loop.yaml", "include: loop2.yaml\n"},
+                                    {"loop2.yaml", "include: loop.yaml\n"},
+                                    {"paint.yaml", "materials:\n  paint: {phong: {}}\n"},
+                                    {"settings.yaml", "settings: {max_depth: 3}\n"},
+                                    {"broken.yaml", "materials: [\n"}});
+    auto error_with = [&](const std::string& text) -> std::string {
+        try {
+            scene_file::parse(text + one_object, "scene.yaml", resolve);
+        } catch (const scene_file::SceneFileError& e) {
+            return e.what();
         }
-    });
+        FAIL("the file loaded:\n" << text);
+        return {};
+    };
+    CHECK_THAT(error_with("include: [paint.yaml, nowhere.yaml]\n"),
+               Catch::StartsWith("scene.yaml:1:23: include[1] 'nowhere.yaml':") && Catch::Contains("no such scene file"));
+    CHECK_THAT(error_with("include: loop.yaml\n"), Catch::StartsWith("loop2.yaml:1:10: include 'loop.yaml' includes the file that includes it"));
+    CHECK_THAT(error_with("include: settings.yaml\n"), Catch::StartsWith("settings.yaml:1:11: settings belongs in the file rendered"));
+    CHECK_THAT(error_with("include: broken.yaml\n"), Catch::StartsWith("broken.yaml:") && Catch::Contains("YAML syntax error"));
+    CHECK_THAT(error_with("include: paint.yaml\nmaterials:\n  paint: {phong: {}}\n"),
+               Catch::StartsWith("scene.yaml:3:3: materials.paint is defined twice"));
+    CHECK_THAT(error_with("include: {file: paint.yaml}\n"), Catch::StartsWith("scene.yaml:1:10: include must be a list"));
+    // A chain of distinct files deeper than the limit.
+    const scene_file::IncludeResolver chain = [](const std::string& name, const std::string&) {
+        return scene_file::IncludedFile{name, "include: " + name + "x\n"};
+    };
+    CHECK_THROWS_WITH(scene_file::parse("include: a\n" + one_object, "scene.yaml", chain),
+                      Catch::Contains("nests includes more than 8 deep"));
+    // From disk: a device is not read (it would never end), a directory is refused.
+    CHECK_THROWS_WITH(scene_file::parse("include: /dev/zero\n" + one_object, "scene.yaml"), Catch::Contains("is not a regular file"));
+    CHECK_THROWS_WITH(scene_file::parse("include: /\n" + one_object, "scene.yaml"), Catch::Contains("is a directory"));
+}
+
+TEST_CASE("a translated description renders the original's image from a translated camera", "[scene_file]") {
+    const Vec3<double> by{16, -8, 4};
+    for (const std::string_view name : test::tested_scene_names()) {
+        INFO(name);
+        // Marble and wood are fields fixed in the world, which a translation does not move:
+        // plain colours instead (the first knot, the dark wood), so that only the geometry moves.
+        SceneDescription d = *scenes::lab_description(name);
+        for (MaterialDescription& m : d.materials) {
+            // (A copy first: assigning the variant destroys what the pointers point into.)
+            if (const auto* marble = std::get_if<MarbleDescription>(&m.model)) m.model = LightingProperties<double>(marble->knots.front().second);
+            else if (const auto* wood = std::get_if<WoodDescription>(&m.model)) m.model = LightingProperties<double>(wood->dark);
+        }
+        const SceneDescription moved = translated(d, by);
+        CHECK(moved.camera.target == d.camera.target + by);
+        CHECK(moved.lights.front().position == d.lights.front().position + by);
+        for (const double time : {0.0, 0.35}) {
+            const Image here = with_described_scene<double>(d, time, [&](const auto& scene) {
+                return render_at<double>(scene, rig_cast<double>(d.camera), 80, 60, Settings{});
+            });
+            const Image there = with_described_scene<double>(moved, time, [&](const auto& scene) {
+                return render_at<double>(scene, rig_cast<double>(moved.camera), 80, 60, Settings{});
+            });
+            const ImageDifference diff = difference(here, there, 1e-4);
+            INFO("time " << time << ": max " << diff.max << ", mean " << diff.mean << ", " << diff.above << " pixels above 1e-4");
+            // The same picture up to rounding; a ray grazing a silhouette may land on its
+            // other side in a pixel or two.
+            CHECK(diff.mean < 1e-5);
+            CHECK(diff.above <= 3);
+        }
+    }
 }
 
 namespace {

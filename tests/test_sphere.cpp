@@ -112,7 +112,7 @@ TEMPLATE_TEST_CASE("the inside test agrees with the distance to the centre", "[s
 }
 
 TEMPLATE_TEST_CASE("sphere bounds hold the exact sphere at every magnitude", "[sphere]", WHITTED_TEST_SCALARS) {
-    // c ± r rounded to nearest can cut a sliver off the sphere (issue 14: a float sphere of
+    // c ± r rounded to nearest can cut a sliver off the sphere (a float sphere of
     // radius 0.33 at 1e6 lost its cap); the box is checked against long double arithmetic.
     using T = TestType;
     test::Rng rng(140);

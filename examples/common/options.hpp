@@ -86,7 +86,7 @@ inline void validate(const CommonOptions& o) {
         throw UsageError(e.what());
     }
     try {  // the scene name, before anything is built or opened
-        if (!o.described) scenes::with_lab_scene_builder<float>(o.scene, [](auto) {});
+        if (!o.described) scenes::check_scene_name(o.scene);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--scene: ") + e.what());
     }

@@ -3,6 +3,10 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <numbers>
+#include <string_view>
+#include <variant>
 #include <string>
 
 #include <whitted/io/image_io.hpp>
@@ -25,15 +29,53 @@ void shoot(const SceneT& scene, const OrbitRig<T>& rig, const fs::path& path, Se
     std::printf("wrote %s\n", path.string().c_str());
 }
 
+/// The material `name` of the built-in scene `scene`.
+MaterialDescription lab_material(std::string_view scene, std::string_view name) {
+    const auto d = scenes::lab_description(scene);
+    return d->materials[d->material_index(name)];
+}
+
+/// Adds an object of `shape` in `material` (appended to the scene's materials).
+void add(SceneDescription& d, std::string name, ShapeDescription shape, MaterialDescription material) {
+    d.objects.push_back({std::move(name), std::move(shape), d.materials.size(), {}});
+    d.materials.push_back(std::move(material));
+}
+
+ShapeDescription sphere(Vec3<double> centre, double radius) {
+    ShapeDescription s;
+    s.kind = ShapeDescription::Kind::sphere;
+    s.centre = centre;
+    s.radius = radius;
+    return s;
+}
+
+ShapeDescription placed(ShapeDescription child, const TransformDescription& transform) {
+    ShapeDescription s;
+    s.kind = ShapeDescription::Kind::transform;
+    s.transform = transform;
+    s.children.push_back(std::move(child));
+    return s;
+}
+
+template <class Edit>
+MaterialDescription edited_wood(Edit edit) {
+    MaterialDescription wood = lab_material("lab-demo", "wood");
+    edit(std::get<WoodDescription>(wood.model).parameters);
+    return wood;
+}
+
+void shoot(const SceneDescription& d, const OrbitRig<T>& rig, const fs::path& path, Settings settings = {}) {
+    with_described_scene<T>(d, 0.0, [&](const auto& scene) { shoot(scene, rig, path, settings); });
+}
+
 /// A lone wood ball on the marble floor, with the given ring parameters and orientation.
 void wood_pictures(const fs::path& dir) {
-    using WoodScene = Scene<T, scenes::MarbleFloor<T>, scenes::WoodBall<T>>;
-    auto make = [](const WoodParameters<T>& params, const Transform<T>& orientation) {
-        WoodScene s;
-        scenes::add_lab_room(s);
-        s.add(scenes::WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(1)), Transform<T>::translation({0, 0, 1}) * orientation),
-                                  scenes::lab_wood<T>(params), "wood ball"});
-        return s;
+    auto make = [](const MaterialDescription& wood, const TransformDescription& orientation) {
+        SceneDescription d = *scenes::lab_room();
+        TransformDescription place = orientation;
+        place.translate = {0, 0, 1};
+        add(d, "wood ball", placed(sphere({}, 1), place), wood);
+        return d;
     };
     OrbitRig<T> rig;
     rig.target = {0, 0, 1};
@@ -41,40 +83,38 @@ void wood_pictures(const fs::path& dir) {
     rig.pitch = 0.35;
     rig.yaw = -1.2;
     rig.vertical_fov = 0.75;
-    const Transform<T> tilted = Transform<T>::rotation({1, 0.3, 0}, 1.1);
+    const MaterialDescription wood = lab_material("lab-demo", "wood");
+    TransformDescription tilted;
+    tilted.rotation_axis = {1, 0.3, 0};
+    tilted.rotation_angle = 1.1;
     int view = 0;
     for (double yaw : {-1.2, 0.4, 2.0}) {
         rig.yaw = yaw;
-        shoot(make(WoodParameters<T>{}, tilted), rig, dir / ("wood-view-" + std::to_string(view++) + ".png"));
+        shoot(make(wood, tilted), rig, dir / ("wood-view-" + std::to_string(view++) + ".png"));
     }
     rig.yaw = -1.2;
     for (auto [name, c] : {std::pair{"small", 3.0}, {"default", 10.0}, {"large", 30.0}}) {
-        WoodParameters<T> params;
-        params.ring_constant = c;
-        shoot(make(params, tilted), rig, dir / (std::string("wood-c-") + name + ".png"));
+        shoot(make(edited_wood([c = c](WoodParameters<double>& p) { p.ring_constant = c; }), tilted), rig,
+              dir / (std::string("wood-c-") + name + ".png"));
     }
     // Looking down the growth axis: the rings are circles, narrower towards the pith.
-    WoodParameters<T> clean;
-    clean.grain_amplitude = 0;
     rig.pitch = 1.45;
-    shoot(make(clean, Transform<T>{}), rig, dir / "wood-top-no-grain.png");
-    shoot(make(WoodParameters<T>{}, Transform<T>{}), rig, dir / "wood-top.png");
+    shoot(make(edited_wood([](WoodParameters<double>& p) { p.grain_amplitude = 0; }), {}), rig, dir / "wood-top-no-grain.png");
+    shoot(make(wood, {}), rig, dir / "wood-top.png");
 }
 
 void marble_picture(const fs::path& dir) {
-    using FloorScene = Scene<T, scenes::MarbleFloor<T>>;
-    FloorScene s;
-    scenes::add_lab_room(s);
+    const SceneDescription& room = *scenes::lab_room();
     OrbitRig<T> rig;
     rig.target = {0, 0, 0};
     rig.distance = 9;
     rig.pitch = 1.2;
     rig.yaw = -1.2;
-    shoot(s, rig, dir / "marble-floor.png");
+    shoot(room, rig, dir / "marble-floor.png");
     for (int octaves : {1, 8}) {
         Settings settings;
         settings.material.noise_octaves = octaves;
-        shoot(s, rig, dir / ("marble-octaves-" + std::to_string(octaves) + ".png"), settings);
+        shoot(room, rig, dir / ("marble-octaves-" + std::to_string(octaves) + ".png"), settings);
     }
 }
 
@@ -96,46 +136,52 @@ void noise_picture(double offset, const fs::path& path) {
 
 /// Nested media, a glass cone, and the Fresnel models side by side.
 void refraction_pictures(const fs::path& dir) {
-    using GlassBall = Object<Sphere<T>, GlassMaterial<T>>;
-    using GlassCone = Object<Transformed<FiniteCone<T>>, GlassMaterial<T>>;
-    using RefractionScene = Scene<T, scenes::MarbleFloor<T>, scenes::WoodBall<T>, GlassBall, GlassCone>;
     OrbitRig<T> rig;
     rig.target = {0, 0, 1};
     rig.distance = 5.5;
     rig.pitch = 0.3;
     rig.yaw = -1.4;
     rig.vertical_fov = 0.75;
+    const MaterialDescription glass = lab_material("lab-glass", "clear glass");
     auto room = [] {
-        RefractionScene s;
-        scenes::add_lab_room(s);
+        SceneDescription d = *scenes::lab_room();
         // A wood ball behind the glass, so the bending shows.
-        s.add(scenes::WoodBall<T>{Transformed<Sphere<T>>(Sphere<T>({}, T(0.8)), Transform<T>::translation({-0.3, 2.2, 0.8})),
-                                  scenes::lab_wood<T>(), "wood ball"});
-        return s;
+        add(d, "wood ball", sphere({-0.3, 2.2, 0.8}, 0.8), lab_material("lab-demo", "wood"));
+        return d;
     };
     {
-        RefractionScene s = room();
-        LightingProperties<T> water = scenes::clear_glass<T>(T(1.33));
-        water.transparency = Rgb<T>(T(0.85), T(0.92), T(0.97));
-        water.reflectivity = T(0.03);  // with the bluest channel's 0.97: all the light, none made
-        s.add(GlassBall{Sphere<T>({0, 0, 1}, 1), GlassMaterial<T>(water), "water ball"});
-        s.add(GlassBall{Sphere<T>({0, 0, 1}, T(0.45)), GlassMaterial<T>(scenes::clear_glass<T>(T(1.5))), "glass core"});
-        shoot(s, rig, dir / "refraction-nested.png");
+        SceneDescription d = room();
+        MaterialDescription water = glass;
+        auto& p = std::get<LightingProperties<double>>(water.model);
+        p.index_of_refraction = 1.33;
+        p.transparency = {0.85, 0.92, 0.97};
+        p.reflectivity = 0.03;  // with the bluest channel's 0.97: all the light, none made
+        add(d, "water ball", sphere({0, 0, 1}, 1), water);
+        add(d, "glass core", sphere({0, 0, 1}, 0.45), glass);
+        shoot(d, rig, dir / "refraction-nested.png");
     }
     {
-        RefractionScene s = room();
-        // Lifted a little: a base coplanar with the floor makes the two surfaces fight.
-        s.add(GlassCone{scenes::standing_cone<T>({0, 0, T(0.03)}, T(1.6)), GlassMaterial<T>(scenes::clear_glass<T>()), "glass cone"});
-        shoot(s, rig, dir / "refraction-cone.png");
+        SceneDescription d = room();
+        // The finite cone of height 1.6 standing on its base, lifted a little: a base coplanar
+        // with the floor makes the two surfaces fight.
+        ShapeDescription cone;
+        cone.kind = ShapeDescription::Kind::finite_cone;
+        TransformDescription stand;
+        stand.translate = {0, 0, 0.03 + 1.6};
+        stand.rotation_axis = {1, 0, 0};
+        stand.rotation_angle = std::numbers::pi;
+        stand.scale = Vec3<double>(1.6);
+        add(d, "glass cone", placed(cone, stand), glass);
+        shoot(d, rig, dir / "refraction-cone.png");
     }
     {
-        RefractionScene s = room();
-        s.add(GlassBall{Sphere<T>({0, 0, 1}, 1), GlassMaterial<T>(scenes::clear_glass<T>()), "glass ball"});
+        SceneDescription d = room();
+        add(d, "glass ball", sphere({0, 0, 1}, 1), glass);
         for (FresnelModel model : {FresnelModel::none, FresnelModel::schlick, FresnelModel::exact}) {
             Settings settings;
             settings.fresnel = model;
             settings.max_depth = 8;
-            shoot(s, rig, dir / ("refraction-fresnel-" + std::string(to_string(model)) + ".png"), settings);
+            shoot(d, rig, dir / ("refraction-fresnel-" + std::string(to_string(model)) + ".png"), settings);
         }
     }
 }
@@ -205,34 +251,27 @@ double fraction_off(const Image& a, const Image& b) {
 /// Each lab scene moved 1e2 … 1e5 from the world origin, float against double at the same place.
 void lab_scenes_far_from_origin(const fs::path& dir) {
     std::printf("scene, distance: pixels of float off double by > 0.02\n");
-    auto sweep = [&](std::string_view name, auto make_float, auto make_double) {
+    for (const std::string_view name : scenes::fixed_scene_names()) {
         for (double distance : {0.0, 1e2, 1e3, 1e4, 1e5}) {
-            const Vec3<double> origin{distance, distance * 0.5, 0};
-            auto render_at = [&](auto lab) {
-                using U = typename decltype(lab.scene)::Scalar;
-                Image image(width, height);
-                render(lab.scene, lab.rig.camera(U(width) / U(height)), Settings{}, image);
-                return image;
+            const auto moved = std::make_shared<const SceneDescription>(
+                translated(*scenes::lab_description(name), Vec3<double>{distance, distance * 0.5, 0}));
+            auto render_in = [&]<class U>() {
+                return scenes::with_described_scene_builder<U>(moved, [&](auto build) {
+                    const auto lab = build(0.2);
+                    Image image(width, height);
+                    render(lab.scene, lab.rig.camera(U(width) / U(height)), Settings{}, image);
+                    return image;
+                });
             };
-            const Image f = render_at(make_float(Vec3<float>(origin)));
-            const Image d = render_at(make_double(origin));
+            const Image f = render_in.template operator()<float>();
+            const Image d = render_in.template operator()<double>();
             std::printf("%.*s, %g: %.2f %%\n", int(name.size()), name.data(), distance, 100 * fraction_off(f, d));
-            if (name == scenes::LabDemoEntry::name && distance >= 1e3) {
+            if (name == "lab-demo" && distance >= 1e3) {
                 const std::string tag = std::to_string(int(std::lround(std::log10(distance))));
                 write_image(f, dir / ("far-lab-demo-float-1e" + tag + ".png"));
             }
         }
-    };
-    scenes::for_each_fixed_scene([&](auto entry) {
-        using Entry = decltype(entry);
-        sweep(Entry::name, [](Vec3<float> o) { return Entry::template build<float>(0.2, o); },
-              [](Vec3<double> o) { return Entry::template build<double>(0.2, o); });
-    });
-}
-
-template <class SceneT>
-void scene_picture(const scenes::LabScene<SceneT>& lab, const fs::path& path) {
-    shoot(lab.scene, lab.rig, path);
+    }
 }
 
 }  // namespace
@@ -255,9 +294,8 @@ int main(int argc, char** argv) {
         refraction_pictures(dir);
         accuracy_pictures(dir);
         lab_scenes_far_from_origin(dir);
-        scenes::for_each_fixed_scene([&](auto entry) {
-            scene_picture(decltype(entry)::template build<T>(0.2), dir / (std::string(entry.name) + ".png"));
-        });
+        for (const std::string_view name : scenes::fixed_scene_names())
+            scenes::with_lab_scene<T>(name, 0.2, [&](const auto& lab) { shoot(lab.scene, lab.rig, dir / (std::string(name) + ".png")); });
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "whitted-gallery: %s\n", e.what());

@@ -1,35 +1,12 @@
 # lab-cone: the finite cone (an infinite cone cut by a half-space) on the marble floor.
-# The twin of the built-in scene `lab-cone` (examples/scenes/lab_scenes.hpp); the format is
-# docs/scene-format.md.
+# The format is docs/scene-format.md.
+include: lab-room.yaml
 camera: {target: [0, 0, 0.8], yaw: -1.2, pitch: 0.35, distance: 6, vertical_fov: 0.75}
-background: [0.02, 0.03, 0.06]
-ambient_light: [1, 1, 1]
-lights:
-  - {position: [4, -5, 8], colour: 0.9}
 
 materials:
-  stone: {phong: {ambient: [0.09, 0.09, 0.085], diffuse: [0.78, 0.77, 0.74], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  grey vein: {phong: {ambient: [0.05, 0.055, 0.06], diffuse: [0.42, 0.45, 0.5], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  dark vein: {phong: {ambient: [0.015, 0.015, 0.02], diffuse: [0.1, 0.11, 0.14], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  marble:
-    marble:
-      direction: [1, 0.35, 0]
-      frequency: 1.6
-      distortion: 3
-      noise_scale: 0.45
-      gain: 0.5
-      seed: 1
-      map:
-        - {at: 0, material: stone}
-        - {at: 0.6, material: stone}
-        - {at: 0.85, material: grey vein}
-        - {at: 1, material: dark vein}
   glazed orange: {phong: {ambient: [0.076, 0.044, 0.012], diffuse: [0.76, 0.44, 0.12], specular: 0.5, shininess: 60, reflectivity: 0.15}}
 
 objects:
-  - name: marble floor
-    shape: {plane: {normal: [0, 0, 1], point: [0, 0, 0]}}
-    material: marble
   - name: finite cone
     # The lab's finite cone of height 1, scaled by 1.6, standing on its base with the apex up.
     shape:

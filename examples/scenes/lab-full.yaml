@@ -1,72 +1,16 @@
 # lab-full: lab-demo with the finite cone and the glass ball.
-# The twin of the built-in scene `lab-full` (examples/scenes/lab_scenes.hpp); the format is
-# docs/scene-format.md.
-camera: {target: [0, 0.6, 1], yaw: -1.2, pitch: 0.3, distance: 9, vertical_fov: 0.75}
-background: [0.02, 0.03, 0.06]
-ambient_light: [1, 1, 1]
-lights:
-  - {position: [4, -5, 8], colour: 0.9}
+# The format is docs/scene-format.md.
+include: lab-glass.yaml
 
 materials:
-  stone: {phong: {ambient: [0.09, 0.09, 0.085], diffuse: [0.78, 0.77, 0.74], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  grey vein: {phong: {ambient: [0.05, 0.055, 0.06], diffuse: [0.42, 0.45, 0.5], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  dark vein: {phong: {ambient: [0.015, 0.015, 0.02], diffuse: [0.1, 0.11, 0.14], specular: 0.6, shininess: 90, reflectivity: 0.2}}
-  marble:
-    marble:
-      direction: [1, 0.35, 0]
-      frequency: 1.6
-      distortion: 3
-      noise_scale: 0.45
-      gain: 0.5
-      seed: 1
-      map:
-        - {at: 0, material: stone}
-        - {at: 0.6, material: stone}
-        - {at: 0.85, material: grey vein}
-        - {at: 1, material: dark vein}
-  red mirror: {phong: {ambient: [0.045, 0.0125, 0.01], diffuse: [0.225, 0.0625, 0.05], specular: 0.8, shininess: 120, reflectivity: 0.6}}
-  blue mirror: {phong: {ambient: [0.01, 0.02, 0.045], diffuse: [0.05, 0.1, 0.225], specular: 0.8, shininess: 120, reflectivity: 0.6}}
-  wood:
-    wood:
-      dark: {phong: {ambient: [0.035, 0.018, 0.008], diffuse: [0.33, 0.16, 0.06], specular: 0.08, shininess: 10}}
-      light: {phong: {ambient: [0.08, 0.055, 0.03], diffuse: [0.82, 0.58, 0.33], specular: 0.22, shininess: 30}}
-      ring_constant: 10
-      ring_exponent: 0.8
-      year_jitter: 0.25
-      grain_amplitude: 0.02
-      grain_frequency: 3
-      seed: 7
   glazed orange: {phong: {ambient: [0.076, 0.044, 0.012], diffuse: [0.76, 0.44, 0.12], specular: 0.5, shininess: 60, reflectivity: 0.15}}
-  clear glass: {glass: {ambient: 0, diffuse: 0.02, specular: 0.9, shininess: 300, reflectivity: 0.06, transparency: [0.88, 0.94, 0.9], index_of_refraction: 1.5}}
 
 objects:
-  - name: red ball
-    shape: {sphere: {centre: [-1.4, 0, 1], radius: 1}}
-    material: red mirror
-    motion: {bounce: {period: 1.2, height: 1.5, phase: 0}}
-  - name: blue ball
-    shape: {sphere: {centre: [1.4, 0.4, 1], radius: 1}}
-    material: blue mirror
-    motion: {bounce: {period: 1.2, height: 1.5, phase: 0.5}}
-  - name: marble floor
-    shape: {plane: {normal: [0, 0, 1], point: [0, 0, 0]}}
-    material: marble
-  - name: wood ball
-    # The growth axis is tilted so that the rings show.
-    shape:
-      transform:
-        translate: [3.4, 2.4, 0.9]
-        rotate: {axis: [1, 0.3, 0], radians: 1.1}
-        shape: {sphere: {radius: 0.9}}
-    material: wood
   - name: finite cone
-    # The lab's finite cone of height 1, scaled by 1, standing on its base with the apex up.
+    # The lab's finite cone of height 1, standing on its base with the apex up.
     shape:
       transform:
         translate: [-2.2, -2.0, 1]
         rotate: {axis: [1, 0, 0], degrees: 180}
         shape: {finite_cone: {height: 1}}
     material: glazed orange
-  - name: glass ball
-    shape: {sphere: {centre: [0.6, -2.2, 0.8], radius: 0.8}}
-    material: clear glass

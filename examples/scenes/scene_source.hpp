@@ -1,7 +1,7 @@
 #pragma once
-// Where a program's scene comes from: a built-in scene by name (lab_scenes.hpp), or a scene
-// described at run time (a scene file, scene/scene_description.hpp). Both give the programs the
-// same thing: a callable build(time) -> LabScene<SceneT>.
+// Where a program's scene comes from: a built-in scene by name (lab_scenes.hpp), or a scene file
+// the user gave (scene/scene_description.hpp). Both give the programs the same thing: a
+// callable build(time) -> LabScene<SceneT>.
 
 #include <memory>
 #include <string_view>
@@ -11,23 +11,6 @@
 #include "lab_scenes.hpp"
 
 namespace whitted::scenes {
-
-/// f(build) for a described scene: the scene type that transmits only if a material does.
-template <class T, class F>
-decltype(auto) with_described_scene_builder(std::shared_ptr<const SceneDescription> d, F&& f) {
-    auto builder = [&]<bool Transmissive>() {
-        using SceneT = DescribedScene<T, Transmissive>;
-        return f([d](double time) {
-            LabScene<SceneT> lab;
-            lab.scene = DescribedSceneBuilder<T, Transmissive>::build(*d, time);
-            lab.rig = rig_cast<T>(d->camera);
-            if (lab.scene.animated()) lab.animate = [](SceneT& s, double t, const Vec3<T>&) { s.set_time(t); };
-            return lab;
-        });
-    };
-    if (d->transmits()) return builder.template operator()<true>();
-    return builder.template operator()<false>();
-}
 
 /// f(build) for the described scene if there is one, else for the built-in scene `name`.
 template <class T, class F>

@@ -43,6 +43,7 @@ PY
 "$idiff" -fail 1e-4 -failpercent 0.1 embree.exr brute.exr >/dev/null || { "$idiff" embree.exr brute.exr; exit 1; }
 
 # A typo in a key: the file, line and column, exit status 2, no image.
+cp "$scenes/lab-room.yaml" .  # what lab-demo includes, beside it
 sed 's/    material: red mirror/    materail: red mirror/' "$scenes/lab-demo.yaml" > typo.yaml
 set +e
 err=$("$render" --scene typo.yaml "${common[@]}" --out typo.png 2>&1 >/dev/null)

@@ -76,9 +76,9 @@ if(MODE STREQUAL "install")
             message(FATAL_ERROR "${name} was built but not installed in bin/")
         endif()
         run(${PREFIX}/bin/${name} --version)
-        # The first line names the version; a second may name the lanes the build renders with.
-        if(NOT output MATCHES "^${name} ${version}\n(lanes: [^\n]+\n)?$")
-            message(FATAL_ERROR "${name} --version printed '${output}', expected '${name} ${version}'")
+        # The version, then the lanes the build renders with.
+        if(NOT output MATCHES "^${name} ${version}\nlanes: [a-z0-9-]+ \\([^,]+, [0-9]+ float lanes\\)\n$")
+            message(FATAL_ERROR "${name} --version printed '${output}', expected '${name} ${version}' and a lanes line")
         endif()
     endforeach()
     if(NOT EXISTS ${PREFIX}/share/doc/whitted/design.md)

@@ -16,9 +16,18 @@ namespace whitted::fuzz {
 /// hang or a sanitizer report is a bug.
 inline void run_scene_file_input(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
+    // Includes come from memory, not from the disk: one file that includes nothing and one that
+    // includes itself; every other name is refused as a missing file is.
+    const scene_file::IncludeResolver resolve = [](const std::string& name, const std::string&) {
+        if (name == "room.yaml")
+            return scene_file::IncludedFile{"room.yaml", "materials:\n  stone: {phong: {diffuse: 0.7}}\n"
+                                                         "objects:\n  - {shape: {plane: {normal: [0, 0, 1]}}, material: stone}\n"};
+        if (name == "loop.yaml") return scene_file::IncludedFile{"loop.yaml", "include: loop.yaml\n"};
+        throw scene_file::SceneFileError(name, 0, 0, "no such scene file");
+    };
     scene_file::LoadedScene loaded;
     try {
-        loaded = scene_file::parse(text, "fuzz.yaml");
+        loaded = scene_file::parse(text, "fuzz.yaml", resolve);
     } catch (const scene_file::SceneFileError&) {
         return;  // refused with a message: what a bad file should get
     }

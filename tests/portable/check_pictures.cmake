@@ -1,15 +1,15 @@
 # The lab's pictures drawn by this build (another standard library, or another architecture run
 # under its emulator) against the same program built by the host's GCC for x86-64, as a consumer
 # of the core would build it. Arguments: PROGRAM, EMULATOR (comma-separated, may be empty),
-# HOST_CXX, SOURCE_DIR, WORK_DIR.
+# HOST_CXX, SOURCE_DIR, GENERATED_DIR (the built-in scene files), WORK_DIR.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/host ${WORK_DIR}/this)
 string(REPLACE "," ";" emulator "${EMULATOR}")
 
 execute_process(
     COMMAND ${HOST_CXX} -std=c++20 -O2 -ffp-contract=off -fno-tree-slp-vectorize -pthread
-        -I${SOURCE_DIR}/include -I${SOURCE_DIR}/examples
-        ${SOURCE_DIR}/tests/portable/lab_pictures.cpp -o ${WORK_DIR}/host-pictures
+        -I${SOURCE_DIR}/include -I${SOURCE_DIR}/examples -I${GENERATED_DIR}
+        ${SOURCE_DIR}/tests/portable/lab_pictures.cpp -o ${WORK_DIR}/host-pictures -lyaml
     RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "building the host's reference with ${HOST_CXX} failed")

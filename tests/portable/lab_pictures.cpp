@@ -56,21 +56,32 @@ std::vector<unsigned char> read_ppm_pixels(const std::string& path) {
     return pixels;
 }
 
-int render_all(const std::string& dir) {
+/// For each fixed scene at w×h: f(name, image, draw), where draw() renders the scene into image.
+/// Names the lanes first.
+template <class F>
+void for_each_scene_frame(int w, int h, F&& f) {
     std::cout << "lanes: " << whitted::cli::lanes_description() << '\n';
-    whitted::scenes::for_each_fixed_scene([&](auto entry) {
-        auto lab = decltype(entry)::template build<float>(0.35);
-        whitted::Image image(width, height);
-        whitted::render(lab.scene, lab.rig.camera(float(width) / float(height)), whitted::Settings{}, image);
-        write_ppm(image, dir + "/" + std::string(entry.name) + ".ppm");
+    for (const std::string_view name : whitted::scenes::fixed_scene_names()) {
+        whitted::scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+            whitted::Image image(w, h);
+            const auto camera = lab.rig.camera(float(w) / float(h));
+            f(std::string(name), image, [&] { whitted::render(lab.scene, camera, whitted::Settings{}, image); });
+        });
+    }
+}
+
+int render_all(const std::string& dir) {
+    for_each_scene_frame(width, height, [&](const std::string& name, const whitted::Image& image, auto draw) {
+        draw();
+        write_ppm(image, dir + "/" + name + ".ppm");
     });
     return 0;
 }
 
 int compare_all(const std::string& a, const std::string& b) {
     int worst = 0;
-    whitted::scenes::for_each_fixed_scene([&](auto entry) {
-        const std::string name = std::string(entry.name) + ".ppm";
+    for (const std::string_view scene : whitted::scenes::fixed_scene_names()) {
+        const std::string name = std::string(scene) + ".ppm";
         const std::vector<unsigned char> pa = read_ppm_pixels(a + "/" + name), pb = read_ppm_pixels(b + "/" + name);
         int largest = 0;
         std::size_t differing = 0;
@@ -79,29 +90,24 @@ int compare_all(const std::string& a, const std::string& b) {
             largest = std::max(largest, d);
             differing += d != 0 ? 1 : 0;
         }
-        std::cout << entry.name << ": largest channel difference " << largest << "/255, " << differing << " of "
+        std::cout << scene << ": largest channel difference " << largest << "/255, " << differing << " of "
                   << pa.size() << " channels differ\n";
         worst = std::max(worst, largest);
-    });
+    }
     return worst <= tolerance ? 0 : 1;
 }
 
 int time_all(int frames) {
     if (frames < 1) throw std::runtime_error("time: FRAMES must be a positive count");
-    constexpr int timed_width = 640, timed_height = 480;
-    std::cout << "lanes: " << whitted::cli::lanes_description() << '\n';
-    whitted::scenes::for_each_fixed_scene([&](auto entry) {
-        auto lab = decltype(entry)::template build<float>(0.35);
-        whitted::Image image(timed_width, timed_height);
-        const auto camera = lab.rig.camera(float(timed_width) / float(timed_height));
+    for_each_scene_frame(640, 480, [&](const std::string& name, const whitted::Image&, auto draw) {
         std::vector<double> ms;
         for (int f = 0; f < frames; ++f) {
             const auto start = std::chrono::steady_clock::now();
-            whitted::render(lab.scene, camera, whitted::Settings{}, image);
+            draw();
             ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
-        std::cout << entry.name << ": " << ms[ms.size() / 2] << " ms\n";
+        std::cout << name << ": " << ms[ms.size() / 2] << " ms\n";
     });
     return 0;
 }

@@ -16,13 +16,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <type_traits>
 #include <version>
 
 #include "lanes/attributes.hpp"
-#include "lanes/neon.hpp"
-#include "lanes/x86.hpp"
+#include "lanes/bits.hpp"
+#include "lanes/instruction_set.hpp"
 #include "scalar.hpp"
 
 #if !defined(WHITTED_LANES_PORTABLE) && defined(__GLIBCXX__) && __has_include(<experimental/simd>)
@@ -276,23 +275,14 @@ WHITTED_LANE_INLINE typename Lanes<V>::Int to_signed(const typename Lanes<V>::UI
 /// The bits of one lane type read as another of the same size (std::bit_cast wants trivially
 /// copyable types, which std::experimental's fixed-size packets are not).
 template <class To, class From>
-WHITTED_LANE_INLINE To lane_bit_cast(const From& from) {
-    static_assert(sizeof(To) == sizeof(From));
-    To to;
-    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from), sizeof(To));
-    return to;
-}
-
+WHITTED_LANE_INLINE To lane_bit_cast(const From& from) { return lane_backend::bits_as<To>(from); }
 /// `magnitude` with the sign bit of `sign`, for scalars and packets alike. Packets by their
 /// bits: std::experimental's copysign does not compile with Clang 14 for 4-float (SSE) packets
 /// (its sign mask is a constexpr variable initialised by a non-constant expression).
 template <class V>
 WHITTED_LANE_INLINE V lane_copysign(const V& magnitude, const V& sign) {
     if constexpr (is_packet_v<V>) {
-        using T = typename Lanes<V>::Scalar;
-        using Bits = typename Lanes<V>::Bits;
-        const Bits sign_bit(typename Bits::value_type(1) << (8 * sizeof(T) - 1));
-        return lane_bit_cast<V>((lane_bit_cast<Bits>(magnitude) & ~sign_bit) | (lane_bit_cast<Bits>(sign) & sign_bit));
+        return lane_backend::copysign_by_bits<typename Lanes<V>::Bits>(magnitude, sign);
     } else {
         return std::copysign(magnitude, sign);
     }

@@ -53,7 +53,7 @@ struct Settings {
 ///   faster than the defaults in every run (4–12 % over the four scenes) — with depth 2, or depth
 ///   2 alone, are as fast within the machine's drift — and the most accurate of them (worst FLIP
 ///   0.056). Before textures were filtered the defaults themselves were the fastest (min 0.03
-///   then reached 0.0802). The viewer's setting and the performance bars'.
+///   then reached 0.0802). The viewer's setting and the frame benchmarks'.
 /// - balanced: 4 stratified samples and exact Fresnel, otherwise the defaults (min contribution
 ///   0.01): the most accurate setting within a budget of 5× realtime's frame time on every lab
 ///   scene; the renderer's default.

@@ -62,7 +62,7 @@ struct LaneHits {
 
 /// The nearest hit of each active lane's ray (t = +∞ where it meets nothing, and on inactive
 /// lanes). Inlined into the walk, as occluded_lanes is: out of line the fixed scenes' frames
-/// are up to 3 % slower (session 12, docs/performance.md).
+/// are up to 3 % slower (docs/performance.md).
 template <class SceneT, class V>
 WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& ray, const MaskOf<V>& active) {
     using T = typename SceneT::Scalar;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -142,7 +143,75 @@ struct SceneDescription {
             if (o.motion.kind != MotionDescription::Kind::none) return true;
         return false;
     }
+    /// The index of the material called `name`; throws std::invalid_argument if there is none.
+    std::size_t material_index(std::string_view name) const {
+        for (std::size_t i = 0; i < materials.size(); ++i)
+            if (materials[i].name == name) return i;
+        throw std::invalid_argument("the scene has no material '" + std::string(name) + "'");
+    }
 };
+
+// --- operations on a description ----------------------------------------------------------------
+
+/// The shape moved by `by`: its own coordinates where it has them, else under a translation.
+inline ShapeDescription translated(ShapeDescription s, const Vec3<double>& by) {
+    using K = ShapeDescription::Kind;
+    switch (s.kind) {
+    case K::sphere: s.centre += by; return s;
+    case K::plane:
+    case K::half_space: s.point += by; return s;
+    case K::transform: s.transform.translate += by; return s;  // translate is the outermost step
+    case K::unite:
+    case K::intersect:
+    case K::subtract:
+        for (ShapeDescription& child : s.children) child = translated(std::move(child), by);
+        return s;
+    case K::cone:
+    case K::finite_cone: break;
+    }
+    ShapeDescription placed;
+    placed.kind = K::transform;
+    placed.transform.translate = by;
+    placed.children.push_back(std::move(s));
+    return placed;
+}
+
+/// The scene moved by `by`: every object, every light and the camera's target, so that it
+/// looks the same from a place far from the world origin (what precision loses there).
+inline SceneDescription translated(SceneDescription d, const Vec3<double>& by) {
+    for (ObjectDescription& o : d.objects) o.shape = translated(std::move(o.shape), by);
+    for (PointLight<double>& l : d.lights) l.position += by;
+    d.camera.target += by;
+    return d;
+}
+
+/// A described marble in scalar type T.
+template <class T>
+Marble<T> to_marble(const MarbleDescription& m) {
+    MarbleField<T> field;
+    field.direction = Vec3<T>(m.field.direction);
+    field.frequency = T(m.field.frequency);
+    field.distortion = T(m.field.distortion);
+    field.noise_scale = T(m.field.noise_scale);
+    field.gain = T(m.field.gain);
+    field.noise = PerlinNoise<T>(m.seed);
+    std::vector<typename PiecewiseLinearMap<T>::Knot> knots;
+    for (const auto& [value, props] : m.knots) knots.push_back({T(value), splat<T>(props)});
+    return Marble<T>(field, PiecewiseLinearMap<T>(std::move(knots)));
+}
+
+/// A described wood in scalar type T.
+template <class T>
+Wood<T> to_wood(const WoodDescription& w) {
+    WoodParameters<T> params;
+    params.ring_constant = T(w.parameters.ring_constant);
+    params.ring_exponent = T(w.parameters.ring_exponent);
+    params.year_jitter = T(w.parameters.year_jitter);
+    params.grain_amplitude = T(w.parameters.grain_amplitude);
+    params.grain_frequency = T(w.parameters.grain_frequency);
+    params.seed = w.parameters.seed;
+    return Wood<T>(splat<T>(w.dark), splat<T>(w.light), params);
+}
 
 // --- the compiled scene -----------------------------------------------------------------------
 
@@ -157,15 +226,24 @@ public:
 
     explicit DescribedMaterial(const MaterialDescription& d) : model_(convert(d)) {}
 
+    /// Whether the material is of model M (Phong, Marble<T> or Wood<T>).
+    template <class M>
+    bool is() const {
+        return std::holds_alternative<M>(model_);
+    }
+
     /// V is T or a packet of T.
     template <class V>
     LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o) const {
-        return std::visit(
-            [&](const auto& m) {
-                if constexpr (std::is_same_v<V, T>) return m.properties(p, o);
-                else return m.template properties<V>(p, o);
-            },
-            model_);
+        auto of = [&](const auto& m) {
+            if constexpr (std::is_same_v<V, T>) return m.properties(p, o);
+            else return m.template properties<V>(p, o);
+        };
+        // Tested in turn rather than through std::visit, whose table of function pointers keeps
+        // each model's code from being inlined into the shading (measured: frames 1–4 % slower).
+        if (const auto* phong = std::get_if<Phong>(&model_)) return of(*phong);
+        if (const auto* marble = std::get_if<Marble<T>>(&model_)) return of(*marble);
+        return of(*std::get_if<Wood<T>>(&model_));
     }
 
 private:
@@ -177,27 +255,8 @@ private:
                 throw std::invalid_argument("material '" + d.name + "' is transparent but the scene was built opaque");
             return Phong(splat<T>(*p));
         }
-        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) {
-            MarbleField<T> field;
-            field.direction = Vec3<T>(m->field.direction);
-            field.frequency = T(m->field.frequency);
-            field.distortion = T(m->field.distortion);
-            field.noise_scale = T(m->field.noise_scale);
-            field.gain = T(m->field.gain);
-            field.noise = PerlinNoise<T>(m->seed);
-            std::vector<typename PiecewiseLinearMap<T>::Knot> knots;
-            for (const auto& [value, props] : m->knots) knots.push_back({T(value), splat<T>(props)});
-            return Marble<T>(field, PiecewiseLinearMap<T>(std::move(knots)));
-        }
-        const auto& w = std::get<WoodDescription>(d.model);
-        WoodParameters<T> params;
-        params.ring_constant = T(w.parameters.ring_constant);
-        params.ring_exponent = T(w.parameters.ring_exponent);
-        params.year_jitter = T(w.parameters.year_jitter);
-        params.grain_amplitude = T(w.parameters.grain_amplitude);
-        params.grain_frequency = T(w.parameters.grain_frequency);
-        params.seed = w.parameters.seed;
-        return Wood<T>(splat<T>(w.dark), splat<T>(w.light), params);
+        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return to_marble<T>(*m);
+        return to_wood<T>(std::get<WoodDescription>(d.model));
     }
 
     Model model_;

@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <deque>
+#include <functional>
+#include <memory>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +56,17 @@ struct LoadedScene {
     Settings settings;
     bool has_settings = false;  ///< the file had a `settings` key
 };
+
+/// Finds a file that a scene file includes: `name` as the including file `from` writes it.
+/// Gives the included file's name for messages and its text; throws SceneFileError if it
+/// cannot (the including file's reader adds where the include was written).
+struct IncludedFile {
+    std::string file, text;
+};
+using IncludeResolver = std::function<IncludedFile(const std::string& name, const std::string& from)>;
+
+/// Includes nest at most this deep (a file that includes itself is refused before that).
+inline constexpr int max_include_depth = 8;
 
 /// The largest number of nested shapes (transforms and CSG operations) a file may have.
 inline constexpr int max_shape_depth = 32;
@@ -277,15 +291,52 @@ private:
 
 inline constexpr double coordinate_limit = 1e15;  ///< beyond this, float scenes lose all precision
 
+inline std::string read_text(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw SceneFileError(path.string(), 0, 0, "no such scene file");
+    if (std::filesystem::is_directory(path, ec)) throw SceneFileError(path.string(), 0, 0, "is a directory, not a scene file");
+    // A device or a pipe could be read for ever.
+    if (!std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path.string(), 0, 0, "is not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneFileError(path.string(), 0, 0, "cannot be read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SceneFileError(path.string(), 0, 0, "cannot be read");
+    return text.str();
+}
+
+/// Files on disk, a name relative to the directory of the file that includes it.
+inline IncludedFile include_from_disk(const std::string& name, const std::string& from) {
+    const std::filesystem::path path = std::filesystem::path(from).parent_path() / name;
+    return {path.lexically_normal().string(), read_text(path)};
+}
+
 class Reader {
 public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
+    Reader(std::string file, IncludeResolver resolve) : resolve_(std::move(resolve)) { files_.push_back(std::move(file)); }
 
     LoadedScene read(const YamlDocument& doc) {
-        const Value root(doc, doc.root(), "", &file_);
-        if (root.is_null()) root.fail("is empty: a scene needs at least 'objects'");
-        root.expect_keys({"camera", "background", "ambient_light", "lights", "materials", "objects", "settings"});
         LoadedScene out;
+        including_.push_back(files_.front());
+        read_into(doc, files_.front(), 0, out);
+        return out;
+    }
+
+private:
+    /// Reads one file into `out`: first what it includes, in order, then its own keys, which
+    /// add materials, lights and objects and replace the camera, background and ambient light.
+    void read_into(const YamlDocument& doc, const std::string& file, int depth, LoadedScene& out) {
+        const Value root(doc, doc.root(), "", &file);
+        if (root.is_null()) root.fail("is empty: a scene needs at least 'objects'");
+        root.expect_keys({"include", "camera", "background", "ambient_light", "lights", "materials", "objects", "settings"});
+        if (root.has("include")) {
+            const Value includes = root["include"];
+            if (includes.is_scalar()) include(includes, file, depth, out);
+            else {
+                includes.expect_sequence();
+                for (std::size_t i = 0; i < includes.size(); ++i) include(includes.at(i), file, depth, out);
+            }
+        }
         SceneDescription& s = out.scene;
         if (root.has("background")) s.background = root["background"].colour();
         if (root.has("ambient_light")) s.ambient_light = root["ambient_light"].colour();
@@ -304,6 +355,7 @@ public:
             const Value materials = root["materials"];
             materials.expect_map();
             // Phong sets first, so that marble maps and wood can name them in any order.
+            const std::size_t first = s.materials.size();
             for (std::size_t i = 0; i < materials.size(); ++i) {
                 const Value key = materials.key_at(i);
                 const std::string name = key.string();
@@ -313,18 +365,45 @@ public:
                 s.materials.push_back({name, {}});
                 pending_.push_back(m);
             }
-            for (std::size_t i = 0; i < pending_.size(); ++i) s.materials[i].model = material(pending_[i], s.materials);
+            for (std::size_t i = first; i < pending_.size(); ++i) s.materials[i].model = material(pending_[i], s.materials);
         }
-        const Value objects = root.required("objects");
-        objects.expect_sequence();
-        if (objects.size() == 0) objects.fail("is empty: a scene needs at least one object");
-        s.objects.reserve(objects.size());
-        for (std::size_t i = 0; i < objects.size(); ++i) s.objects.push_back(object(objects.at(i), s.materials));
+        // A file that others include may hold only materials; the file rendered needs objects,
+        // its own or included ones.
+        if (root.has("objects") || (depth == 0 && s.objects.empty())) {
+            const Value objects = root.required("objects");
+            objects.expect_sequence();
+            if (objects.size() == 0) objects.fail("is empty: a scene needs at least one object");
+            s.objects.reserve(s.objects.size() + objects.size());
+            for (std::size_t i = 0; i < objects.size(); ++i) s.objects.push_back(object(objects.at(i), s.materials));
+        }
         if (root.has("settings")) {
+            if (depth > 0) root["settings"].fail("belongs in the file rendered, not in one it includes");
             out.settings = settings(root["settings"]);
             out.has_settings = true;
         }
-        return out;
+    }
+
+    void include(const Value& v, const std::string& from, int depth, LoadedScene& out) {
+        const std::string name = v.string();
+        if (depth + 1 >= max_include_depth) v.fail("nests includes more than " + std::to_string(max_include_depth) + " deep");
+        IncludedFile included;
+        try {
+            included = resolve_(name, from);
+        } catch (const SceneFileError& e) {
+            v.fail("'" + name + "': " + e.what());
+        }
+        if (std::find(including_.begin(), including_.end(), included.file) != including_.end())
+            v.fail("'" + name + "' includes the file that includes it");
+        const std::string& file = files_.emplace_back(included.file);
+        auto& doc = *documents_.emplace_back(std::make_unique<YamlDocument>());
+        try {
+            doc = YamlDocument::parse(included.text);
+        } catch (const YamlSyntaxError& e) {
+            throw SceneFileError(file, e.mark.line, e.mark.column, std::string("YAML syntax error: ") + e.what());
+        }
+        including_.push_back(included.file);
+        read_into(doc, file, depth + 1, out);
+        including_.pop_back();
     }
 
 private:
@@ -467,6 +546,7 @@ private:
         } else {
             o.material = materials.size();
             materials.push_back({o.name, material(m, materials)});
+            pending_.push_back(m);  // keeps pending_[i] the Value of material i
         }
         if (v.has("motion")) o.motion = motion(v["motion"]);
         return o;
@@ -586,7 +666,10 @@ private:
         return s;
     }
 
-    std::string file_;
+    IncludeResolver resolve_;
+    std::deque<std::string> files_;  ///< every file read, for the messages of its Values
+    std::vector<std::unique_ptr<YamlDocument>> documents_;  ///< the included files, alive while read
+    std::vector<std::string> including_;  ///< the chain of includes being read
     std::map<std::string, std::size_t> names_;
     std::vector<Value> pending_;
     std::set<std::size_t> resolving_;
@@ -594,31 +677,23 @@ private:
 
 }  // namespace detail
 
-/// Reads a scene from YAML text; `file` names it in messages.
-inline LoadedScene parse(const std::string& text, const std::string& file = "<scene>") {
+/// Reads a scene from YAML text; `file` names it in messages, and `resolve` finds the files it
+/// includes (by default on disk, relative to `file`'s directory).
+inline LoadedScene parse(const std::string& text, const std::string& file = "<scene>",
+                         const IncludeResolver& resolve = detail::include_from_disk) {
     YamlDocument doc;
     try {
         doc = YamlDocument::parse(text);
     } catch (const YamlSyntaxError& e) {
         throw SceneFileError(file, e.mark.line, e.mark.column, std::string("YAML syntax error: ") + e.what());
     }
-    LoadedScene loaded = detail::Reader(file).read(doc);
+    LoadedScene loaded = detail::Reader(file, resolve).read(doc);
     loaded.settings.validate();
     return loaded;
 }
 
 /// Reads a scene file.
-inline LoadedScene load(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw SceneFileError(path.string(), 0, 0, "no such scene file");
-    if (std::filesystem::is_directory(path, ec)) throw SceneFileError(path.string(), 0, 0, "is a directory, not a scene file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneFileError(path.string(), 0, 0, "cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw SceneFileError(path.string(), 0, 0, "cannot be read");
-    return parse(text.str(), path.string());
-}
+inline LoadedScene load(const std::filesystem::path& path) { return parse(detail::read_text(path), path.string()); }
 
 /// Whether a --scene argument names a file rather than a built-in scene.
 inline bool is_scene_file_name(std::string_view name) {

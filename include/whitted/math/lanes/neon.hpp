@@ -1,11 +1,11 @@
 #pragma once
 // The one header that names Arm NEON intrinsics (AArch64, where NEON is always present).
-// Empty on every other target; callers test `whitted::neon::has_fma<T, Bytes>`.
+// Empty on every other target; callers reach it through instruction_set.hpp, which says which
+// operations exist.
 
 #include <cstddef>
 
 #include "attributes.hpp"
-#include "registers.hpp"
 
 #if defined(__aarch64__) || defined(_M_ARM64)
 #define WHITTED_NEON 1
@@ -28,6 +28,8 @@ template <class R>
 R sqrt(R) = delete;
 template <class R>
 R floor(R) = delete;
+template <class R>
+unsigned sign_bits(R) = delete;  // NEON has no movemask; any_set and all_set reduce instead
 template <class R>
 bool any_set(R) = delete;
 template <class R>
@@ -60,21 +62,5 @@ WHITTED_FORCE_INLINE void cpu_relax() {
 #endif
 }
 #endif
-
-/// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
-/// instruction here.
-template <class T, std::size_t Bytes>
-inline constexpr bool has_fma =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(fma(r, r, r)) { return fma(r, r, r); });
-template <class T, std::size_t Bytes>
-inline constexpr bool has_sqrt =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sqrt(r)) { return sqrt(r); });
-template <class T, std::size_t Bytes>
-inline constexpr bool has_floor =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(floor(r)) { return floor(r); });
-/// Whether any_set and all_set take a mask of `Bytes` bytes of T.
-template <class T, std::size_t Bytes>
-inline constexpr bool has_mask_reduction = lane_registers::supports<RegisterOf<T, Bytes>>(
-    [](auto r) -> decltype(any_set(r) && all_set(r)) { return any_set(r) && all_set(r); });
 
 }  // namespace whitted::neon

@@ -21,8 +21,8 @@
 
 #include "array_vector.hpp"
 #include "attributes.hpp"
-#include "neon.hpp"
-#include "x86.hpp"
+#include "bits.hpp"
+#include "instruction_set.hpp"
 
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(WHITTED_LANES_ARRAY_VECTORS)
 #define WHITTED_VECTOR_EXTENSIONS 1
@@ -43,8 +43,10 @@ struct VectorOf {
 template <class T, int N>
 using Vector = typename VectorOf<T, N>::type;
 
+/// Every lane x. x − 0 rather than x + 0, which would turn −0 into +0; x − 0 is x for every x,
+/// so the compiler makes it a broadcast.
 template <class V, class T>
-WHITTED_LANE_INLINE V splat(T x) { return V{} + x; }
+WHITTED_LANE_INLINE V splat(T x) { return x - V{}; }
 /// Lane-wise value conversion (truncation towards zero from real to integer lanes).
 template <class To, class From>
 WHITTED_LANE_INLINE To convert_vector(const From& x) { return __builtin_convertvector(x, To); }
@@ -60,15 +62,6 @@ WHITTED_LANE_INLINE To convert_vector(const From& x) {
     return To::of([&](int i) { return static_cast<typename To::value_type>(x[i]); });
 }
 #endif
-
-/// The bits of one vector (or register) as another of the same size.
-template <class To, class From>
-WHITTED_LANE_INLINE To bits_as(const From& x) {
-    static_assert(sizeof(To) == sizeof(From));
-    To to;
-    std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&x), sizeof(To));
-    return to;
-}
 
 template <class T>
 using MaskBits = std::conditional_t<sizeof(T) == 8, std::int64_t,
@@ -285,28 +278,31 @@ struct Traits<Packet<T, N>> {
     static constexpr int size = N;
 };
 
-/// The lanes of a mask as the bits of one integer (bit i: lane i), in one instruction where the
-/// instruction set gathers sign bits (x86), by a loop elsewhere. any and all reduce in one
-/// instruction on NEON too.
+/// The instruction set's register that holds N lanes of T (where lane_registers says it has one).
+template <class T, int N>
+using RegisterFor = typename lane_registers::RegisterOf<T, sizeof(T) * std::size_t(N)>::type;
+
+/// The lanes of a mask as the bits of one integer (bit i: lane i): one instruction where the
+/// instruction set gathers sign bits (x86), a loop elsewhere.
 template <class T, int N>
 WHITTED_LANE_INLINE std::uint64_t lane_bits(const Mask<T, N>& m) {
     static_assert(N <= 64);
-    constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
-    if constexpr (x86::has_sign_bits<T, bytes>) {
-        return x86::sign_bits(bits_as<typename x86::RegisterOf<T, bytes>::type>(m.bits()));
+    if constexpr (lane_registers::has_sign_bits<T, sizeof(T) * std::size_t(N)>) {
+        return isa::sign_bits(bits_as<RegisterFor<T, N>>(m.bits()));
     } else {
         std::uint64_t bits = 0;
         for (int i = 0; i < N; ++i) bits |= std::uint64_t(m.bits()[i] & 1) << i;
         return bits;
     }
 }
+/// any and all: one instruction with the sign bits (x86) or a reduction (NEON), a loop elsewhere.
 template <class T, int N>
 WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
     constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
-    if constexpr (x86::has_sign_bits<T, bytes>) {
+    if constexpr (lane_registers::has_sign_bits<T, bytes>) {
         return lane_bits(m) != 0;
-    } else if constexpr (neon::has_mask_reduction<T, bytes>) {
-        return neon::any_set(bits_as<typename neon::RegisterOf<T, bytes>::type>(m.bits()));
+    } else if constexpr (lane_registers::has_mask_reduction<T, bytes>) {
+        return isa::any_set(bits_as<RegisterFor<T, N>>(m.bits()));
     } else {
         typename Mask<T, N>::Bits all_or = 0;
         for (int i = 0; i < N; ++i) all_or |= m.bits()[i];
@@ -316,10 +312,10 @@ WHITTED_LANE_INLINE bool any(const Mask<T, N>& m) {
 template <class T, int N>
 WHITTED_LANE_INLINE bool all(const Mask<T, N>& m) {
     constexpr std::size_t bytes = sizeof(T) * std::size_t(N);
-    if constexpr (x86::has_sign_bits<T, bytes>) {
+    if constexpr (lane_registers::has_sign_bits<T, bytes>) {
         return lane_bits(m) == (std::uint64_t(-1) >> (64 - N));
-    } else if constexpr (neon::has_mask_reduction<T, bytes>) {
-        return neon::all_set(bits_as<typename neon::RegisterOf<T, bytes>::type>(m.bits()));
+    } else if constexpr (lane_registers::has_mask_reduction<T, bytes>) {
+        return isa::all_set(bits_as<RegisterFor<T, N>>(m.bits()));
     } else {
         typename Mask<T, N>::Bits all_and = -1;
         for (int i = 0; i < N; ++i) all_and &= m.bits()[i];
@@ -363,49 +359,32 @@ WHITTED_LANE_INLINE P max(const P& a, const P& b) { return select(a < b, b, a); 
 template <class P>
 WHITTED_LANE_INLINE P min(const P& a, const P& b) { return select(b < a, b, a); }
 
-/// op on the packets' lanes as registers R of an instruction set (the same bits).
-template <class R, class P, class Op, class... Ps>
+/// op on the packets' lanes as the instruction set's register (the same bits).
+template <class P, class Op, class... Ps>
 WHITTED_LANE_INLINE P in_registers(Op op, const P& x, const Ps&... xs) {
+    using R = RegisterFor<typename P::value_type, int(P::size())>;
     return P::of_vector(bits_as<typename P::Vec>(op(bits_as<R>(x.vector()), bits_as<R>(xs.vector())...)));
 }
 
+/// Square root, floor and a·b + c rounded once: one instruction where the target has it, the C
+/// library lane by lane where not.
 template <class P>
 WHITTED_LANE_INLINE P sqrt(const P& x) {
-    using T = typename P::value_type;
-    constexpr std::size_t bytes = sizeof(T) * P::size();
-    if constexpr (x86::has_sqrt<T, bytes>) {
-        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto r) { return x86::sqrt(r); }, x);
-    } else if constexpr (neon::has_sqrt<T, bytes>) {
-        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto r) { return neon::sqrt(r); }, x);
-    } else {
-        return P([&](auto i) { return std::sqrt(x[int(i)]); });
-    }
+    if constexpr (lane_registers::has_sqrt<typename P::value_type, lane_registers::bytes_of<P>>)
+        return in_registers([](auto r) { return isa::sqrt(r); }, x);
+    else return P([&](auto i) { return std::sqrt(x[int(i)]); });
 }
 template <class P>
 WHITTED_LANE_INLINE P floor(const P& x) {
-    using T = typename P::value_type;
-    constexpr std::size_t bytes = sizeof(T) * P::size();
-    if constexpr (x86::has_floor<T, bytes>) {
-        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto r) { return x86::floor(r); }, x);
-    } else if constexpr (neon::has_floor<T, bytes>) {
-        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto r) { return neon::floor(r); }, x);
-    } else {
-        return P([&](auto i) { return std::floor(x[int(i)]); });
-    }
+    if constexpr (lane_registers::has_floor<typename P::value_type, lane_registers::bytes_of<P>>)
+        return in_registers([](auto r) { return isa::floor(r); }, x);
+    else return P([&](auto i) { return std::floor(x[int(i)]); });
 }
-/// a·b + c rounded once: one instruction where the target has it, std::fma lane by lane where
-/// not.
 template <class P>
 WHITTED_LANE_INLINE P fma(const P& a, const P& b, const P& c) {
-    using T = typename P::value_type;
-    constexpr std::size_t bytes = sizeof(T) * P::size();
-    if constexpr (x86::has_fma<T, bytes>) {
-        return in_registers<typename x86::RegisterOf<T, bytes>::type>([](auto x, auto y, auto z) { return x86::fma(x, y, z); }, a, b, c);
-    } else if constexpr (neon::has_fma<T, bytes>) {
-        return in_registers<typename neon::RegisterOf<T, bytes>::type>([](auto x, auto y, auto z) { return neon::fma(x, y, z); }, a, b, c);
-    } else {
-        return P([&](auto i) { return std::fma(a[int(i)], b[int(i)], c[int(i)]); });
-    }
+    if constexpr (lane_registers::has_fma<typename P::value_type, lane_registers::bytes_of<P>>)
+        return in_registers([](auto x, auto y, auto z) { return isa::fma(x, y, z); }, a, b, c);
+    else return P([&](auto i) { return std::fma(a[int(i)], b[int(i)], c[int(i)]); });
 }
 
 /// Lane-wise value conversion between packets of the same width (truncation towards zero from

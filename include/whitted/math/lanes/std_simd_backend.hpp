@@ -3,7 +3,6 @@
 // has it: libstdc++ on x86-64 (SSE, AVX2, AVX-512) and on AArch64 (NEON). lanes.hpp chooses the
 // backend; nothing else includes this header or names std::experimental.
 
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,8 +10,8 @@
 #include <type_traits>
 
 #include "attributes.hpp"
-#include "neon.hpp"
-#include "x86.hpp"
+#include "bits.hpp"
+#include "instruction_set.hpp"
 
 namespace whitted::lane_backend {
 
@@ -91,16 +90,8 @@ WHITTED_LANE_INLINE P sqrt(const P& x) { return stdx::sqrt(x); }
 /// every x, so the sign is put back.
 template <class P>
 WHITTED_LANE_INLINE P floor(const P& x) {
-    using T = typename P::value_type;
-    constexpr std::size_t bytes = sizeof(T) * P::size();
-    if constexpr (x86::has_floor<T, bytes> || neon::has_floor<T, bytes>) {
-        return stdx::floor(x);
-    } else {
-        using Bits = stdx::rebind_simd_t<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>, P>;
-        const typename Bits::value_type sign = typename Bits::value_type(1) << (8 * sizeof(T) - 1);
-        const Bits floored = std::bit_cast<Bits>(P(stdx::floor(x)));
-        return std::bit_cast<P>((floored & ~Bits(sign)) | (std::bit_cast<Bits>(x) & Bits(sign)));
-    }
+    if constexpr (lane_registers::has_floor<typename P::value_type, lane_registers::bytes_of<P>>) return stdx::floor(x);
+    else return copysign_by_bits<typename Traits<P>::Bits>(P(stdx::floor(x)), x);
 }
 /// Lane-wise value conversion between packets of the same width (truncation towards zero
 /// from real to integer lanes).
@@ -127,16 +118,12 @@ WHITTED_LANE_INLINE P load(const T* from) { return P(from, stdx::vector_aligned)
 template <class P>
 WHITTED_LANE_INLINE P fma(const P& a, const P& b, const P& c) {
     using T = typename P::value_type;
-    constexpr std::size_t bytes = sizeof(T) * P::size();
-    if constexpr (x86::has_fma<T, bytes>) {
-        using R = typename x86::RegisterOf<T, bytes>::type;
-        return P(x86::fma(static_cast<R>(a), static_cast<R>(b), static_cast<R>(c)));
-    } else if constexpr (neon::has_fma<T, bytes>) {
-        using R = typename neon::RegisterOf<T, bytes>::type;
-        return P(neon::fma(static_cast<R>(a), static_cast<R>(b), static_cast<R>(c)));
+    constexpr std::size_t bytes = lane_registers::bytes_of<P>;
+    if constexpr (lane_registers::has_fma<T, bytes>) {
+        using R = typename lane_registers::RegisterOf<T, bytes>::type;
+        return P(isa::fma(static_cast<R>(a), static_cast<R>(b), static_cast<R>(c)));
     } else {
         return P([&](auto i) { return std::fma(T(a[i]), T(b[i]), T(c[i])); });
     }
 }
-
 }  // namespace whitted::lane_backend

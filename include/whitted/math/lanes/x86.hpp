@@ -1,12 +1,11 @@
 #pragma once
 // The one header that names x86 intrinsics. Everything here is guarded by the compiler's own
 // target macros, so it is empty on other targets and for x86 targets without the instruction
-// set; callers test `whitted::x86::has_fma<T, Bytes>` and fall back to portable code.
+// set; callers reach it through instruction_set.hpp, which says which operations exist.
 
 #include <cstddef>
 
 #include "attributes.hpp"
-#include "registers.hpp"
 
 #if defined(__x86_64__) || defined(__i386__) || defined(_M_X64) || defined(_M_IX86)
 #define WHITTED_X86 1
@@ -38,6 +37,10 @@ template <class R>
 R floor(R) = delete;
 template <class R>
 unsigned sign_bits(R) = delete;
+template <class R>
+bool any_set(R) = delete;  // sign_bits answers any and all here
+template <class R>
+bool all_set(R) = delete;
 
 #if WHITTED_X86
 template <> struct RegisterOf<float, 16> { using type = __m128; static constexpr bool exists = true; };
@@ -102,21 +105,5 @@ WHITTED_LANE_INLINE unsigned sign_bits(__m512d x) {
 /// Tells a spinning core to yield its pipeline to the other hyperthread.
 WHITTED_FORCE_INLINE void cpu_relax() { _mm_pause(); }
 #endif
-
-/// Whether a fused multiply-add, a square root or a floor of `Bytes` bytes of T runs as one
-/// instruction here.
-template <class T, std::size_t Bytes>
-inline constexpr bool has_fma =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(fma(r, r, r)) { return fma(r, r, r); });
-template <class T, std::size_t Bytes>
-inline constexpr bool has_sqrt =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sqrt(r)) { return sqrt(r); });
-template <class T, std::size_t Bytes>
-inline constexpr bool has_floor =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(floor(r)) { return floor(r); });
-/// Whether the sign bits of `Bytes` bytes of T gather into an integer in one instruction.
-template <class T, std::size_t Bytes>
-inline constexpr bool has_sign_bits =
-    lane_registers::supports<RegisterOf<T, Bytes>>([](auto r) -> decltype(sign_bits(r)) { return sign_bits(r); });
 
 }  // namespace whitted::x86
