@@ -145,6 +145,8 @@ TEST_CASE("a bad include is refused where it is written: missing, cyclic, too de
     CHECK_THROWS_WITH(scene_file::parse("include: /\n" + one_object, "scene.yaml"), Catch::Contains("is a directory"));
 }
 
+// In double: the sanitizer's build (one scalar, float) does not instantiate it.
+#if !defined(WHITTED_TEST_ONE_SCALAR)
 TEST_CASE("a translated description renders the original's image from a translated camera", "[scene_file]") {
     const Vec3<double> by{16, -8, 4};
     for (const std::string_view name : test::tested_scene_names()) {
@@ -176,6 +178,7 @@ TEST_CASE("a translated description renders the original's image from a translat
         }
     }
 }
+#endif
 
 namespace {
 /// The message a bad file gets; fails the test if it loads.

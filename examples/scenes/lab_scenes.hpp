@@ -139,8 +139,9 @@ LabScene<DescribedScene<T, Transmissive>> build_lab(const SceneDescription& d, d
 }
 
 /// The fixed scene `name` at `time`, everything in it moved by `origin` (to measure what
-/// distance from the world origin does to precision).
-template <class T, bool Transmissive = false>
+/// distance from the world origin does to precision). Opaque by default, except where every
+/// description builds as the transmissive type (WHITTED_ONE_DESCRIBED_SCENE_TYPE).
+template <class T, bool Transmissive = !described_scene_types_by_transparency>
 LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, double time = 0, const Vec3<double>& origin = {}) {
     const std::shared_ptr<const SceneDescription> d = lab_description(name);
     if (origin == Vec3<double>{}) return build_lab<T, Transmissive>(*d, time);
@@ -151,8 +152,10 @@ LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, doubl
 /// the refraction path only if a material is transparent.
 template <class T, class F>
 decltype(auto) with_described_scene_builder(std::shared_ptr<const SceneDescription> d, F&& f) {
-    if (d->transmits()) return f([d](double time) { return build_lab<T, true>(*d, time); });
-    return f([d](double time) { return build_lab<T, false>(*d, time); });
+    if constexpr (described_scene_types_by_transparency) {
+        if (!d->transmits()) return f([d](double time) { return build_lab<T, false>(*d, time); });
+    }
+    return f([d](double time) { return build_lab<T, true>(*d, time); });
 }
 
 // --- spheres:N: a generator ---------------------------------------------------------------------

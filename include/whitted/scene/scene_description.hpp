@@ -406,12 +406,24 @@ private:
     }
 };
 
+/// Whether a described scene's type has the refraction path only when one of its materials is
+/// transparent (the default), or always (WHITTED_ONE_DESCRIBED_SCENE_TYPE: one scene type per
+/// scalar for every description, so that a build which must instantiate little, the sanitizer's
+/// test build, compiles the tracer once per scalar).
+#if defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)
+inline constexpr bool described_scene_types_by_transparency = false;
+#else
+inline constexpr bool described_scene_types_by_transparency = true;
+#endif
+
 /// Builds the scene a description compiles to at `time` and calls f(scene) with it: a scene
 /// type with the refraction path only when a material is transparent.
 template <class T, class F>
 decltype(auto) with_described_scene(const SceneDescription& d, double time, F&& f) {
-    if (d.transmits()) return f(DescribedSceneBuilder<T, true>::build(d, time));
-    return f(DescribedSceneBuilder<T, false>::build(d, time));
+    if constexpr (described_scene_types_by_transparency) {
+        if (!d.transmits()) return f(DescribedSceneBuilder<T, false>::build(d, time));
+    }
+    return f(DescribedSceneBuilder<T, true>::build(d, time));
 }
 
 }  // namespace whitted
