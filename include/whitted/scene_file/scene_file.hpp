@@ -18,6 +18,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <locale>
 #include <map>
 #include <numbers>
 #include <set>
@@ -275,9 +276,21 @@ private:
         for (std::string_view nan : {".nan", ".NaN", ".NAN"})
             if (t == nan) return value = std::numeric_limits<double>::quiet_NaN(), true;
         if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+        if (t.empty() || t[0] == ' ') return false;
+#if defined(__cpp_lib_to_chars)
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
         if (ec == std::errc::result_out_of_range) return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // not finite
-        return ec == std::errc{} && end == t.data() + t.size() && !t.empty();
+        return ec == std::errc{} && end == t.data() + t.size();
+#else
+        // A standard library without floating-point from_chars (libc++ before 17): a stream in
+        // the classic locale, whatever the program's, consumed to the end.
+        std::istringstream in{std::string(t)};
+        in.imbue(std::locale::classic());
+        in >> value;
+        if (in.fail() && (std::isinf(value) || std::fabs(value) == std::numeric_limits<double>::max()))
+            return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // out of range: not finite
+        return !in.fail() && in.peek() == std::char_traits<char>::eof();
+#endif
     }
 
     const Doc* doc_;
