@@ -55,11 +55,13 @@ if(WHITTED_PICTURES_AGAINST_HOST)
     whitted_add_program(whitted-lab-pictures NO_INSTALL SOURCES portable/lab_pictures.cpp
         LIBRARIES whitted::whitted whitted_scenes)
     set(WHITTED_HOST_CXX g++ CACHE STRING "The host's C++ compiler, for the reference pictures")
+    set(WHITTED_HOST_PICTURES_DIR ${CMAKE_CURRENT_BINARY_DIR}/host-pictures CACHE PATH
+        "Where the host's reference pictures are kept (builds may share it)")
     string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
     add_test(NAME "core: the lab's pictures agree with the host's x86-64 build within 2/255"
         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:whitted-lab-pictures> "-DEMULATOR=${emulator}"
             -DHOST_CXX=${WHITTED_HOST_CXX} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGENERATED_DIR=${WHITTED_SCENES_GENERATED_DIR}
-            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/portable-pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_pictures.cmake)
+            -DREFERENCE_DIR=${WHITTED_HOST_PICTURES_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/portable-pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_pictures.cmake)
 endif()
 
 # A program built for each x86-64 level behind its launcher, as a package builds whitted-render
@@ -107,7 +109,7 @@ endif()
 function(whitted_program_says_who_it_is prefix name program preset spp fresnel)
     add_test(NAME "${prefix}: --version prints the package version" COMMAND ${program} --version)
     set_tests_properties("${prefix}: --version prints the package version" PROPERTIES
-        PASS_REGULAR_EXPRESSION "^${name} ${PROJECT_VERSION}\nlanes: [a-z0-9-]+ \\([^,]+, [0-9]+ float lanes\\)\n$")
+        PASS_REGULAR_EXPRESSION "^${name} ${PROJECT_VERSION}\nlanes: [a-z0-9-]+ \\([^()\n]+, [0-9]+ float lanes\\)\n$")
     set(help "${prefix}: --help shows the defaults of the ${preset} preset, which the program starts from")
     add_test(NAME "${help}" COMMAND ${program} --help)
     set_tests_properties("${help}" PROPERTIES

@@ -87,7 +87,8 @@ elif same_image order-after.png order-preset.png; then fail "a flag after --pres
 else pass "--preset replaces the flags before it; flags after it adjust it"; fi
 
 # --- Progress: a line on a terminal (script(1) gives one), nothing otherwise or with --quiet. ---
-slow=(--preset reference --width 400 --height 300 --scene lab-demo)
+# Long enough for the first line (due after half a second) on a fast CPU: ~1.5 s with 16 lanes.
+slow=(--preset reference --width 1600 --height 1200 --scene lab-demo)
 "$render" "${slow[@]}" --out piped.exr >/dev/null 2>piped-err.txt || fail "render with stderr to a file"
 if [ -s piped-err.txt ]; then fail "progress written to a non-terminal: $(cat piped-err.txt)"
 else pass "no progress when stderr is not a terminal"; fi

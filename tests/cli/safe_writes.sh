@@ -44,8 +44,9 @@ else
 fi
 
 # --- A signal while rendering: exit 128 + N, no output, no temporary. ---------------------------
+# The render would take a minute or more on any CPU, so that the signal always finds it rendering.
 for signal in TERM INT HUP; do
-  "$render" --preset reference --width 1280 --height 960 --out "killed-$signal.exr" >/dev/null 2>err.txt &
+  "$render" --preset reference --spp 1024 --width 1280 --height 960 --out "killed-$signal.exr" >/dev/null 2>err.txt &
   pid=$!
   sleep 1.5
   kill -s "$signal" $pid

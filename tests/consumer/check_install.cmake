@@ -77,7 +77,7 @@ if(MODE STREQUAL "install")
         endif()
         run(${PREFIX}/bin/${name} --version)
         # The version, then the lanes the build renders with.
-        if(NOT output MATCHES "^${name} ${version}\nlanes: [a-z0-9-]+ \\([^,]+, [0-9]+ float lanes\\)\n$")
+        if(NOT output MATCHES "^${name} ${version}\nlanes: [a-z0-9-]+ \\([^()\n]+, [0-9]+ float lanes\\)\n$")
             message(FATAL_ERROR "${name} --version printed '${output}', expected '${name} ${version}' and a lanes line")
         endif()
     endforeach()

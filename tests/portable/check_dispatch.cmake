@@ -50,7 +50,7 @@ message(STATUS "no WHITTED_LANES: ${out}")
 foreach(level width IN ZIP_LISTS runnable widths)
     file(MAKE_DIRECTORY ${WORK_DIR}/${level})
     run_with(${level} ${WORK_DIR}/${level} 0 out)
-    if(NOT out MATCHES "^lanes: ${level} \\([^,]+, ${width} float lanes\\)")
+    if(NOT out MATCHES "^lanes: ${level} \\([^()\n]+, ${width} float lanes\\)")
         message(FATAL_ERROR "WHITTED_LANES=${level} ran '${out}', expected ${width} float lanes")
     endif()
     execute_process(COMMAND ${LAUNCHER} compare ${WORK_DIR}/chosen ${WORK_DIR}/${level}

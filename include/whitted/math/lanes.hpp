@@ -9,9 +9,12 @@
 // integer lanes of the same width that hashing needs.
 //
 // The packets come from a backend chosen here at compile time, and only here: the standard
-// library's std::experimental::simd where it has one (libstdc++), the portable backend of plain
-// arrays elsewhere (libc++, MSVC), or everywhere when WHITTED_LANES_PORTABLE is defined. No
-// other header names a backend.
+// library's std::experimental::simd where it has one (libstdc++ under GCC), the portable backend
+// (the compiler's vector extensions, or arrays where it has none) elsewhere: libc++, MSVC, and
+// Clang with libstdc++ on AVX-512 targets, where libstdc++'s AVX-512 mask ABI (_VecBltnBtmsk) is
+// written for GCC's front end and gives wrong lanes under Clang 14 (selects, min/max and float
+// to int conversions; newer Clangs refuse to compile it). WHITTED_LANES_PORTABLE chooses the
+// portable backend everywhere. No other header names a backend.
 
 #include <array>
 #include <cmath>
@@ -24,10 +27,15 @@
 #include "lanes/instruction_set.hpp"
 #include "scalar.hpp"
 
-#if !defined(WHITTED_LANES_PORTABLE) && defined(__GLIBCXX__) && __has_include(<experimental/simd>)
+#if defined(WHITTED_LANES_PORTABLE) || (defined(__clang__) && defined(__AVX512F__))  // (above)
+#define WHITTED_LANES_MAY_USE_STD_SIMD 0
+#else
+#define WHITTED_LANES_MAY_USE_STD_SIMD 1
+#endif
+#if WHITTED_LANES_MAY_USE_STD_SIMD && defined(__GLIBCXX__) && __has_include(<experimental/simd>)
 #include <experimental/simd>
 #endif
-#if !defined(WHITTED_LANES_PORTABLE) && defined(__cpp_lib_experimental_parallel_simd)
+#if WHITTED_LANES_MAY_USE_STD_SIMD && defined(__cpp_lib_experimental_parallel_simd)
 #define WHITTED_LANES_STD_SIMD 1
 #include "lanes/std_simd_backend.hpp"
 #else
