@@ -32,7 +32,6 @@ if(TARGET whitted::embree)
 endif()
 if(TARGET whitted::scene_file)
     add_executable(whitted-bench-scene-file bench_scene_file.cpp)
-    target_link_libraries(whitted-bench-scene-file PRIVATE whitted::scene_file whitted_scenes benchmark::benchmark_main
+    target_link_libraries(whitted-bench-scene-file PRIVATE whitted::scene_file benchmark::benchmark_main
         whitted_project_options)
-    target_compile_definitions(whitted-bench-scene-file PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()

@@ -1,5 +1,4 @@
-// Scene files: how long a big file takes to read and to build (100 000 spheres), and a file
-// scene's frame against its compiled twin's.
+// Scene files: how long a big file takes to read and to build (100 000 spheres).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -7,9 +6,6 @@
 
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
-
-#include "scenes/lab_scenes.hpp"
-#include "scenes/scene_source.hpp"
 
 namespace {
 using namespace whitted;

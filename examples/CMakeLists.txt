@@ -11,11 +11,7 @@ add_subdirectory(gallery)
 find_package(CLI11 2 CONFIG QUIET)
 if(TARGET CLI11::CLI11)
     add_library(whitted_command_line INTERFACE)
-    target_link_libraries(whitted_command_line INTERFACE CLI11::CLI11)
-    if(TARGET whitted::scene_file)  # --scene FILE.yaml
-        target_link_libraries(whitted_command_line INTERFACE whitted::scene_file)
-        target_compile_definitions(whitted_command_line INTERFACE WHITTED_HAVE_SCENE_FILE)
-    endif()
+    target_link_libraries(whitted_command_line INTERFACE CLI11::CLI11 whitted::scene_file)  # --scene FILE.yaml
     # GCC 12 reports a false -Wrestrict in std::string's operator+ as inlined into CLI11's help
     # formatter (GCC bug 105651, fixed in 13); it points into libstdc++, so no pragma reaches it.
     target_compile_options(whitted_command_line INTERFACE

@@ -12,6 +12,7 @@
 
 #include "allocation_counter.hpp"
 #include "scenes/lab_scenes.hpp"
+#include "tested_scenes.hpp"
 
 using namespace whitted;
 
@@ -33,7 +34,7 @@ TEST_CASE("rendering a frame allocates nothing after the first", "[render][alloc
 }
 
 TEST_CASE("an animated frame in packets allocates nothing: the scene moves in place", "[render][allocations]") {
-    auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
+    auto lab = test::opaque_lab_scene<float>("lab-demo", 0.0);
     REQUIRE(lab.animated());
     const Camera<float> camera = lab.rig.camera(4.0f / 3.0f);
     Image image(64, 48), first(64, 48);
@@ -45,7 +46,7 @@ TEST_CASE("an animated frame in packets allocates nothing: the scene moves in pl
     }
     CHECK(diagnostics::heap_allocations() - before == 0);
     // The balls did move: the scene rebuilt at the last time renders the same image.
-    const auto rebuilt = scenes::lab_scene<float>("lab-demo", 0.5);
+    const auto rebuilt = test::opaque_lab_scene<float>("lab-demo", 0.5);
     Image expected(64, 48);
     render(rebuilt.scene, camera, Settings{}, expected);
     CHECK(expected.pixels() == image.pixels());

@@ -79,7 +79,7 @@ TEMPLATE_TEST_CASE("a mirror sphere shows the other sphere, weighted by its refl
 
 TEMPLATE_TEST_CASE("max_depth 0 and a high min_contribution both switch reflections off", "[integrator]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
+    const auto lab = test::opaque_lab_scene<T>("lab-demo", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     Settings none;
     none.reflections = false;
@@ -103,7 +103,7 @@ TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "
     test::Rng rng(6);
     Image image(24, 18);
     for (int i = 0; i < 40; ++i) {
-        const auto lab = scenes::lab_scene<T>("lab-demo", rng.uniform(0, 10));
+        const auto lab = test::opaque_lab_scene<T>("lab-demo", rng.uniform(0, 10));
         OrbitRig<T> rig = lab.rig;
         rig.yaw = T(rng.uniform(-4, 4));
         rig.pitch = T(rng.uniform(-1.5, 1.5));
@@ -121,7 +121,7 @@ TEMPLATE_TEST_CASE("no pixel is NaN, infinite or negative for random cameras", "
 
 TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the tile size", "[render]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::lab_scene<T>("lab-demo", 0.7);
+    const auto lab = test::opaque_lab_scene<T>("lab-demo", 0.7);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     Image one(64, 48), many(64, 48);
     render(lab.scene, cam, Settings{}, one, {.threads = 1, .tile_size = 64});
@@ -130,7 +130,7 @@ TEMPLATE_TEST_CASE("the image does not depend on the number of threads or the ti
 }
 
 TEST_CASE("ray counters see one primary ray per pixel and a shadow ray per lit light", "[render]") {
-    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
+    const auto lab = test::opaque_lab_scene<float>("lab-demo", 0.0);
     Image image(32, 24);
     std::vector<RayCounter> counters;
     Settings no_reflections;
@@ -168,7 +168,7 @@ TEST_CASE("an image rendered as a window of a picture equals that part of the wh
 }
 
 TEST_CASE("a raised cancel flag stops a render before its tiles, and render says so", "[render]") {
-    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
+    const auto lab = test::opaque_lab_scene<float>("lab-demo", 0.0);
     Image image(64, 64);
     image.at(10, 10) = {7.0f, 7.0f, 7.0f};
     const std::atomic<bool> cancel{true};
@@ -180,7 +180,7 @@ TEST_CASE("a raised cancel flag stops a render before its tiles, and render says
 }
 
 TEST_CASE("invalid settings are rejected before rendering", "[render]") {
-    const auto lab = scenes::lab_scene<float>("lab-demo", 0.0);
+    const auto lab = test::opaque_lab_scene<float>("lab-demo", 0.0);
     Image image(4, 4);
     Settings bad;
     bad.max_depth = -1;
@@ -317,7 +317,7 @@ TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[rend
         }
       });
     }
-    const auto lab = scenes::lab_scene<T>("lab-demo", 0.0);
+    const auto lab = test::opaque_lab_scene<T>("lab-demo", 0.0);
     CHECK_THROWS_WITH(explain_pixel(lab.scene, lab.rig.camera(T(1)), Settings{}, 10, 10, 10, 3), Catch::Contains("outside the 10x10"));
 }
 
@@ -397,7 +397,7 @@ TEST_CASE("pixel samples are stratified, deterministic and centred for one sampl
 
 TEMPLATE_TEST_CASE("more samples per pixel converge towards the many-sample image", "[render][spp]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
+    const auto lab = test::opaque_lab_scene<T>("lab-demo", 0.3);
     const Camera<T> cam = lab.rig.camera(T(4) / T(3));
     auto image_with = [&](int spp) {
         Settings s;

@@ -6,6 +6,7 @@
 #include <whitted/whitted.hpp>
 
 #include "scenes/lab_scenes.hpp"
+#include "tested_scenes.hpp"
 #include "test_main_helpers.hpp"
 
 using namespace whitted;
@@ -174,7 +175,7 @@ TEMPLATE_TEST_CASE("a glass slab displaces a ray sideways by the analytic amount
 
 TEMPLATE_TEST_CASE("a clear ball of index 1 changes the image only by its transparency weights", "[refraction]", WHITTED_TEST_SCALARS) {
     using T = TestType;
-    const auto lab = scenes::lab_scene<T>("lab-demo", 0.3);
+    const auto lab = test::opaque_lab_scene<T>("lab-demo", 0.3);
     SceneDescription described = *scenes::lab_description("lab-demo");
     ShapeDescription ball;
     ball.centre = {0.3, -1.5, 1};

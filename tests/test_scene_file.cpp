@@ -151,14 +151,9 @@ TEST_CASE("a translated description renders the original's image from a translat
     const Vec3<double> by{16, -8, 4};
     for (const std::string_view name : test::tested_scene_names()) {
         INFO(name);
-        // Marble and wood are fields fixed in the world, which a translation does not move:
-        // plain colours instead (the first knot, the dark wood), so that only the geometry moves.
-        SceneDescription d = *scenes::lab_description(name);
-        for (MaterialDescription& m : d.materials) {
-            // (A copy first: assigning the variant destroys what the pointers point into.)
-            if (const auto* marble = std::get_if<MarbleDescription>(&m.model)) m.model = LightingProperties<double>(marble->knots.front().second);
-            else if (const auto* wood = std::get_if<WoodDescription>(&m.model)) m.model = LightingProperties<double>(wood->dark);
-        }
+        // Textures are fields over each object's frame, so they move with it: marble and wood
+        // included, the picture must not change.
+        const SceneDescription d = *scenes::lab_description(name);
         const SceneDescription moved = translated(d, by);
         CHECK(moved.camera.target == d.camera.target + by);
         CHECK(moved.lights.front().position == d.lights.front().position + by);

@@ -19,6 +19,15 @@ inline std::vector<std::string_view> tested_scene_names() {
 #endif
 }
 
+/// The opaque lab scene `name` at `time` in the scene type this build gives opaque
+/// descriptions: their own, or the transmissive one where every description builds as that
+/// (WHITTED_ONE_DESCRIBED_SCENE_TYPE, the sanitizer's build), so that a test instantiates no
+/// scene type the programs do not.
+template <class T>
+auto opaque_lab_scene(std::string_view name, double time) {
+    return scenes::lab_scene<T, !described_scene_types_by_transparency>(name, time);
+}
+
 /// Calls f(name, lab) with each tested scene built at `time`, in its own scene type.
 template <class T, class F>
 void for_each_tested_scene(double time, F&& f) {

@@ -17,9 +17,7 @@
 #include <vector>
 
 #include <whitted/version.hpp>
-#if defined(WHITTED_HAVE_SCENE_FILE)
 #include <whitted/scene_file/scene_file.hpp>
-#endif
 
 #include "lanes_description.hpp"
 #include "options.hpp"
@@ -146,7 +144,6 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
         else if (arg.substr(0, 8) == "--scene=") name = std::string(arg.substr(8));
     }
     if (name.empty() || !(name.ends_with(".yaml") || name.ends_with(".yml"))) return;
-#if defined(WHITTED_HAVE_SCENE_FILE)
     try {
         scene_file::LoadedScene loaded = scene_file::load(name);
         if (loaded.has_settings) o.settings = loaded.settings;
@@ -156,9 +153,6 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(name + ": " + e.what());
     }
-#else
-    throw UsageError("--scene " + name + ": this program was built without scene files (install libyaml-cpp-dev)");
-#endif
 }
 
 /// Parses the command line into the options app's table writes, then runs body() and returns

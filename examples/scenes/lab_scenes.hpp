@@ -139,9 +139,8 @@ LabScene<DescribedScene<T, Transmissive>> build_lab(const SceneDescription& d, d
 }
 
 /// The fixed scene `name` at `time`, everything in it moved by `origin` (to measure what
-/// distance from the world origin does to precision). Opaque by default, except where every
-/// description builds as the transmissive type (WHITTED_ONE_DESCRIBED_SCENE_TYPE).
-template <class T, bool Transmissive = !described_scene_types_by_transparency>
+/// distance from the world origin does to precision), in the opaque scene type by default.
+template <class T, bool Transmissive = false>
 LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, double time = 0, const Vec3<double>& origin = {}) {
     const std::shared_ptr<const SceneDescription> d = lab_description(name);
     if (origin == Vec3<double>{}) return build_lab<T, Transmissive>(*d, time);

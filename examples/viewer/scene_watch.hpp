@@ -11,9 +11,7 @@
 #include <system_error>
 
 #include <whitted/scene/scene_description.hpp>
-#if defined(WHITTED_HAVE_SCENE_FILE)
 #include <whitted/scene_file/scene_file.hpp>
-#endif
 
 namespace whitted::viewer {
 
@@ -32,7 +30,6 @@ public:
         const Stamp current = stamp();
         if (current == stamp_) return nullptr;
         stamp_ = current;
-#if defined(WHITTED_HAVE_SCENE_FILE)
         try {
             auto loaded = std::make_shared<const SceneDescription>(scene_file::load(path_).scene);
             error_.clear();
@@ -41,7 +38,6 @@ public:
             error_ = e.what();
             std::fprintf(stderr, "whitted-viewer: %s (keeping the last good scene)\n", error_.c_str());
         }
-#endif
         return nullptr;
     }
 
