@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -260,6 +261,61 @@ TEMPLATE_TEST_CASE("packet ray tests find the scalar hits for spheres, planes an
     // The lab's finite cone standing on its base: lane by lane through the scalar code.
     check_shape(Transformed<FiniteCone<T>>(finite_cone<T>(T(1)), Transform<T>::translation({T(0), T(0), T(1)}) *
                                                                   Transform<T>::rotation({T(1), T(0), T(0)}, std::numbers::pi_v<T>)));
+}
+
+TEMPLATE_TEST_CASE("packet queries check and rescale each lane's ray as the scalar queries do", "[packet]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    using P = Packet<T>;
+    constexpr int W = Lanes<P>::size;
+    const auto lab = scenes::lab_scene<T, true>("lab-full", 0.3);
+    const auto& scene = lab.scene;
+    // Direction lengths far outside [2⁻¹⁶, 2¹⁶]: unscaled, d·d would underflow or overflow.
+    const int e = std::is_same_v<T, float> ? 70 : 600;
+    const std::array<int, 5> exponents{-e, -e / 2, 0, e / 2, e};
+    const MaterialOptions options;
+    test::Rng rng(29);
+    int rescaled_hits = 0, blocked_count = 0, invalid = 0;
+    for (int n = 0; n < 300; ++n) {
+        std::vector<Ray<T>> rays;
+        for (int i = 0; i < W; ++i) {
+            const int k = n * W + i;
+            Ray<T> r{rng.in_box<T>(3) + Vec3<T>{T(0), T(0), T(1.5)}, rng.unit_vector<T>() * std::ldexp(T(1), exponents[std::size_t(k % 5)])};
+            if (k % 23 == 0) r.direction = {};                                          // invalid
+            if (k % 29 == 0) r.origin.x = std::numeric_limits<T>::quiet_NaN();          // invalid
+            rays.push_back(r);
+        }
+        const Ray<P> packet = gather_ray<P>([&](int i) { return rays[std::size_t(i)]; });
+        const MaskOf<P> active(true);
+        const LaneHits<P> nearest = nearest_hits(scene, packet, active);
+        const MaskOf<P> blocked = occluded_lanes(scene, packet, active);
+        const Rgb<P> through = transmittance_lanes(scene, packet, active, options);
+        for (int i = 0; i < W; ++i) {
+            const Ray<T>& r = rays[std::size_t(i)];
+            INFO("ray " << n << " lane " << i << ": direction length 2^" << exponents[std::size_t((n * W + i) % 5)]);
+            const SceneHit<T> h = scene.intersect(r);
+            REQUIRE(h.hit() == (T(nearest.t[i]) < infinity<T>()));
+            if (h.hit()) {
+                const SceneHit<T> got = nearest.template scene_hit<T>(i);
+                CHECK(got.type_index == h.type_index);
+                CHECK(got.object_index == h.object_index);
+                CHECK(got.t == Approx(h.t).epsilon(1e-4));
+                if ((n * W + i) % 5 != 2) ++rescaled_hits;
+            }
+            if (!is_valid(r)) {
+                ++invalid;
+                CHECK_FALSE(h.hit());
+            }
+            CHECK(bool(blocked[i]) == scene.occluded(r, T(1)));
+            blocked_count += scene.occluded(r, T(1)) ? 1 : 0;
+            const Rgb<T> want = scene.transmittance(r, T(1), options);
+            CHECK(T(through.r[i]) == Approx(want.r).margin(1e-4));
+            CHECK(T(through.g[i]) == Approx(want.g).margin(1e-4));
+            CHECK(T(through.b[i]) == Approx(want.b).margin(1e-4));
+        }
+    }
+    CHECK(rescaled_hits > 100);
+    CHECK(blocked_count > 50);
+    CHECK(invalid > 20);
 }
 
 TEMPLATE_TEST_CASE("packets render the scalar path's image of every lab scene, glass included", "[packet][render]", WHITTED_TEST_SCALARS) {

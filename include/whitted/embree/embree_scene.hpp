@@ -25,10 +25,11 @@
 //
 // Threads that trace should run with flush-to-zero and denormals-are-zero set, as Embree asks;
 // `render` calls `render_thread_guard()` on each worker, which sets both and restores the
-// previous mode afterwards.
-
-#include <pmmintrin.h>
-#include <xmmintrin.h>
+// previous mode afterwards (flush_denormals.hpp).
+//
+// The hit rules are HitCollector's (scene/hit_collector.hpp), as in Scene: the callbacks only
+// offer each primitive's hit to the query's collector. The Embree 3/4 differences live in
+// embree_api.hpp, the float conversions in float_ray.hpp.
 
 #include <array>
 #include <cmath>
@@ -38,80 +39,15 @@
 #include <utility>
 #include <vector>
 
+#include "../scene/hit_collector.hpp"
 #include "../scene/lane_queries.hpp"
 #include "../scene/scene.hpp"
 #include "device.hpp"
+#include "embree_api.hpp"
+#include "float_ray.hpp"
+#include "flush_denormals.hpp"
 
 namespace whitted {
-
-/// Sets FTZ and DAZ for the current thread and restores the previous modes when destroyed.
-class FlushDenormalsGuard {
-public:
-    FlushDenormalsGuard() : ftz_(_MM_GET_FLUSH_ZERO_MODE()), daz_(_MM_GET_DENORMALS_ZERO_MODE()) {
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    }
-    ~FlushDenormalsGuard() {
-        _MM_SET_FLUSH_ZERO_MODE(ftz_);
-        _MM_SET_DENORMALS_ZERO_MODE(daz_);
-    }
-    FlushDenormalsGuard(const FlushDenormalsGuard&) = delete;
-    FlushDenormalsGuard& operator=(const FlushDenormalsGuard&) = delete;
-
-private:
-    unsigned ftz_, daz_;
-};
-
-/// Packets Embree's packet queries take: 4, 8 or 16 lanes. (Two double lanes, SSE without AVX,
-/// are not one of them: such builds trace Embree scenes one ray at a time.)
-template <class P>
-concept embree_packet_width = is_packet_v<P> && (Lanes<P>::size == 4 || Lanes<P>::size == 8 || Lanes<P>::size == 16);
-
-namespace embree_detail {
-
-/// Embree's packet types and queries for packets of W rays.
-template <int W>
-struct PacketQueries;
-
-#if defined(WHITTED_EMBREE4)
-#define WHITTED_EMBREE_PACKET_QUERIES(W)                                                          \
-    template <>                                                                                   \
-    struct PacketQueries<W> {                                                                     \
-        using RayHit = RTCRayHit##W;                                                              \
-        using Ray = RTCRay##W;                                                                    \
-        static void intersect(const int* valid, RTCScene scene, RTCRayQueryContext& context, RayHit& rayhit) { \
-            RTCIntersectArguments args;                                                           \
-            rtcInitIntersectArguments(&args);                                                     \
-            args.context = &context;                                                              \
-            rtcIntersect##W(valid, scene, &rayhit, &args);                                        \
-        }                                                                                         \
-        static void occluded(const int* valid, RTCScene scene, RTCRayQueryContext& context, Ray& ray) { \
-            RTCOccludedArguments args;                                                            \
-            rtcInitOccludedArguments(&args);                                                      \
-            args.context = &context;                                                              \
-            rtcOccluded##W(valid, scene, &ray, &args);                                            \
-        }                                                                                         \
-    };
-#else
-#define WHITTED_EMBREE_PACKET_QUERIES(W)                                                          \
-    template <>                                                                                   \
-    struct PacketQueries<W> {                                                                     \
-        using RayHit = RTCRayHit##W;                                                              \
-        using Ray = RTCRay##W;                                                                    \
-        static void intersect(const int* valid, RTCScene scene, RTCIntersectContext& context, RayHit& rayhit) { \
-            rtcIntersect##W(valid, scene, &context, &rayhit);                                     \
-        }                                                                                         \
-        static void occluded(const int* valid, RTCScene scene, RTCIntersectContext& context, Ray& ray) { \
-            rtcOccluded##W(valid, scene, &context, &ray);                                         \
-        }                                                                                         \
-    };
-#endif
-WHITTED_EMBREE_PACKET_QUERIES(4)
-WHITTED_EMBREE_PACKET_QUERIES(8)
-WHITTED_EMBREE_PACKET_QUERIES(16)
-#undef WHITTED_EMBREE_PACKET_QUERIES
-
-}  // namespace embree_detail
 
 template <class T, class... Objects>
 class EmbreeScene {
@@ -179,26 +115,18 @@ public:
     /// Nearest hit with 0 < t <= tmax.
     SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
         const QueryRay<T> query_ray(ray);
-        if (!query_ray.valid()) return {};
-        Query query(query_ray, Mode::nearest, tmax);
-        for (const Unbounded& u : unbounded_) test_unbounded(u, query);
-        trace(query);
-        if (!query.found) return {};
-        query.best.t = query_ray.to_caller(query.best.t, tmax);
-        return query.best.hit() ? query.best : SceneHit<T>{};
+        Query query(query_ray, QueryMode::nearest, tmax);
+        answer(query);
+        const LaneHits<T> nearest = query.hits.nearest();
+        return nearest.t < infinity<T>() ? nearest.template scene_hit<T>(0) : SceneHit<T>{};
     }
 
     /// Whether anything lies on the ray with 0 < t <= tmax.
     bool occluded(const Ray<T>& ray, T tmax) const {
         const QueryRay<T> query_ray(ray);
-        if (!query_ray.valid()) return false;
-        Query query(query_ray, Mode::any, tmax);
-        for (const Unbounded& u : unbounded_) {
-            test_unbounded(u, query);
-            if (query.stop) return true;
-        }
-        trace(query);
-        return query.stop;
+        Query query(query_ray, QueryMode::any, tmax);
+        answer(query);
+        return query.hits.blocked();
     }
 
     /// Light let through along the ray for 0 < t <= tmax: as Scene::transmittance, each object
@@ -206,15 +134,9 @@ public:
     /// once per query).
     Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
         const QueryRay<T> query_ray(ray);
-        if (!query_ray.valid()) return Rgb<T>{T(1)};
-        Query query(query_ray, Mode::transmit, tmax);
-        query.options = &options;
-        for (const Unbounded& u : unbounded_) {
-            test_unbounded(u, query);
-            if (query.stop) return Rgb<T>{T(0)};
-        }
-        trace(query);
-        return query.stop ? Rgb<T>{T(0)} : query.through;
+        Query query(query_ray, QueryMode::transmit, tmax, &options);
+        answer(query);
+        return query.hits.transmitted();
     }
 
     // The same three queries for a packet of rays (P = Packet<T>, 4, 8 or 16 lanes), traced by
@@ -227,18 +149,17 @@ public:
     template <class P>
         requires embree_packet_width<P>
     LaneHits<P> intersect_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
-        PacketQuery<Lanes<P>::size> query(ray, active, Mode::nearest, infinity<T>());
+        PacketQuery<Lanes<P>::size> query(ray, active, QueryMode::nearest, infinity<T>());
         trace_lanes(query);
         LaneHits<P> hits{P(infinity<T>()), P(T(0)), P(T(0)), P(T(0))};
         for (int i = 0; i < Lanes<P>::size; ++i) {
-            const Query& q = query.lanes[std::size_t(i)];
-            if (!query.active[std::size_t(i)] || !q.found) continue;
-            const T t = q.query_ray->to_caller(q.best.t, q.caller_tmax);
-            if (!(t < infinity<T>())) continue;
-            hits.t[i] = t;
-            hits.type[i] = T(q.best.type_index);
-            hits.index[i] = T(q.best.object_index);
-            hits.surface[i] = T(q.best.surface);
+            if (!query.active[std::size_t(i)]) continue;
+            const LaneHits<T> h = query.lanes[std::size_t(i)].hits.nearest();
+            if (!(h.t < infinity<T>())) continue;
+            hits.t[i] = h.t;
+            hits.type[i] = T(h.type);
+            hits.index[i] = T(h.index);
+            hits.surface[i] = h.surface;
         }
         return hits;
     }
@@ -247,10 +168,11 @@ public:
     template <class P>
         requires embree_packet_width<P>
     MaskOf<P> occluded_lanes(const Ray<P>& ray, const MaskOf<P>& active) const {
-        PacketQuery<Lanes<P>::size> query(ray, active, Mode::any, T(1));
+        PacketQuery<Lanes<P>::size> query(ray, active, QueryMode::any, T(1));
         trace_lanes(query);
         MaskOf<P> blocked(false);
-        for (int i = 0; i < Lanes<P>::size; ++i) blocked[i] = query.active[std::size_t(i)] && query.lanes[std::size_t(i)].stop;
+        for (int i = 0; i < Lanes<P>::size; ++i)
+            blocked[i] = query.active[std::size_t(i)] && query.lanes[std::size_t(i)].hits.blocked();
         return blocked;
     }
 
@@ -258,52 +180,32 @@ public:
     template <class P>
         requires embree_packet_width<P>
     Rgb<P> transmittance_lanes(const Ray<P>& ray, const MaskOf<P>& active, const MaterialOptions& options) const {
-        PacketQuery<Lanes<P>::size> query(ray, active, Mode::transmit, T(1));
-        for (Query& q : query.lanes) q.options = &options;
+        PacketQuery<Lanes<P>::size> query(ray, active, QueryMode::transmit, T(1), &options);
         trace_lanes(query);
         Rgb<P> through(P(T(0)));
-        for (int i = 0; i < Lanes<P>::size; ++i) {
-            const Query& q = query.lanes[std::size_t(i)];
-            if (!query.active[std::size_t(i)]) continue;
-            set_lane(through, i, q.stop ? Rgb<T>{T(0)} : (q.query_ray->valid() ? q.through : Rgb<T>{T(1)}));
-        }
+        for (int i = 0; i < Lanes<P>::size; ++i)
+            if (query.active[std::size_t(i)]) set_lane(through, i, query.lanes[std::size_t(i)].hits.transmitted());
         return through;
     }
 
 private:
-    enum class Mode { nearest, any, transmit };
-
-    /// One ray's query: what the callbacks test against and update.
+    /// One ray's query: its collector, and where Embree's float copy of its ray starts.
     struct Query {
-        const QueryRay<T>* query_ray;
-        const Ray<T>* ray;  ///< the query ray (direction in range), whose parameter t is
-        Mode mode;
-        T caller_tmax;      ///< tmax in the caller's parameter
-        T tmax;             ///< and in the query ray's
-        SceneHit<T> best{};
-        bool found = false;
-        bool stop = false;  ///< any: something blocks; transmit: something opaque blocks
-        Rgb<T> through{T(1)};
-        const MaterialOptions* options = nullptr;
+        HitCollector<T> hits;
         T shift = 0;        ///< where along the query ray Embree's float ray starts
         float slack = 0;    ///< the time Embree's ray takes to cross the box padding
 
-        Query(const QueryRay<T>& r, Mode m, T caller_t)
-            : query_ray(&r), ray(&r.ray()), mode(m), caller_tmax(caller_t), tmax(r.to_query(caller_t)) {
-            best.t = tmax;
-        }
-        T limit() const { return mode == Mode::nearest ? best.t : tmax; }
-        /// Whether a hit at query distance t lies within the caller's (0, tmax] (the scaling to
-        /// the query ray may have widened tmax to +∞).
-        bool in_range(T t) const { return query_ray->to_caller(t, caller_tmax) < infinity<T>(); }
+        Query(const QueryRay<T>& ray, QueryMode mode, T caller_tmax, const MaterialOptions* options = nullptr)
+            : hits(mode, ray, caller_tmax, options) {}
         /// Relative widening of the prune distance: far above float's rounding of Embree's own
         /// traversal (2^-24), far below any gap between two objects' hits that matters.
         static constexpr float prune_margin = 0x1p-20f;
         /// The distance Embree may prune beyond, in its ray's parameter: never less than the
-        /// query's, measured from the shifted start.
-        float prune_distance(T t) const {
+        /// query's limit, measured from the shifted start.
+        float prune_distance() const {
+            const T t = hits.limit();
             if (!(t < infinity<T>())) return std::numeric_limits<float>::infinity();
-            const float f = round_up(t - shift);
+            const float f = embree_detail::round_up(t - shift);
             return f + std::fabs(f) * prune_margin + slack;
         }
     };
@@ -312,30 +214,21 @@ private:
     /// ray or of the packet's lanes: a callback finds its lane's query through the ray's `id`
     /// (Embree may call back with another packet size or order than it was given).
     struct QueryContext {
-#if defined(WHITTED_EMBREE4)
-        RTCRayQueryContext context;
-#else
-        RTCIntersectContext context;
-#endif
+        embree_detail::RayQueryContext context;
         Query* lanes;
         /// Packets only: the lanes' query rays side by side and each lane's current limit, so
         /// that a callback tests its primitive against all lanes at once.
         const Ray<Packet<T>>* rays = nullptr;
         T* limits = nullptr;
 
-        explicit QueryContext(Query* queries) : lanes(queries) {
-#if defined(WHITTED_EMBREE4)
-            rtcInitRayQueryContext(&context);
-#else
-            rtcInitIntersectContext(&context);
-#endif
-        }
+        explicit QueryContext(Query* queries) : lanes(queries) { embree_detail::init(context); }
     };
 
     /// The queries of a packet's W lanes: lane i's is what the scalar query of its ray would be.
     template <int W>
     struct PacketQuery {
         std::array<bool, std::size_t(W)> active;
+        std::array<Ray<T>, std::size_t(W)> caller_rays;  ///< lane i's ray, which rays[i] refers to
         std::array<QueryRay<T>, std::size_t(W)> rays;
         std::array<Query, std::size_t(W)> lanes;
 
@@ -343,14 +236,15 @@ private:
         alignas(64) std::array<T, std::size_t(W)> limits;
 
         template <class P>
-        PacketQuery(const Ray<P>& ray, const MaskOf<P>& mask, Mode mode, T caller_tmax)
+        PacketQuery(const Ray<P>& ray, const MaskOf<P>& mask, QueryMode mode, T caller_tmax, const MaterialOptions* options = nullptr)
             : active(lane_flags(mask)),
-              rays(each_lane([&](int i) { return QueryRay<T>(lane(ray, i)); })),
-              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax); })),
+              caller_rays(each_lane([&](int i) { return lane(ray, i); })),
+              rays(each_lane([&](int i) { return QueryRay<T>(caller_rays[std::size_t(i)]); })),
+              lanes(each_lane([&](int i) { return Query(rays[std::size_t(i)], mode, caller_tmax, options); })),
               query_rays(gather_ray<Packet<T>>([&](int i) { return rays[std::size_t(i)].ray(); })) {
             static_assert(Lanes<P>::size == W && Lanes<Packet<T>>::size == W);
         }
-        PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`
+        PacketQuery(const PacketQuery&) = delete;  // the queries point into `rays`, which point into `caller_rays`
         PacketQuery& operator=(const PacketQuery&) = delete;
 
         template <class F>
@@ -380,18 +274,6 @@ private:
         std::uint32_t type_index, object_index;
     };
 
-    /// A float no larger (smaller) than x.
-    static float round_down(T x) {
-        float f = float(x);
-        if (T(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-        return f;
-    }
-    static float round_up(T x) {
-        float f = float(x);
-        if (T(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-        return f;
-    }
-
     /// The box of the bounded objects, and from its magnitude S: the padding g = 2⁻¹⁹·S, the box
     /// a double ray is moved into (the objects' box padded by 2g), and how far from the origin a
     /// ray may start and still be traced by Embree. Rays from farther away (2¹⁰·S in float,
@@ -410,23 +292,6 @@ private:
         padding_ = size * T(0x1p-19);
         entry_box_ = widened(box, T(2) * padding_);
         far_limit_ = size * (std::is_same_v<T, float> ? T(0x1p10) : T(0x1p28));
-    }
-
-    /// Where the ray enters and leaves `box` (in its own parameter), or an empty interval.
-    static std::pair<T, T> clip(const Ray<T>& ray, const Bounds3<T>& box) {
-        T enter = -infinity<T>(), exit = infinity<T>();
-        for (int axis = 0; axis < 3; ++axis) {
-            const T o = ray.origin[axis], d = ray.direction[axis];
-            const T lo = box.lower[axis], hi = box.upper[axis];
-            if (d == T(0)) {
-                if (o < lo || o > hi) return {infinity<T>(), -infinity<T>()};
-                continue;
-            }
-            const T t0 = (lo - o) / d, t1 = (hi - o) / d;
-            enter = std::fmax(enter, std::fmin(t0, t1));
-            exit = std::fmin(exit, std::fmax(t0, t1));
-        }
-        return {enter, exit};
     }
 
     template <std::size_t I>
@@ -460,57 +325,27 @@ private:
     template <std::size_t I>
     static void bounds_callback(const RTCBoundsFunctionArguments* args) {
         const auto& data = *static_cast<const TypeData<ObjectType<I>>*>(args->geometryUserPtr);
-        const Bounds3<T> b = widened(*data.shapes[args->primID].bounds(), data.self->padding_);
-        RTCBounds* out = args->bounds_o;
-        out->lower_x = round_down(b.lower.x);
-        out->lower_y = round_down(b.lower.y);
-        out->lower_z = round_down(b.lower.z);
-        out->upper_x = round_up(b.upper.x);
-        out->upper_y = round_up(b.upper.y);
-        out->upper_z = round_up(b.upper.z);
+        *args->bounds_o = embree_detail::float_bounds(widened(*data.shapes[args->primID].bounds(), data.self->padding_));
     }
 
     /// The analytic test of one object against the query, shared by callbacks and the direct
     /// tests of unbounded objects. Returns true if Embree should stop (or shorten) the ray.
     template <std::size_t I>
     bool test_object(std::uint32_t object_index, Query& q) const {
-        const auto& object = objects_.template objects<I>()[object_index];
-        return take_hit<I>(object_index, object.shape.intersect(*q.ray, q.limit()), q);
+        return offer<I>(object_index, objects_.template objects<I>()[object_index].shape.intersect(q.hits.ray(), q.hits.limit()), q);
     }
 
     /// test_object for primitive p of type I's geometry, from the shapes kept side by side.
     template <std::size_t I>
     bool test_primitive(const TypeData<ObjectType<I>>& data, unsigned p, Query& q) const {
-        return take_hit<I>(data.object(p), data.shapes[p].intersect(*q.ray, q.limit()), q);
+        return offer<I>(data.object(p), data.shapes[p].intersect(q.hits.ray(), q.hits.limit()), q);
     }
 
-    /// What the query makes of the object's hit h (found by the scalar or the packet shape code:
-    /// they agree bit for bit). Returns true if Embree should stop (or shorten) the ray.
+    /// Offers the object's hit h (found by the scalar or the packet shape code: they agree bit
+    /// for bit) to the query. Returns true if Embree should stop (or shorten) the ray.
     template <std::size_t I>
-    bool take_hit(std::uint32_t object_index, const ShapeHit<T>& h, Query& q) const {
-        const auto& object = objects_.template objects<I>()[object_index];
-        if (!h.hit() || !q.in_range(h.t)) return false;
-        switch (q.mode) {
-            case Mode::nearest:
-                // Ties go to the object last in the scene's order, as in Scene.
-                if (q.found && (h.t > q.best.t ||
-                                (h.t == q.best.t && Objects_::object_id(q.best) > Objects_::object_id({h.t, std::uint32_t(I), object_index}))))
-                    return false;
-                q.best = {h.t, std::uint32_t(I), object_index, h.surface};
-                q.found = true;
-                return true;
-            case Mode::any: q.stop = true; return true;
-            case Mode::transmit:
-                if constexpr (material_may_transmit<typename ObjectType<I>::MaterialType>()) {
-                    const Vec3<T> p = q.ray->at(h.t);
-                    const SurfacePoint<T> sp{p, object.shape.local_point(p), object.shape.normal(p, h.surface)};
-                    q.through *= object.material.properties(sp, *q.options).transparency;
-                    if (max_channel(q.through) > T(0)) return false;
-                }
-                q.stop = true;
-                return true;
-        }
-        return false;
+    bool offer(std::uint32_t object_index, const ShapeHit<T>& h, Query& q) const {
+        return q.hits.offer(std::uint32_t(I), object_index, objects_.template objects<I>()[object_index], LaneHit<T>{h.t, T(h.surface)});
     }
 
     /// Calls `f.template operator()<I>()` for the object type I numbered `type_index`.
@@ -559,8 +394,8 @@ private:
         for (int k = 0; k < Lanes<P>::size; ++k) {
             if (!found[std::size_t(k)]) continue;
             Query& q = queries[k];
-            if (take_hit<I>(object_index, {T(h.t[k]), SurfaceId(T(h.surface[k]))}, q)) update(unsigned(k), q);
-            limits[k] = q.limit();
+            if (offer<I>(object_index, {T(h.t[k]), SurfaceId(T(h.surface[k]))}, q)) update(unsigned(k), q);
+            limits[k] = q.hits.limit();
         }
     }
 
@@ -568,14 +403,14 @@ private:
     /// test_unbounded tests one query: in order, a lane leaving off once something stops it.
     template <int W>
     void test_unbounded_lanes(PacketQuery<W>& query, MaskOf<Packet<T>> lanes) const {
-        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].limit();
+        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].hits.limit();
         for (const Unbounded& u : unbounded_) {
             if (none(lanes)) return;
             with_type(u.type_index, [&]<std::size_t I>() {
                 test_lanes<I>(objects_.template objects<I>()[u.object_index].shape, u.object_index, query.query_rays,
                               query.limits.data(), query.lanes.data(), lanes, [](unsigned, const Query&) {});
             });
-            for (int i = 0; i < W; ++i) lanes[i] = lanes[i] && !query.lanes[std::size_t(i)].stop;
+            for (int i = 0; i < W; ++i) lanes[i] = lanes[i] && query.lanes[std::size_t(i)].hits.open();
         }
     }
 
@@ -587,7 +422,7 @@ private:
         RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, n);
         RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, n);
         const auto shorten = [&](unsigned k, const Query& q) {
-            RTCRayN_tfar(rays, n, k) = q.prune_distance(q.best.t);
+            RTCRayN_tfar(rays, n, k) = q.prune_distance();
             RTCHitN_geomID(hits, n, k) = args->geomID;
             RTCHitN_primID(hits, n, k) = args->primID;
         };
@@ -601,7 +436,7 @@ private:
             const unsigned lane = RTCRayN_id(rays, n, k);
             Query& q = c.lanes[lane];
             if (data.self->template test_primitive<I>(data, args->primID, q)) shorten(k, q);
-            if (c.limits) c.limits[lane] = q.limit();
+            if (c.limits) c.limits[lane] = q.hits.limit();
         }
     }
 
@@ -611,7 +446,7 @@ private:
         const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
         const unsigned n = args->N;
         const auto stop = [&](unsigned k, const Query& q) {
-            if (q.stop) RTCRayN_tfar(args->ray, n, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+            if (q.hits.blocked()) RTCRayN_tfar(args->ray, n, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
         };
         MaskOf<Packet<T>> lanes(false);
         if (packet_order(c, args->valid, args->ray, n, lanes)) {
@@ -629,20 +464,15 @@ private:
     void test_all_bounded(Query& q) const {
         Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
             const auto& data = std::get<I>(types_);
-            for (std::uint32_t p = 0; p < data.primitive_count && !q.stop; ++p) test_object<I>(data.object(p), q);
+            for (std::uint32_t p = 0; p < data.primitive_count && q.hits.open(); ++p) test_object<I>(data.object(p), q);
         });
     }
 
-    /// Embree's float ray for a query: origin, direction and prune distance.
-    struct FloatRay {
-        float org[3], dir[3], tfar;
-    };
-
     /// Prepares query q for Embree's traversal, or answers it without (returns false): nothing
     /// to trace, or an origin too far for Embree's float ray (then the object loop answers).
-    bool float_ray(Query& q, FloatRay& out) const {
-        if (q.stop || entry_box_.empty()) return false;
-        const Ray<T>& r = *q.ray;
+    bool float_ray(Query& q, embree_detail::FloatRay& out) const {
+        if (q.hits.settled() || entry_box_.empty()) return false;
+        const Ray<T>& r = q.hits.ray();
         if (!(max_abs(r.origin) <= far_limit_)) {
             test_all_bounded(q);
             return false;
@@ -650,22 +480,22 @@ private:
         if constexpr (!std::is_same_v<T, float>) {
             // Start Embree's float ray where the query ray enters the scene, so that rounding it
             // to float moves it by the scene's magnitude times 2⁻²⁴, not the origin's.
-            const auto [enter, exit] = clip(r, entry_box_);
-            if (!(enter <= exit) || exit < T(0) || enter > q.limit()) return false;  // no box can be met
+            const auto [enter, exit] = embree_detail::clip(r, entry_box_);
+            if (!(enter <= exit) || exit < T(0) || enter > q.hits.limit()) return false;  // no box can be met
             if (enter > T(0)) q.shift = enter;
         }
         const Vec3<T> start = q.shift > T(0) ? r.at(q.shift) : r.origin;
         out = {{float(start.x), float(start.y), float(start.z)},
                {float(r.direction.x), float(r.direction.y), float(r.direction.z)},
                0.0f};
-        q.slack = round_up(T(2) * padding_ / max_abs(r.direction));
-        out.tfar = q.prune_distance(q.limit());
+        q.slack = embree_detail::round_up(T(2) * padding_ / max_abs(r.direction));
+        out.tfar = q.prune_distance();
         return true;
     }
 
     /// Runs Embree's traversal for the query (nearest: rtcIntersect1; any, transmit: rtcOccluded1).
     void trace(Query& q) const {
-        FloatRay f;
+        embree_detail::FloatRay f;
         if (!float_ray(q, f)) return;
         RTCRayHit rayhit{};
         RTCRay& ray = rayhit.ray;
@@ -681,22 +511,18 @@ private:
         ray.id = 0;
         rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         QueryContext c(&q);
-#if defined(WHITTED_EMBREE4)
-        if (q.mode == Mode::nearest) {
-            RTCIntersectArguments args;
-            rtcInitIntersectArguments(&args);
-            args.context = &c.context;
-            rtcIntersect1(rtc_scene_, &rayhit, &args);
-        } else {
-            RTCOccludedArguments args;
-            rtcInitOccludedArguments(&args);
-            args.context = &c.context;
-            rtcOccluded1(rtc_scene_, &ray, &args);
+        if (q.hits.mode() == QueryMode::nearest) embree_detail::intersect1(rtc_scene_, c.context, rayhit);
+        else embree_detail::occluded1(rtc_scene_, c.context, ray);
+    }
+
+    /// The unbounded objects tested directly (in order, until the answer is settled), then
+    /// Embree's traversal of the bounded ones.
+    void answer(Query& q) const {
+        for (const Unbounded& u : unbounded_) {
+            if (q.hits.settled()) return;
+            test_unbounded(u, q);
         }
-#else
-        if (q.mode == Mode::nearest) rtcIntersect1(rtc_scene_, &c.context, &rayhit);
-        else rtcOccluded1(rtc_scene_, &c.context, &ray);
-#endif
+        trace(q);
     }
 
     /// Each active lane's query as `intersect`/`occluded`/`transmittance` make it (unbounded
@@ -720,7 +546,7 @@ private:
             rayhit.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
             if (!traced[i]) continue;
             Query& q = query.lanes[k];
-            FloatRay f;
+            embree_detail::FloatRay f;
             if (!float_ray(q, f)) continue;
             rayhit.ray.org_x[i] = f.org[0];
             rayhit.ray.org_y[i] = f.org[1];
@@ -733,11 +559,11 @@ private:
             any_valid = true;
         }
         if (!any_valid) return;
-        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].limit();
+        for (int i = 0; i < W; ++i) query.limits[std::size_t(i)] = query.lanes[std::size_t(i)].hits.limit();
         QueryContext c(query.lanes.data());
         c.rays = &query.query_rays;
         c.limits = query.limits.data();
-        if (query.lanes[0].mode == Mode::nearest) Queries::intersect(valid, rtc_scene_, c.context, rayhit);
+        if (query.lanes[0].hits.mode() == QueryMode::nearest) Queries::intersect(valid, rtc_scene_, c.context, rayhit);
         else Queries::occluded(valid, rtc_scene_, c.context, rayhit.ray);
     }
 

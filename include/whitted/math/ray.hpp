@@ -39,41 +39,4 @@ WHITTED_LANE_INLINE MaskOf<V> valid_lanes(const Ray<V>& ray) {
     }
 }
 
-/// The ray a scene query works on. Shapes square the direction (a = d·d), so a very long or very
-/// short one would overflow or underflow, and Embree rejects directions beyond about 1.8e18. A
-/// direction whose largest component lies outside [2⁻¹⁶, 2¹⁶] is therefore scaled by a power of
-/// two into [1, 2), and distances are scaled back: both scalings are exact, and every shape's
-/// arithmetic is homogeneous in d, so a direction inside the range gives bit for bit the answer
-/// it gave before, and one outside it gives the answer its rescaled twin gives.
-template <class T>
-class QueryRay {
-public:
-    explicit QueryRay(const Ray<T>& caller) : ray_(caller), valid_(is_valid(caller)) {
-        if (!valid_) return;
-        const T largest = max_abs(caller.direction);
-        if (largest < T(0x1p-16) || largest > T(0x1p16)) {
-            exponent_ = std::ilogb(largest);
-            ray_.direction = {std::ldexp(caller.direction.x, -exponent_), std::ldexp(caller.direction.y, -exponent_),
-                              std::ldexp(caller.direction.z, -exponent_)};
-        }
-    }
-
-    bool valid() const { return valid_; }
-    const Ray<T>& ray() const { return ray_; }
-    /// A caller's distance in the query ray's parameter (+∞ stays +∞; overflow gives +∞, which
-    /// only widens a bound that `to_caller` checks again).
-    T to_query(T t) const { return exponent_ == 0 ? t : std::ldexp(t, exponent_); }
-    /// A query distance as the caller's; +∞ (no hit) if it does not survive the scaling within
-    /// (0, tmax].
-    T to_caller(T t, T tmax) const {
-        const T back = exponent_ == 0 ? t : std::ldexp(t, -exponent_);
-        return back > T(0) && back <= tmax ? back : infinity<T>();
-    }
-
-private:
-    Ray<T> ray_;
-    int exponent_ = 0;
-    bool valid_;
-};
-
 }  // namespace whitted

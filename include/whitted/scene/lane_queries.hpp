@@ -11,9 +11,7 @@
 #include <concepts>
 #include <cstdint>
 
-#include "../material/lighting_properties.hpp"
-#include "../material/material.hpp"
-#include "../simd/packet_shapes.hpp"
+#include "hit_collector.hpp"
 #include "scene.hpp"
 
 namespace whitted {
@@ -40,26 +38,6 @@ concept AnswersPackets = requires(const SceneT& s, const Ray<V>& r, const MaskOf
 template <class SceneT>
 concept PacketScene = PacketTraceable<SceneT> || AnswersPackets<SceneT, Packet<typename SceneT::Scalar>>;
 
-/// Which object of a scene each lane hit: as exact reals in packets (so that they share the ray
-/// lanes' masks), as integers in a single ray.
-template <class V>
-using ObjectIndexLanes = std::conditional_t<is_packet_v<V>, V, std::uint32_t>;
-
-/// Nearest hits of the active lanes: `t` is +∞ where a lane hit nothing (or is inactive).
-template <class V>
-struct LaneHits {
-    V t;
-    ObjectIndexLanes<V> type, index;
-    V surface;  ///< the SurfaceId, as an exact real
-
-    /// Lane i's hit as the scene names it (for visit and object_id).
-    template <class T>
-    SceneHit<T> scene_hit(int i) const {
-        return {T(lane_value(t, i)), std::uint32_t(lane_value(type, i)), std::uint32_t(lane_value(index, i)),
-                SurfaceId(T(lane_value(surface, i)))};
-    }
-};
-
 /// The nearest hit of each active lane's ray (t = +∞ where it meets nothing, and on inactive
 /// lanes). Inlined into the walk, as occluded_lanes is: out of line the fixed scenes' frames
 /// are up to 3 % slower (docs/performance.md).
@@ -73,22 +51,10 @@ WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& 
     } else if constexpr (AnswersPackets<SceneT, V>) {
         return scene.template intersect_lanes<V>(ray, active);
     } else {
-        const V inf(infinity<T>());
-        LaneHits<V> best{select(active, inf, V(-infinity<T>())), V(T(0)), V(T(0)), V(T(0))};
-        SceneT::for_each_type([&]<std::size_t I>() {
-            const auto& list = scene.template objects<I>();
-            for (std::size_t k = 0; k < list.size(); ++k) {
-                const PacketHit<V> h = intersect_packet(list[k].shape, ray, best.t, active);
-                const MaskOf<V> closer = h.t < inf && h.t <= best.t;  // ties: the later object
-                if (none(closer)) continue;
-                best.t = select(closer, h.t, best.t);
-                best.type = select(closer, V(T(I)), best.type);
-                best.index = select(closer, V(T(k)), best.index);
-                best.surface = select(closer, h.surface, best.surface);
-            }
-        });
-        best.t = select(active, best.t, inf);
-        return best;
+        const QueryRay<V> query(ray, active);
+        HitCollector<V> hits(QueryMode::nearest, query, V(infinity<T>()));
+        scene.template collect_as<QueryMode::nearest>(hits);
+        return hits.nearest();
     }
 }
 
@@ -101,58 +67,10 @@ WHITTED_LANE_INLINE MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& 
     } else if constexpr (AnswersPackets<SceneT, V>) {
         return scene.template occluded_lanes<V>(ray, active);
     } else {
-        MaskOf<V> blocked(false);
-        const V tmax = select(active, V(T(1)), V(-infinity<T>()));
-        SceneT::for_each_type([&]<std::size_t I>() {
-            for (const auto& object : scene.template objects<I>()) {
-                if (all(blocked || !active)) return;
-                blocked = blocked || intersect_packet(object.shape, ray, tmax, active && !blocked).t < infinity<T>();
-            }
-        });
-        return blocked && active;
-    }
-}
-
-/// A material's properties at the active lanes' points: its packet version where it has one,
-/// otherwise lane by lane through its scalar interface.
-template <class M, class V>
-LightingProperties<V> properties_at(const M& material, const SurfacePoint<V>& p, const MaterialOptions& options,
-                                    const MaskOf<V>& active) {
-    using T = ScalarOf<V>;
-    if constexpr (!is_packet_v<V>) {
-        return material.properties(p, options);
-    } else if constexpr (requires {
-                             { material.template properties<V>(p, options) } -> std::same_as<LightingProperties<V>>;
-                         }) {
-        return material.template properties<V>(p, options);
-    } else {
-        LightingProperties<V> props;
-        const auto lanes = lane_flags(active);
-        for (int i = 0; i < Lanes<V>::size; ++i) {
-            if (!lanes[std::size_t(i)]) continue;
-            set_lane(props, i, material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i), lane(p.footprint, i)}, options));
-        }
-        return props;
-    }
-}
-
-/// Where the active lanes' rays meet `shape` at `t` on `surface`: the hit points (reprojected
-/// when `refine_point`, for the error-bound offsets), outward normals and points in the shape's
-/// own frame.
-template <class S, class V>
-PacketSurface<V> surface_at(const S& shape, const Ray<V>& ray, const V& t, const V& surface, bool refine_point,
-                            const MaskOf<V>& active) {
-    using T = ScalarOf<V>;
-    if constexpr (!is_packet_v<V>) {
-        const SurfaceId id = SurfaceId(surface);
-        const Vec3<T> raw = ray.at(t);
-        PacketSurface<V> s;
-        s.at = refine_point ? shape.refine(raw, id) : SurfacePosition<T>{raw, T(0)};
-        s.outward = shape.normal(s.at.point, id);
-        s.local = shape.local_point(s.at.point);
-        return s;
-    } else {
-        return surface_packet(shape, ray, PacketHit<V>{t, surface}, refine_point, active);
+        const QueryRay<V> query(ray, active);
+        HitCollector<V> hits(QueryMode::any, query, V(T(1)));
+        scene.template collect_as<QueryMode::any>(hits);
+        return hits.blocked();
     }
 }
 
@@ -168,28 +86,10 @@ Rgb<V> transmittance_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<
     } else if constexpr (AnswersPackets<SceneT, V>) {
         return scene.template transmittance_lanes<V>(ray, active, options);
     } else {
-        Rgb<V> through(V(T(1)));
-        MaskOf<V> opaque = !active;
-        const V tmax = select(active, V(T(1)), V(-infinity<T>()));
-        SceneT::for_each_type([&]<std::size_t I>() {
-            using O = typename SceneT::template ObjectType<I>;
-            for (const O& object : scene.template objects<I>()) {
-                if (all(opaque)) return;
-                const PacketHit<V> h = intersect_packet(object.shape, ray, tmax, !opaque);
-                const MaskOf<V> met = !opaque && h.t < infinity<T>();
-                if (none(met)) continue;
-                if constexpr (material_may_transmit<typename O::MaterialType>()) {
-                    const PacketSurface<V> s = surface_packet(object.shape, ray, h, false, met);
-                    const LightingProperties<V> props =
-                        properties_at(object.material, SurfacePoint<V>{s.at.point, s.local, s.outward}, options, met);
-                    through = select(met, through * props.transparency, through);
-                    opaque = opaque || (met && !(max_channel(through) > T(0)));
-                } else {
-                    opaque = opaque || met;
-                }
-            }
-        });
-        return select(opaque, Rgb<V>(V(T(0))), through);
+        const QueryRay<V> query(ray, active);
+        HitCollector<V> hits(QueryMode::transmit, query, V(T(1)), &options);
+        scene.template collect_as<QueryMode::transmit>(hits);
+        return select(active, hits.transmitted(), Rgb<V>(V(T(0))));
     }
 }
 

@@ -16,20 +16,11 @@
 
 #include "../material/rgb.hpp"
 #include "../math/ray.hpp"
+#include "hit_collector.hpp"
 #include "light.hpp"
 #include "object.hpp"
 
 namespace whitted {
-
-template <class T>
-struct SceneHit {
-    T t = infinity<T>();
-    std::uint32_t type_index = 0;    ///< which object type (position in the scene's type list)
-    std::uint32_t object_index = 0;  ///< which object of that type
-    SurfaceId surface = no_surface;
-
-    constexpr bool hit() const { return t < infinity<T>(); }
-};
 
 template <class T, class... Objects>
 class Scene {
@@ -76,89 +67,51 @@ public:
     const std::vector<PointLight<T>>& lights() const { return lights_; }
     std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
 
-    // Every query takes the caller's ray through QueryRay: one validity rule (finite, non-zero
-    // direction) and one rescaling of extreme directions, shared with EmbreeScene.
+    // Every query goes through a HitCollector (hit_collector.hpp): the caller's ray checked and
+    // rescaled by QueryRay, and the rules for nearest, any and transmitted light, shared with
+    // the packet loop and EmbreeScene. The queries here only offer it every object in turn.
 
     /// Nearest hit with 0 < t <= tmax.
-    SceneHit<T> intersect(const Ray<T>& caller_ray, T tmax = infinity<T>()) const {
-        const QueryRay<T> query(caller_ray);
-        if (!query.valid()) return {};
-        SceneHit<T> best = intersect_query(query.ray(), query.to_query(tmax));
-        best.t = query.to_caller(best.t, tmax);
-        return best.hit() ? best : SceneHit<T>{};
+    SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
+        const QueryRay<T> query(ray);
+        HitCollector<T> hits(QueryMode::nearest, query, tmax);
+        collect_as<QueryMode::nearest>(hits);
+        const LaneHits<T> nearest = hits.nearest();
+        return nearest.t < infinity<T>() ? nearest.template scene_hit<T>(0) : SceneHit<T>{};
     }
 
     /// Whether anything lies on the ray with 0 < t <= tmax (shadow rays).
-    bool occluded(const Ray<T>& caller_ray, T tmax) const {
-        const QueryRay<T> query(caller_ray);
-        if (!query.valid()) return false;
-        const Ray<T>& ray = query.ray();
-        const T limit = query.to_query(tmax);
-        bool blocked = false;
-        for_each_type([&]<std::size_t I>() {
-            if (blocked) return;
-            for (const auto& object : std::get<I>(objects_)) {
-                const ShapeHit<T> h = object.shape.intersect(ray, limit);
-                if (h.hit() && query.to_caller(h.t, tmax) < infinity<T>()) {
-                    blocked = true;
-                    return;
-                }
-            }
-        });
-        return blocked;
+    bool occluded(const Ray<T>& ray, T tmax) const {
+        const QueryRay<T> query(ray);
+        HitCollector<T> hits(QueryMode::any, query, tmax);
+        collect_as<QueryMode::any>(hits);
+        return hits.blocked();
     }
 
-    /// The nearest hit on a ray already in query form (valid, direction in range), in its own
-    /// parameter. Of hits at the same distance the object last in the scene's order wins (type,
-    /// then index), whatever order they are found in: EmbreeScene breaks ties the same way. (Last,
-    /// not first: where two touching media share a face, the one the ray enters is usually the
-    /// one added after the one it leaves.)
-    SceneHit<T> intersect_query(const Ray<T>& ray, T tmax) const {
-        SceneHit<T> best;
-        best.t = tmax;
-        bool found = false;
-        for_each_type([&]<std::size_t I>() {
-            const auto& list = std::get<I>(objects_);
-            for (std::size_t k = 0; k < list.size(); ++k) {
-                const ShapeHit<T> h = list[k].shape.intersect(ray, best.t);
-                if (h.hit() && h.t <= best.t) {
-                    best = {h.t, std::uint32_t(I), std::uint32_t(k), h.surface};
-                    found = true;
-                }
-            }
-        });
-        return found ? best : SceneHit<T>{};
+    /// Light let through along the ray for 0 < t <= tmax (HitCollector's transmit rule).
+    Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
+        const QueryRay<T> query(ray);
+        HitCollector<T> hits(QueryMode::transmit, query, tmax, &options);
+        collect_as<QueryMode::transmit>(hits);
+        return hits.transmitted();
     }
 
-    /// Light let through along the ray for 0 < t <= tmax: the product of the transparencies of
-    /// the objects on it, each counted once however often the line crosses it, evaluated where
-    /// the ray first meets it (shadows are not refracted). Zero as soon as an opaque object is on
-    /// the way.
-    Rgb<T> transmittance(const Ray<T>& caller_ray, T caller_tmax, const MaterialOptions& options) const {
-        const QueryRay<T> query(caller_ray);
-        if (!query.valid()) return Rgb<T>{T(1)};
-        const Ray<T>& ray = query.ray();
-        const T tmax = query.to_query(caller_tmax);
-        Rgb<T> through{T(1)};
-        bool opaque = false;
-        for_each_type([&]<std::size_t I>() {
-            using O = ObjectType<I>;
-            if (opaque) return;
-            for (const O& object : std::get<I>(objects_)) {
-                const ShapeHit<T> h = object.shape.intersect(ray, tmax);
-                if (!h.hit() || !(query.to_caller(h.t, caller_tmax) < infinity<T>())) continue;
-                if constexpr (material_may_transmit<typename O::MaterialType>()) {
-                    const Vec3<T> p = ray.at(h.t);
-                    const SurfacePoint<T> sp{p, object.shape.local_point(p), object.shape.normal(p, h.surface)};
-                    through *= object.material.properties(sp, options).transparency;
-                    if (max_channel(through) > T(0)) continue;
-                }
-                opaque = true;
-                through = Rgb<T>{T(0)};
-                return;
-            }
-        });
-        return through;
+    /// Offers every object, in the scene's order, to the collector of one ray or of a packet of
+    /// rays (V), until its answer is settled.
+    template <class V>
+    void collect(HitCollector<V>& hits) const {
+        switch (hits.mode()) {
+        case QueryMode::nearest: collect_as<QueryMode::nearest>(hits); return;
+        case QueryMode::any: collect_as<QueryMode::any>(hits); return;
+        case QueryMode::transmit: collect_as<QueryMode::transmit>(hits); return;
+        }
+    }
+    /// collect for a collector known to be of mode M: the loop with M's rules inlined into it.
+    template <QueryMode M, class V>
+    WHITTED_LANE_INLINE void collect_as(HitCollector<V>& hits) const {
+        if (hits.settled()) return;  // no valid ray
+        const Ray<V> ray = hits.ray();
+        collect_from<M, 0>(hits, ray);
     }
 
     /// A number that names one object of the scene (its type and its index).
@@ -182,6 +135,22 @@ public:
     }
 
 private:
+    /// The objects of type I and after offered in turn (a recursion, not a fold over lambdas,
+    /// so that the whole loop inlines into its query).
+    template <QueryMode M, std::size_t I, class V>
+    WHITTED_LANE_INLINE void collect_from(HitCollector<V>& hits, const Ray<V>& ray) const {
+        if constexpr (I < type_count) {
+            const auto& list = std::get<I>(objects_);
+            for (std::size_t k = 0; k < list.size(); ++k) {
+                if constexpr (M != QueryMode::nearest) {
+                    if (hits.settled()) return;
+                }
+                const LaneHit<V> h = shape_hits(list[k].shape, ray, hits.template limit_as<M>(), hits.open());
+                hits.template offer_as<M, CandidateOrder::scene>(std::uint32_t(I), std::uint32_t(k), list[k], h);
+            }
+            collect_from<M, I + 1>(hits, ray);
+        }
+    }
 
     template <std::size_t I, class F>
     decltype(auto) visit_impl(const SceneHit<T>& hit, F& f) const {

@@ -15,6 +15,15 @@
 
 #define WHITTED_LANE_INLINE WHITTED_FORCE_INLINE
 
+// A rare path kept out of line, so that the common path around it stays small enough to inline.
+#if defined(_MSC_VER) && !defined(__clang__)
+#define WHITTED_NOINLINE __declspec(noinline)
+#elif defined(__GNUC__) || defined(__clang__)
+#define WHITTED_NOINLINE [[gnu::noinline]]
+#else
+#define WHITTED_NOINLINE
+#endif
+
 // GCC 12's AVX-512 intrinsics (sqrt, roundscale, conversions) start from an "undefined" register
 // that -Wuninitialized reports once inlined (GCC bug 105593); the warning names no defect of
 // ours and is silenced only between these two macros, around the wrappers of such intrinsics.
