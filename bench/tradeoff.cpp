@@ -44,11 +44,8 @@ struct Row {
     std::string image;
 };
 
-std::string cli_number(double x) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", x);
-    return buffer;
-}
+/// Knob `name` of the settings table set to `value` (a knob the table does not have throws).
+void set_knob(Settings& s, std::string_view name, double value) { setting(name).set(s, value); }
 
 std::vector<Config> configurations() {
     std::vector<Config> list;
@@ -58,51 +55,36 @@ std::vector<Config> configurations() {
         change(c);
         list.push_back(c);
     };
+    // One axis per knob, named and spelt as the settings table names and spells it.
+    auto axis = [&](std::string_view knob, std::initializer_list<double> values) {
+        const SettingRow& row = setting(knob);
+        for (const double v : values) add(std::string(knob), row.text(v), [&row, v](Config& c) { row.set(c.settings, v); });
+    };
     add("default", "default", [](Config&) {});
     add("precision", "double", [](Config& c) { c.double_precision = true; });
-    for (int d : {1, 2, 3, 4, 6, 8}) add("max_depth", std::to_string(d), [d](Config& c) { c.settings.max_depth = d; });
-    for (double m : {0.1, 0.03, 0.003, 0.001})
-        add("min_contribution", cli_number(m), [m](Config& c) { c.settings.min_contribution = m; });
-    for (int o : {1, 2, 8}) add("octaves", std::to_string(o), [o](Config& c) { c.settings.material.noise_octaves = o; });
-    for (int s : {4, 16}) add("spp", std::to_string(s), [s](Config& c) { c.settings.samples_per_pixel = s; });
-    add("offset", "fixed", [](Config& c) { c.settings.ray_offset = RayOffset::fixed_epsilon; });
-    add("fresnel", "schlick", [](Config& c) { c.settings.fresnel = FresnelModel::schlick; });
-    add("fresnel", "exact", [](Config& c) { c.settings.fresnel = FresnelModel::exact; });
-    add("texture_filter", "off", [](Config& c) { c.settings.material.texture_filter = false; });
-    add("joint", "spp4+filter-off", [](Config& c) {
-        c.settings.samples_per_pixel = 4;
-        c.settings.material.texture_filter = false;
-    });
+    axis("max_depth", {1, 2, 3, 4, 6, 8});
+    axis("min_contribution", {0.1, 0.03, 0.003, 0.001});
+    axis("noise_octaves", {1, 2, 8});
+    axis("samples_per_pixel", {4, 16});
+    axis("ray_offset", {double(RayOffset::fixed_epsilon)});
+    axis("fresnel", {double(FresnelModel::schlick), double(FresnelModel::exact)});
+    axis("texture_filter", {0});
     // Joint settings around the most promising single knobs.
-    add("joint", "depth3+min0.03+oct2", [](Config& c) {
-        c.settings.max_depth = 3;
-        c.settings.min_contribution = 0.03;
-        c.settings.material.noise_octaves = 2;
-    });
-    // Around the realtime preset (min contribution 0.1).
-    for (int d : {2, 3})
-        add("joint", "min0.1+depth" + std::to_string(d), [d](Config& c) {
-            c.settings.min_contribution = 0.1;
-            c.settings.max_depth = d;
+    auto joint = [&](std::string label, std::initializer_list<std::pair<std::string_view, double>> knobs) {
+        add("joint", std::move(label), [knobs = std::vector(knobs)](Config& c) {
+            for (const auto& [name, value] : knobs) set_knob(c.settings, name, value);
         });
-    add("joint", "min0.1+oct2", [](Config& c) {
-        c.settings.min_contribution = 0.1;
-        c.settings.material.noise_octaves = 2;
-    });
-    add("joint", "spp4+depth4", [](Config& c) {
-        c.settings.samples_per_pixel = 4;
-        c.settings.max_depth = 4;
-    });
-    add("joint", "spp4+exact", [](Config& c) {
-        c.settings.samples_per_pixel = 4;
-        c.settings.fresnel = FresnelModel::exact;
-    });
-    add("joint", "spp16+depth8+min0.001+exact", [](Config& c) {
-        c.settings.samples_per_pixel = 16;
-        c.settings.max_depth = 8;
-        c.settings.min_contribution = 0.001;
-        c.settings.fresnel = FresnelModel::exact;
-    });
+    };
+    joint("spp4+filter-off", {{"samples_per_pixel", 4}, {"texture_filter", 0}});
+    joint("depth3+min0.03+oct2", {{"max_depth", 3}, {"min_contribution", 0.03}, {"noise_octaves", 2}});
+    // Around the realtime preset (min contribution 0.1).
+    joint("min0.1+depth2", {{"min_contribution", 0.1}, {"max_depth", 2}});
+    joint("min0.1+depth3", {{"min_contribution", 0.1}, {"max_depth", 3}});
+    joint("min0.1+oct2", {{"min_contribution", 0.1}, {"noise_octaves", 2}});
+    joint("spp4+depth4", {{"samples_per_pixel", 4}, {"max_depth", 4}});
+    joint("spp4+exact", {{"samples_per_pixel", 4}, {"fresnel", double(FresnelModel::exact)}});
+    joint("spp16+depth8+min0.001+exact",
+          {{"samples_per_pixel", 16}, {"max_depth", 8}, {"min_contribution", 0.001}, {"fresnel", double(FresnelModel::exact)}});
     return list;
 }
 

@@ -39,12 +39,14 @@ add_executable(whitted-tests
     test_frames_and_regions.cpp
     test_ray_cone.cpp
     test_csg_tree.cpp
-    test_scene_file.cpp)
+    test_scene_file.cpp
+    test_settings.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
 # The scene-file tests read the example scenes from disk, and replay what the fuzzer found
 # (tests/fuzz/run.sh fuzzes) through the loader, builder and tracer, in every build (the
 # sanitizer build's run is the one that matters).
-target_compile_definitions(whitted-tests PRIVATE WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
+target_compile_definitions(whitted-tests PRIVATE WHITTED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WHITTED_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
     WHITTED_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 catch_discover_tests(whitted-tests TEST_PREFIX "core: ")
 

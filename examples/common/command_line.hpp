@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -46,15 +47,9 @@ struct Choices {
     }
 };
 
-inline constexpr Choices<FresnelModel, 3> fresnel_choices{
-    {{{"none", FresnelModel::none}, {"schlick", FresnelModel::schlick}, {"exact", FresnelModel::exact}}}};
-inline constexpr Choices<RayOffset, 2> offset_choices{
-    {{{"error-bound", RayOffset::error_bound}, {"fixed", RayOffset::fixed_epsilon}}}};
 inline constexpr Choices<Accel, 3> accel_choices{
     {{{"auto", Accel::automatic}, {"brute", Accel::brute}, {"embree", Accel::embree}}}};
 inline constexpr Choices<bool, 2> precision_choices{{{{"float", false}, {"double", true}}}};
-inline constexpr Choices<bool, 2> on_off_choices{{{{"on", true}, {"off", false}}}};
-inline constexpr std::array<std::string_view, 3> preset_names{"realtime", "balanced", "reference"};
 
 /// Rejects NaN and infinities (CLI11 converts "nan" and "inf" like any other number).
 inline const CLI::Validator finite_number{[](std::string& text) -> std::string {
@@ -82,6 +77,51 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, E& target, const
         ->default_str(choices.name_of(target));
 }
 
+/// The flag of a knob: --name with '-' for '_', then its older spellings.
+inline std::string setting_flags(const SettingRow& row) {
+    std::string flags = "--" + std::string(row.name);
+    std::replace(flags.begin(), flags.end(), '_', '-');
+    for (std::string_view alias : row.aliases)
+        if (!alias.empty()) flags += "," + std::string(alias);
+    return flags;
+}
+
+/// One flag per row of the settings table (render/setting_table.hpp), writing into `s`, its
+/// default shown as s holds it now: choices are checked as parsed, ranges by Settings::validate
+/// once every flag is in (`validate` in options.hpp). A toggle takes on or off, and its off
+/// flag (--no-shadows) stays as a shorthand.
+inline void add_setting_flags(CLI::App& app, Settings& s) {
+    for (const SettingRow& row : setting_rows) {
+        const std::string flags = setting_flags(row);
+        const std::string help(row.help);
+        const std::string shown = row.text(row.get(s));
+        CLI::Option* option = nullptr;
+        switch (row.kind) {
+        case SettingKind::integer:
+            option = app.add_option_function<long long>(flags, [&s, &row](long long v) { row.set(s, double(v)); }, help);
+            break;
+        case SettingKind::number:
+            option = app.add_option_function<double>(flags, [&s, &row](double v) { row.set(s, v); }, help)->check(finite_number);
+            break;
+        case SettingKind::toggle:
+        case SettingKind::choice: {
+            std::vector<std::string> names;
+            if (row.kind == SettingKind::toggle) names = {"on", "off"};
+            else
+                for (std::size_t i = 0; i < row.choice_count(); ++i) names.emplace_back(row.choices[i]);
+            option = app.add_option_function<std::string>(flags, [&s, &row](const std::string& v) { row.set(s, *row.value_named(v)); },
+                                                          help)
+                         ->check(CLI::IsMember(names));
+            if (!row.off_flag.empty())
+                app.add_flag_callback(std::string(row.off_flag), [&s, &row] { row.set(s, 0); },
+                                      "the same as " + flags.substr(0, flags.find(',')) + " off");
+            break;
+        }
+        }
+        option->default_str(shown);
+    }
+}
+
 /// The shared flags, writing into `o`; the defaults shown are o's values now.
 inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     Settings& s = o.settings;
@@ -93,21 +133,7 @@ inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
     app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
     app.add_option("--time", o.time, "animation time in seconds")->check(finite_number)->capture_default_str();
-    app.add_option("--max-depth", s.max_depth, "reflection bounces")->capture_default_str();
-    app.add_option("--min-contribution", s.min_contribution, "smallest weight of a secondary ray")
-        ->check(finite_number)
-        ->capture_default_str();
-    app.add_option("--octaves", s.material.noise_octaves, "noise octaves of procedural materials")->capture_default_str();
-    app.add_option("--spp", s.samples_per_pixel, "stratified samples per pixel, averaged")->capture_default_str();
-    app.add_flag_callback("--no-shadows", [&s] { s.shadows = false; }, "light every point as if unblocked");
-    app.add_flag_callback("--no-reflections", [&s] { s.reflections = false; }, "cast no reflected rays");
-    app.add_flag_callback("--no-refraction", [&s] { s.refraction = false; }, "cast no transmitted rays through glass");
-    app.add_flag_callback("--opaque-shadows", [&s] { s.tinted_shadows = false; },
-                          "transparent objects cast black shadows (default: tinted)");
-    add_choice(app, "--fresnel", s.fresnel, fresnel_choices, "split of reflected and transmitted light");
-    add_choice(app, "--texture-filter", s.material.texture_filter, on_off_choices,
-               "average procedural textures over each sample's ray footprint (off: point samples)");
-    add_choice(app, "--offset", s.ray_offset, offset_choices, "where secondary rays start");
+    add_setting_flags(app, s);
     add_choice(app, "--precision", o.double_precision, precision_choices, "scalar type of the tracer");
     app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
     add_choice(app, "--accel", o.accel, accel_choices,

@@ -54,5 +54,6 @@ line=$(grep -n "materail" typo.yaml | cut -d: -f1)
 echo "$err" | grep -q "^whitted-render: typo.yaml:$line:5: objects\[0\].materail is not a known key (did you mean 'material'?" ||
   { echo "unexpected error: $err"; exit 1; }
 [ ! -e typo.png ] || { echo "an image was written despite the error"; exit 1; }
-"$render" --help | grep -q "scene file (PATH.yaml" || { echo "--help does not mention scene files"; exit 1; }
+"$render" --help > help.txt  # whole: grep -q would stop reading early and break the pipe
+grep -q "scene file (PATH.yaml" help.txt || { echo "--help does not mention scene files"; exit 1; }
 echo ok

@@ -1,9 +1,8 @@
 #pragma once
-// The integrator's knobs. Each trades speed for accuracy and is measured in bench/.
+// The integrator's knobs. Each trades speed for accuracy and is measured in bench/; each is one
+// row of setting_table.hpp, which the programs, the scene files and the docs read.
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 #include <string_view>
 
 #include "../material/material.hpp"
@@ -34,16 +33,8 @@ struct Settings {
     int samples_per_pixel = 1;      ///< stratified samples averaged per pixel (anti-aliasing)
     MaterialOptions material{};
 
-    void validate() const {
-        if (max_depth < 0 || max_depth > max_depth_limit)
-            throw std::invalid_argument("settings: max_depth must lie in [0, " + std::to_string(max_depth_limit) + "]");
-        if (!(min_contribution >= 0.0 && min_contribution <= 1.0))
-            throw std::invalid_argument("settings: min_contribution must lie in [0, 1]");
-        if (samples_per_pixel < 1 || samples_per_pixel > 1024)
-            throw std::invalid_argument("settings: samples per pixel must lie in [1, 1024]");
-        if (material.noise_octaves < 1 || material.noise_octaves > 16)
-            throw std::invalid_argument("settings: noise octaves must lie in [1, 16]");
-    }
+    /// Throws std::invalid_argument naming the first knob out of its range (setting_table.hpp).
+    inline void validate() const;
 };
 
 /// Named settings chosen from the measured speed/accuracy front (docs/tradeoff.md: the project's
@@ -63,26 +54,10 @@ struct Settings {
 ///   tree holds at most 1 + 3·depth/min_contribution rays (the weights of the rays at one depth
 ///   add up to at most 1 per channel), and measured against depth 40 / 1e-8 no pixel of
 ///   lab-full or lab-glass moves by more than 0.002 (half an 8-bit step) — tests/test_integrator.cpp.
-inline Settings preset(std::string_view name) {
-    Settings s;
-    if (name == "realtime") {
-        s.min_contribution = 0.1;
-        return s;
-    }
-    if (name == "balanced") {
-        s.samples_per_pixel = 4;
-        s.fresnel = FresnelModel::exact;
-        return s;
-    }
-    if (name == "reference") {
-        s.samples_per_pixel = 64;
-        s.max_depth = 24;
-        s.min_contribution = 1e-5;
-        s.material.noise_octaves = 8;
-        s.fresnel = FresnelModel::exact;
-        return s;
-    }
-    throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: realtime, balanced, reference)");
-}
+/// Each knob's value in each preset is a column of setting_table.hpp.
+inline Settings preset(std::string_view name);
 
 }  // namespace whitted
+
+// The table of knobs, which defines validate() and preset().
+#include "setting_table.hpp"

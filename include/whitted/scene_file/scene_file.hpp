@@ -22,6 +22,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -90,7 +91,7 @@ inline std::size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
-inline std::string closest(std::string_view word, std::initializer_list<std::string_view> known) {
+inline std::string closest(std::string_view word, std::span<const std::string_view> known) {
     std::string_view best;
     std::size_t best_distance = std::string_view::npos;
     for (std::string_view k : known) {
@@ -103,7 +104,7 @@ inline std::string closest(std::string_view word, std::initializer_list<std::str
     return std::string(best);
 }
 
-inline std::string list(std::initializer_list<std::string_view> known) {
+inline std::string list(std::span<const std::string_view> known) {
     std::string out;
     for (std::string_view k : known) {
         if (!out.empty()) out += ", ";
@@ -175,6 +176,9 @@ public:
 
     /// Every key must be one of `known`; the first that is not fails, with the closest known key.
     void expect_keys(std::initializer_list<std::string_view> known) const {
+        expect_keys(std::span<const std::string_view>(known.begin(), known.size()));
+    }
+    void expect_keys(std::span<const std::string_view> known) const {
         expect_map();
         for (std::size_t i = 0; i < size(); ++i) {
             const Value key = key_at(i);
@@ -197,7 +201,8 @@ public:
     /// The one key of a mapping that names a kind (`{sphere: {...}}`), which must be one of
     /// `kinds` (whose text outlives the value returned).
     std::pair<std::string_view, Value> single_key(std::initializer_list<std::string_view> kinds) const {
-        if (!is_map() || size() != 1) fail("must be a mapping with one key, its kind (one of " + list(kinds) + ")");
+        if (!is_map() || size() != 1)
+            fail("must be a mapping with one key, its kind (one of " + list(std::span<const std::string_view>(kinds.begin(), kinds.size())) + ")");
         expect_keys(kinds);
         const std::string_view kind = *std::find(kinds.begin(), kinds.end(), key_at(0).text());
         return {kind, Value(*doc_, value_at(0).index_, this, kind.data())};
@@ -642,39 +647,39 @@ private:
         return s;
     }
 
+    /// The `settings` mapping: a preset, then the knobs of setting_table.hpp by their names.
     static Settings settings(const Value& v) {
-        v.expect_keys({"preset", "max_depth", "min_contribution", "samples_per_pixel", "noise_octaves", "shadows", "reflections",
-                       "refraction", "tinted_shadows", "fresnel", "ray_offset", "texture_filter"});
+        static const std::vector<std::string_view> keys = [] {
+            std::vector<std::string_view> all{"preset"};
+            for (const SettingRow& row : setting_rows) all.push_back(row.name);
+            return all;
+        }();
+        v.expect_keys(keys);
         Settings s;
         if (v.has("preset")) {
             const std::string name = v["preset"].string();
             try {
                 s = preset(name);
             } catch (const std::invalid_argument&) {
-                v["preset"].fail("must be one of realtime, balanced, reference (is '" + name + "')");
+                v["preset"].fail("must be one of " + list(preset_names) + " (is '" + name + "')");
             }
         }
-        if (v.has("max_depth")) s.max_depth = int(v["max_depth"].integer(0, Settings::max_depth_limit));
-        if (v.has("min_contribution")) s.min_contribution = v["min_contribution"].number(0, 1);
-        if (v.has("samples_per_pixel")) s.samples_per_pixel = int(v["samples_per_pixel"].integer(1, 1024));
-        if (v.has("noise_octaves")) s.material.noise_octaves = int(v["noise_octaves"].integer(1, 16));
-        if (v.has("shadows")) s.shadows = v["shadows"].boolean();
-        if (v.has("reflections")) s.reflections = v["reflections"].boolean();
-        if (v.has("refraction")) s.refraction = v["refraction"].boolean();
-        if (v.has("tinted_shadows")) s.tinted_shadows = v["tinted_shadows"].boolean();
-        if (v.has("texture_filter")) s.material.texture_filter = v["texture_filter"].boolean();
-        if (v.has("fresnel")) {
-            const std::string f = v["fresnel"].string();
-            if (f == "none") s.fresnel = FresnelModel::none;
-            else if (f == "schlick") s.fresnel = FresnelModel::schlick;
-            else if (f == "exact") s.fresnel = FresnelModel::exact;
-            else v["fresnel"].fail("must be one of none, schlick, exact (is '" + f + "')");
-        }
-        if (v.has("ray_offset")) {
-            const std::string o = v["ray_offset"].string();
-            if (o == "error-bound") s.ray_offset = RayOffset::error_bound;
-            else if (o == "fixed") s.ray_offset = RayOffset::fixed_epsilon;
-            else v["ray_offset"].fail("must be one of error-bound, fixed (is '" + o + "')");
+        for (const SettingRow& row : setting_rows) {
+            const std::string key(row.name);
+            if (!v.has(key.c_str())) continue;
+            const Value value = v[key.c_str()];
+            switch (row.kind) {
+            case SettingKind::integer: row.set(s, double(value.integer((long long)row.low, (long long)row.high))); break;
+            case SettingKind::number: row.set(s, value.number(row.low, row.high)); break;
+            case SettingKind::toggle: row.set(s, value.boolean() ? 1.0 : 0.0); break;
+            case SettingKind::choice: {
+                const std::string name = value.string();
+                const std::optional<double> chosen = row.value_named(name);
+                if (!chosen) value.fail("must be one of " + row.values() + " (is '" + name + "')");
+                row.set(s, *chosen);
+                break;
+            }
+            }
         }
         return s;
     }
