@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <whitted/render/camera.hpp>
+#include <whitted/scene/camera.hpp>
 
 #include "test_scalars.hpp"
 

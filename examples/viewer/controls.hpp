@@ -13,7 +13,7 @@
 #include <thread>
 #include <utility>
 
-#include <whitted/render/camera.hpp>
+#include <whitted/scene/camera.hpp>
 #include <whitted/render/settings.hpp>
 
 namespace whitted::viewer {

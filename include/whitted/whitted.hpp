@@ -30,7 +30,7 @@
 #include "scene/lane_queries.hpp"
 #include "scene/scene.hpp"
 
-#include "render/camera.hpp"
+#include "scene/camera.hpp"
 #include "render/image.hpp"
 #include "render/image_difference.hpp"
 #include "render/integrator.hpp"

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <type_traits>
 
-#include "camera.hpp"
+#include "../scene/camera.hpp"
 #include "integrator.hpp"
 #include "ray_tree.hpp"
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "camera.hpp"
+#include "../scene/camera.hpp"
 #include "image.hpp"
 #include "integrator.hpp"
 #include "pixel_sample.hpp"

@@ -24,7 +24,7 @@
 #include "../material/material_map.hpp"
 #include "../material/simple_material.hpp"
 #include "../material/wood.hpp"
-#include "../render/camera.hpp"
+#include "camera.hpp"
 #include "../shape/cone.hpp"
 #include "../shape/csg_tree.hpp"
 #include "../shape/plane.hpp"
