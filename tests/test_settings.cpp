@@ -137,6 +137,9 @@ TEST_CASE("docs/scene-format.md's settings table is the table's, and the fuzzer 
     const std::string dictionary = read_file(std::string(WHITTED_SOURCE_DIR) + "/tests/fuzz/scene.dict");
     for (const SettingRow& row : setting_rows) {
         INFO(row.name);
-        CHECK(dictionary.find("\"" + std::string(row.name) + ":\"") != std::string::npos);
+        std::string entry = "\"";  // appended: GCC 12 warns falsely of overlapping copies in "…" + string
+        entry += row.name;
+        entry += ":\"";
+        CHECK(dictionary.find(entry) != std::string::npos);
     }
 }

@@ -78,7 +78,7 @@ struct SettingRow {
         case SettingKind::toggle: return value != 0 ? "on" : "off";
         case SettingKind::choice:
             if (admits(value)) return std::string(choices[std::size_t(value)]);
-            return "value " + std::to_string(static_cast<long long>(value));
+            return std::to_string(static_cast<long long>(value));
         }
         return {};
     }
@@ -86,11 +86,21 @@ struct SettingRow {
     std::string values() const {
         switch (kind) {
         case SettingKind::integer:
-        case SettingKind::number: return "[" + text(low) + ", " + text(high) + "]";
+        case SettingKind::number: {
+            std::string range = "[";  // appended, not "[" + …: GCC 12 warns falsely of overlapping copies there
+            range += text(low);
+            range += ", ";
+            range += text(high);
+            range += "]";
+            return range;
+        }
         case SettingKind::toggle: return "on, off";
         case SettingKind::choice: {
             std::string all;
-            for (std::size_t i = 0; i < choice_count(); ++i) all += (i ? ", " : "") + std::string(choices[i]);
+            for (std::size_t i = 0; i < choice_count(); ++i) {
+                if (i > 0) all += ", ";
+                all += choices[i];
+            }
             return all;
         }
         }
@@ -139,15 +149,24 @@ inline const SettingRow* find_setting(std::string_view name) {
 /// The row, or std::invalid_argument naming the unknown knob.
 inline const SettingRow& setting(std::string_view name) {
     if (const SettingRow* row = find_setting(name)) return *row;
-    throw std::invalid_argument("unknown setting '" + std::string(name) + "'");
+    std::string message = "unknown setting '";
+    message += name;
+    message += "'";
+    throw std::invalid_argument(message);
 }
 
 inline void Settings::validate() const {
     for (const SettingRow& row : setting_rows) {
         const double value = row.get(*this);
-        if (!row.admits(value))
-            throw std::invalid_argument("settings: " + std::string(row.name) + " must lie in " + row.values() + " (is " +
-                                        row.text(value) + ")");
+        if (row.admits(value)) continue;
+        std::string message = "settings: ";  // appended: see values()
+        message += row.name;
+        message += " must lie in ";
+        message += row.values();
+        message += " (is ";
+        message += row.text(value);
+        message += ")";
+        throw std::invalid_argument(message);
     }
 }
 
@@ -158,7 +177,10 @@ inline Settings preset(std::string_view name) {
         for (const SettingRow& row : setting_rows) row.set(s, row.presets[p]);
         return s;
     }
-    throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: realtime, balanced, reference)");
+    std::string message = "unknown preset '";
+    message += name;
+    message += "' (known: realtime, balanced, reference)";
+    throw std::invalid_argument(message);
 }
 
 }  // namespace whitted
