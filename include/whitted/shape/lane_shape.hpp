@@ -17,14 +17,6 @@
 
 namespace whitted {
 
-/// The nearest hit along each lane's ray: `t` = +∞ where there is none; the surface is a SurfaceId
-/// held as an exact real, so that it shares the ray lanes' masks.
-template <class V>
-struct LaneHit {
-    V t;
-    V surface;
-};
-
 template <class S, class U>
 concept ConvexLaneSpan = requires(const S& s, const Ray<U>& r) {
     { s.template span<U>(r) } -> std::same_as<LaneSpan<U>>;

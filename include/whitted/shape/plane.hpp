@@ -65,11 +65,16 @@ public:
                 select(entering, surface0, none_), select(leaving, surface0, none_)};
     }
 
-    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
-        const T t = (offset_ - dot(normal_, ray.origin)) / dot(normal_, ray.direction);
-        const bool hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
-        return hit ? ShapeHit<T>{t, 0} : ShapeHit<T>{};
+    /// The first hit in (0, tmax] of one ray, or of each ray of a packet (U): the plane's one
+    /// ray test, which `intersect` and the packet path share.
+    template <class U>
+    WHITTED_LANE_INLINE LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
+        const Vec3<U> n(normal_);
+        const U t = (U(offset_) - dot(n, ray.origin)) / dot(n, ray.direction);
+        const auto hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
+        return {select(hit, t, U(infinity<T>())), U(T(0))};
     }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return to_shape_hit(intersect_lanes<T>(ray, tmax)); }
 
     // The geometry at a point, for a point of this scalar type or a packet of points (U).
     template <class U = T>

@@ -82,6 +82,21 @@ struct ShapeHit {
     constexpr bool hit() const { return t < infinity<T>(); }
 };
 
+/// The nearest hit along each lane's ray: `t` = +∞ where there is none; the surface is a SurfaceId
+/// held as an exact real, so that it shares the ray lanes' masks.
+template <class V>
+struct LaneHit {
+    V t;
+    V surface;
+};
+
+/// One ray's LaneHit as a ShapeHit (no surface where nothing was hit): the scalar interface of
+/// a shape whose ray test is written once, for every lane type.
+template <class T>
+constexpr ShapeHit<T> to_shape_hit(const LaneHit<T>& h) {
+    return h.t < infinity<T>() ? ShapeHit<T>{h.t, SurfaceId(h.surface)} : ShapeHit<T>{};
+}
+
 /// First boundary with 0 < t <= tmax. NaN boundaries compare false and are never returned.
 template <class T, std::size_t N>
 constexpr ShapeHit<T> first_hit(const SpanList<T, N>& list, T tmax) {

@@ -110,12 +110,16 @@ public:
                 select(r.real, U(T(0)), empty.enter_surface), select(r.real, U(T(0)), empty.exit_surface)};
     }
 
-    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
-        const QuadraticRoots<T> r = roots(ray);
-        const T t = select(r.near > T(0), r.near, r.far);
-        const bool hit = r.real && t > T(0) && t <= tmax;
-        return hit ? ShapeHit<T>{t, 0} : ShapeHit<T>{};
+    /// The first hit in (0, tmax] of one ray, or of each ray of a packet (U): the sphere's one
+    /// ray test, which `intersect` and the packet path share.
+    template <class U>
+    WHITTED_LANE_INLINE LaneHit<U> intersect_lanes(const Ray<U>& ray, const U& tmax) const {
+        const QuadraticRoots<U> r = roots(ray);
+        const U t = select(r.near > T(0), r.near, r.far);
+        const auto hit = r.real && t > T(0) && t <= tmax;
+        return {select(hit, t, U(infinity<T>())), U(T(0))};
     }
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const { return to_shape_hit(intersect_lanes<T>(ray, tmax)); }
 
     // The geometry at a point, for a point of this scalar type or a packet of points (U).
     template <class U = T>

@@ -21,42 +21,35 @@ namespace whitted {
 template <class P>
 using PacketHit = LaneHit<P>;
 
-/// Shapes with packet code (the cone, CSG of convex operands) answer for all lanes at once;
-/// any other shape lane by lane through its scalar interface.
+namespace packet_detail {
+/// A shape without lane code, asked lane by lane through its scalar interface.
 template <class S, class P>
-PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
+PacketHit<P> intersect_lane_by_lane(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
     using T = ScalarOf<P>;
+    PacketHit<P> hits{P(infinity<T>()), P(T(0))};
+    const auto lanes = lane_flags(active);
+    for (int i = 0; i < Lanes<P>::size; ++i) {
+        if (!lanes[std::size_t(i)]) continue;
+        const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
+        hits.t[i] = h.t;
+        hits.surface[i] = T(h.surface);
+    }
+    return hits;
+}
+}  // namespace packet_detail
+
+/// Shapes with lane code (spheres, planes, cones, CSG of convex operands: `intersect_lanes` or
+/// a convex `span`) answer for all lanes at once; any other shape lane by lane through its
+/// scalar interface.
+template <class S, class P>
+WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const S& shape, const Ray<P>& ray, const P& tmax, const MaskOf<P>& active) {
     if constexpr (requires { shape.template intersect_lanes<P>(ray, tmax); }) {
         return shape.template intersect_lanes<P>(ray, tmax);
     } else if constexpr (ConvexLaneSpan<S, P>) {
         return first_hit_lanes(shape.template span<P>(ray), tmax);
     } else {
-        PacketHit<P> hits{P(infinity<T>()), P(T(0))};
-        const auto lanes = lane_flags(active);
-        for (int i = 0; i < Lanes<P>::size; ++i) {
-            if (!lanes[std::size_t(i)]) continue;
-            const ShapeHit<T> h = shape.intersect(lane(ray, i), T(tmax[i]));
-            hits.t[i] = h.t;
-            hits.surface[i] = T(h.surface);
-        }
-        return hits;
+        return packet_detail::intersect_lane_by_lane(shape, ray, tmax, active);
     }
-}
-
-template <class T, class P>
-WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Sphere<T>& sphere, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
-    const QuadraticRoots<P> r = sphere.roots(ray);
-    const P t = select(r.near > T(0), r.near, r.far);
-    const auto hit = r.real && t > T(0) && t <= tmax;
-    return {select(hit, t, P(infinity<T>())), P(T(0))};
-}
-
-template <class T, class P>
-WHITTED_LANE_INLINE PacketHit<P> intersect_packet(const Plane<T>& plane, const Ray<P>& ray, const P& tmax, const MaskOf<P>&) {
-    const Vec3<P> n(plane.unit_normal());
-    const P t = (plane.offset() - dot(n, ray.origin)) / dot(n, ray.direction);
-    const auto hit = t > T(0) && t <= tmax;  // false for NaN (parallel ray in the plane)
-    return {select(hit, t, P(infinity<T>())), P(T(0))};
 }
 
 /// As Transformed::intersect: rays from far away start near the shape (`approach`).
