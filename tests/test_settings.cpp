@@ -39,9 +39,7 @@ std::string read_file(const std::string& path) {
 std::string markdown_table() {
     std::string out = "| key | flag | values | realtime | balanced | reference | what it does |\n|---|---|---|---|---|---|---|\n";
     for (const SettingRow& row : setting_rows) {
-        std::string flag = "--" + std::string(row.name);
-        for (char& c : flag)
-            if (c == '_') c = '-';
+        std::string flag = row.flag();
         for (std::string_view alias : row.aliases)
             if (!alias.empty()) flag += "`, `" + std::string(alias);
         if (!row.off_flag.empty()) flag += "`, `" + std::string(row.off_flag);

@@ -8,7 +8,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -79,8 +78,7 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, E& target, const
 
 /// The flag of a knob: --name with '-' for '_', then its older spellings.
 inline std::string setting_flags(const SettingRow& row) {
-    std::string flags = "--" + std::string(row.name);
-    std::replace(flags.begin(), flags.end(), '_', '-');
+    std::string flags = row.flag();
     for (std::string_view alias : row.aliases)
         if (!alias.empty()) flags += "," + std::string(alias);
     return flags;
@@ -114,7 +112,7 @@ inline void add_setting_flags(CLI::App& app, Settings& s) {
                          ->check(CLI::IsMember(names));
             if (!row.off_flag.empty())
                 app.add_flag_callback(std::string(row.off_flag), [&s, &row] { row.set(s, 0); },
-                                      "the same as " + flags.substr(0, flags.find(',')) + " off");
+                                      "the same as " + row.flag() + " off");
             break;
         }
         }

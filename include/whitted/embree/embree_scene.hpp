@@ -332,20 +332,20 @@ private:
     /// tests of unbounded objects. Returns true if Embree should stop (or shorten) the ray.
     template <std::size_t I>
     bool test_object(std::uint32_t object_index, Query& q) const {
-        return offer<I>(object_index, objects_.template objects<I>()[object_index].shape.intersect(q.hits.ray(), q.hits.limit()), q);
+        return offer<I>(object_index, shape_hits(objects_.template objects<I>()[object_index].shape, q.hits.ray(), q.hits.limit(), true), q);
     }
 
     /// test_object for primitive p of type I's geometry, from the shapes kept side by side.
     template <std::size_t I>
     bool test_primitive(const TypeData<ObjectType<I>>& data, unsigned p, Query& q) const {
-        return offer<I>(data.object(p), data.shapes[p].intersect(q.hits.ray(), q.hits.limit()), q);
+        return offer<I>(data.object(p), shape_hits(data.shapes[p], q.hits.ray(), q.hits.limit(), true), q);
     }
 
     /// Offers the object's hit h (found by the scalar or the packet shape code: they agree bit
     /// for bit) to the query. Returns true if Embree should stop (or shorten) the ray.
     template <std::size_t I>
-    bool offer(std::uint32_t object_index, const ShapeHit<T>& h, Query& q) const {
-        return q.hits.offer(std::uint32_t(I), object_index, objects_.template objects<I>()[object_index], LaneHit<T>{h.t, T(h.surface)});
+    bool offer(std::uint32_t object_index, const LaneHit<T>& h, Query& q) const {
+        return q.hits.offer(std::uint32_t(I), object_index, objects_.template objects<I>()[object_index], h);
     }
 
     /// Calls `f.template operator()<I>()` for the object type I numbered `type_index`.
@@ -394,7 +394,7 @@ private:
         for (int k = 0; k < Lanes<P>::size; ++k) {
             if (!found[std::size_t(k)]) continue;
             Query& q = queries[k];
-            if (offer<I>(object_index, {T(h.t[k]), SurfaceId(T(h.surface[k]))}, q)) update(unsigned(k), q);
+            if (offer<I>(object_index, {T(h.t[k]), T(h.surface[k])}, q)) update(unsigned(k), q);
             limits[k] = q.hits.limit();
         }
     }

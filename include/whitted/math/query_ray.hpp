@@ -29,15 +29,8 @@ public:
     /// The query of the caller's ray, on the lanes `active` of a packet. The caller's ray must
     /// outlive the query (the query refers to it unless a lane was rescaled).
     WHITTED_LANE_INLINE explicit QueryRay(const Ray<V>& caller, const MaskOf<V>& active = MaskOf<V>(true))
-        : caller_(&caller) {
-        // valid_lanes's rule, in fewer operations: x − x is 0 exactly when x is finite, and a
-        // sum of such differences is 0 exactly when every term is; the largest component of a
-        // finite direction is positive exactly when the direction is not zero.
-        const Vec3<V>& o = caller.origin;
-        const Vec3<V>& d = caller.direction;
-        const V differences = ((o.x - o.x) + (o.y - o.y)) + ((o.z - o.z) + ((d.x - d.x) + (d.y - d.y) + (d.z - d.z)));
-        const V largest = max_abs(d);
-        valid_ = active && differences == T(0) && largest > T(0);
+        : caller_(&caller), valid_(active && valid_lanes(caller)) {
+        const V largest = max_abs(caller.direction);  // the same as valid_lanes's, computed once after inlining
         const MaskOf<V> out_of_range = valid_ && (largest < T(0x1p-16) || largest > T(0x1p16));
         if (any(out_of_range)) rescale(out_of_range, largest);
     }

@@ -16,27 +16,24 @@ struct Ray {
     constexpr Vec3<T> at(T t) const { return origin + direction * t; }
 };
 
-/// The one validity rule of every scene query: a finite origin and a finite, non-zero direction.
-/// Queries on any other ray answer "no hit". (How long the direction is does not matter: see
-/// QueryRay.)
-template <class T>
-bool is_valid(const Ray<T>& ray) {
-    const Vec3<T>& d = ray.direction;
-    return is_finite(ray.origin) && is_finite(d) && (d.x != T(0) || d.y != T(0) || d.z != T(0));
-}
-
-/// is_valid for each lane of a ray or a packet of rays (NaN compares false: not valid).
+/// The one validity rule of every scene query, for one ray or each ray of a packet: a finite
+/// origin and a finite, non-zero direction. Queries on any other ray answer "no hit". (How long
+/// the direction is does not matter: see QueryRay.) x − x is 0 exactly when x is finite (∞ and
+/// NaN give NaN), so one comparison of a sum of such differences tests all six components; the
+/// largest magnitude of a finite direction is positive exactly when it is not zero.
 template <class V>
 WHITTED_LANE_INLINE MaskOf<V> valid_lanes(const Ray<V>& ray) {
-    if constexpr (!is_packet_v<V>) {
-        return is_valid(ray);
-    } else {
-        using T = ScalarOf<V>;
-        const V inf(infinity<T>());
-        const Vec3<V> o = abs(ray.origin), d = abs(ray.direction);
-        const MaskOf<V> finite = o.x < inf && o.y < inf && o.z < inf && d.x < inf && d.y < inf && d.z < inf;
-        return finite && (d.x != T(0) || d.y != T(0) || d.z != T(0));
-    }
+    using T = ScalarOf<V>;
+    const Vec3<V>& o = ray.origin;
+    const Vec3<V>& d = ray.direction;
+    const V differences = ((o.x - o.x) + (o.y - o.y)) + ((o.z - o.z) + ((d.x - d.x) + (d.y - d.y) + (d.z - d.z)));
+    return differences == T(0) && max_abs(d) > T(0);
+}
+
+/// valid_lanes for one ray.
+template <class T>
+bool is_valid(const Ray<T>& ray) {
+    return valid_lanes(ray);
 }
 
 }  // namespace whitted

@@ -40,6 +40,12 @@ struct SettingRow {
     double (*get)(const Settings&) = nullptr;
     void (*set)(Settings&, double) = nullptr;
 
+    /// The programs' flag: --name, '-' for '_' (--max-depth).
+    std::string flag() const {
+        std::string out = "--";
+        for (const char c : name) out += c == '_' ? '-' : c;
+        return out;
+    }
     constexpr std::size_t choice_count() const {
         std::size_t n = 0;
         while (n < choices.size() && !choices[n].empty()) ++n;

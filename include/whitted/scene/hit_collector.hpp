@@ -129,14 +129,13 @@ public:
     /// A query of `mode` along `ray` for 0 < t <= caller_tmax (the caller's parameter);
     /// transmit needs the material options.
     HitCollector(QueryMode mode, const QueryRay<V>& ray, const V& caller_tmax, const MaterialOptions* options = nullptr)
-        : ray_(&ray), mode_(mode), rescaled_(ray.rescaled()), options_(options), caller_tmax_(caller_tmax),
+        : ray_(&ray), mode_(mode), options_(options), caller_tmax_(caller_tmax),
           open_(ray.valid()) {
         tmax_ = select(open_, ray.to_query(caller_tmax), V(-infinity<T>()));
         best_t_ = tmax_;
     }
 
     QueryMode mode() const { return mode_; }
-    const QueryRay<V>& query_ray() const { return *ray_; }
     /// The ray the candidates are tested on (the query ray: its direction in range).
     const Ray<V>& ray() const { return ray_->ray(); }
     /// Lanes whose answer may still change (valid, not stopped).
@@ -152,17 +151,6 @@ public:
     WHITTED_LANE_INLINE V limit_as() const {
         if constexpr (M == QueryMode::nearest) return best_t_;
         else return tmax_;
-    }
-
-    /// Calls f.template operator()<M>() with the query's mode as a constant: a feeder's loop
-    /// is then compiled once per mode, with the rules of offer_as<M> inlined into it.
-    template <class F>
-    WHITTED_LANE_INLINE void with_mode(F&& f) const {
-        switch (mode_) {
-        case QueryMode::nearest: f.template operator()<QueryMode::nearest>(); return;
-        case QueryMode::any: f.template operator()<QueryMode::any>(); return;
-        case QueryMode::transmit: f.template operator()<QueryMode::transmit>(); return;
-        }
     }
 
     /// Offers object `index` of type `type` (`object`, the scene's) whose shape the ray meets at
@@ -192,7 +180,7 @@ public:
                 const Mask later = !found_ || best_type < type_lanes || (best_type == type_lanes && best_index < index_lanes);
                 closer = h.t < infinity<T>() && (h.t < best_t_ || (h.t == best_t_ && later));
             }
-            if (rescaled_) closer = closer && in_caller_range(h.t);
+            if (ray_->rescaled()) closer = closer && in_caller_range(h.t);
             if (none(closer)) return closer;
             best_t_ = select(closer, h.t, best_t_);
             best_surface_ = select(closer, h.surface, best_surface_);
@@ -207,7 +195,7 @@ public:
             return closer;
         } else {
             Mask met = open_ && h.t < infinity<T>();
-            if (rescaled_) met = met && in_caller_range(h.t);
+            if (ray_->rescaled()) met = met && in_caller_range(h.t);
             Mask stops = met;
             if constexpr (M == QueryMode::transmit && material_may_transmit<typename Object::MaterialType>()) {
                 if (none(met)) return met;
@@ -245,7 +233,6 @@ private:
 
     const QueryRay<V>* ray_;
     QueryMode mode_;
-    bool rescaled_;
     const MaterialOptions* options_;
     V caller_tmax_, tmax_;
     Mask open_;

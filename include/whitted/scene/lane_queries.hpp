@@ -53,7 +53,7 @@ WHITTED_LANE_INLINE LaneHits<V> nearest_hits(const SceneT& scene, const Ray<V>& 
     } else {
         const QueryRay<V> query(ray, active);
         HitCollector<V> hits(QueryMode::nearest, query, V(infinity<T>()));
-        scene.template collect_as<QueryMode::nearest>(hits);
+        scene.template collect<QueryMode::nearest>(hits);
         return hits.nearest();
     }
 }
@@ -69,7 +69,7 @@ WHITTED_LANE_INLINE MaskOf<V> occluded_lanes(const SceneT& scene, const Ray<V>& 
     } else {
         const QueryRay<V> query(ray, active);
         HitCollector<V> hits(QueryMode::any, query, V(T(1)));
-        scene.template collect_as<QueryMode::any>(hits);
+        scene.template collect<QueryMode::any>(hits);
         return hits.blocked();
     }
 }
@@ -88,7 +88,7 @@ Rgb<V> transmittance_lanes(const SceneT& scene, const Ray<V>& ray, const MaskOf<
     } else {
         const QueryRay<V> query(ray, active);
         HitCollector<V> hits(QueryMode::transmit, query, V(T(1)), &options);
-        scene.template collect_as<QueryMode::transmit>(hits);
+        scene.template collect<QueryMode::transmit>(hits);
         return select(active, hits.transmitted(), Rgb<V>(V(T(0))));
     }
 }

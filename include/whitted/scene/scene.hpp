@@ -75,7 +75,7 @@ public:
     SceneHit<T> intersect(const Ray<T>& ray, T tmax = infinity<T>()) const {
         const QueryRay<T> query(ray);
         HitCollector<T> hits(QueryMode::nearest, query, tmax);
-        collect_as<QueryMode::nearest>(hits);
+        collect<QueryMode::nearest>(hits);
         const LaneHits<T> nearest = hits.nearest();
         return nearest.t < infinity<T>() ? nearest.template scene_hit<T>(0) : SceneHit<T>{};
     }
@@ -84,7 +84,7 @@ public:
     bool occluded(const Ray<T>& ray, T tmax) const {
         const QueryRay<T> query(ray);
         HitCollector<T> hits(QueryMode::any, query, tmax);
-        collect_as<QueryMode::any>(hits);
+        collect<QueryMode::any>(hits);
         return hits.blocked();
     }
 
@@ -92,23 +92,14 @@ public:
     Rgb<T> transmittance(const Ray<T>& ray, T tmax, const MaterialOptions& options) const {
         const QueryRay<T> query(ray);
         HitCollector<T> hits(QueryMode::transmit, query, tmax, &options);
-        collect_as<QueryMode::transmit>(hits);
+        collect<QueryMode::transmit>(hits);
         return hits.transmitted();
     }
 
     /// Offers every object, in the scene's order, to the collector of one ray or of a packet of
-    /// rays (V), until its answer is settled.
-    template <class V>
-    void collect(HitCollector<V>& hits) const {
-        switch (hits.mode()) {
-        case QueryMode::nearest: collect_as<QueryMode::nearest>(hits); return;
-        case QueryMode::any: collect_as<QueryMode::any>(hits); return;
-        case QueryMode::transmit: collect_as<QueryMode::transmit>(hits); return;
-        }
-    }
-    /// collect for a collector known to be of mode M: the loop with M's rules inlined into it.
+    /// rays (V), of mode M (its rules inlined into the loop), until its answer is settled.
     template <QueryMode M, class V>
-    WHITTED_LANE_INLINE void collect_as(HitCollector<V>& hits) const {
+    WHITTED_LANE_INLINE void collect(HitCollector<V>& hits) const {
         if (hits.settled()) return;  // no valid ray
         const Ray<V> ray = hits.ray();
         collect_from<M, 0>(hits, ray);
