@@ -139,6 +139,26 @@ if(TARGET whitted-viewer AND TARGET whitted-render)
     add_subdirectory(viewer)
 endif()
 
+# Scene::add's compile-time rule, met as a user's compiler reports it: the same file fails with
+# the rule's message when the object's type is not listed, and compiles when it is.
+separate_arguments(whitted_cxx_flags NATIVE_COMMAND "${CMAKE_CXX_FLAGS}")
+foreach(listed IN ITEMS OFF ON)
+    set(definition "")
+    set(name "scene: adding an object of a type the Scene does not list fails to compile, naming the rule")
+    if(listed)
+        set(definition -DWHITTED_LIST_THE_TYPE)
+        set(name "scene: the same code with the type listed compiles")
+    endif()
+    add_test(NAME "${name}"
+        COMMAND ${CMAKE_CXX_COMPILER} ${whitted_cxx_flags} -std=c++20 -fsyntax-only ${definition}
+            -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include
+            ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/scene_add_unlisted.cpp)
+    if(NOT listed)
+        set_tests_properties("${name}" PROPERTIES
+            PASS_REGULAR_EXPRESSION "Scene::add: the object's type .* is not one of this Scene's object types")
+    endif()
+endforeach()
+
 # The installed package, met as a consumer meets it: this build installed into a scratch prefix
 # (the fixture), then separate projects configured and built against it, each in its own
 # directory (they run in parallel).

@@ -48,12 +48,12 @@ public:
     void add(O object) {
         static_assert(holds<O>, "Scene::add: the object's type (O, in the note below) is not one of this Scene's object "
                                 "types (Objects...): list it in the Scene's template arguments");
-        std::get<std::vector<O>>(objects_).push_back(std::move(object));
+        if constexpr (holds<O>) std::get<std::vector<O>>(objects_).push_back(std::move(object));  // one error, not two
     }
     template <class O>
     void reserve(std::size_t count) {
         static_assert(holds<O>, "Scene::reserve: O is not one of this Scene's object types (Objects...)");
-        std::get<std::vector<O>>(objects_).reserve(count);
+        if constexpr (holds<O>) std::get<std::vector<O>>(objects_).reserve(count);
     }
     void add(const PointLight<T>& light) {
         if (!is_finite(light.position) || !is_finite(light.color))
