@@ -148,6 +148,40 @@ TEMPLATE_TEST_CASE("EmbreeScene renders spheres:N exactly as Scene does", "[embr
     }
 }
 
+TEMPLATE_TEST_CASE("EmbreeScene renders a sphere set exactly as Scene does", "[embree][ply]", WHITTED_TEST_SCALARS) {
+    using T = TestType;
+    SceneDescription d;
+    d.camera.distance = 30;
+    d.camera.pitch = 0.6;
+    d.lights.push_back({{10, -12, 30}, Rgb<double>(1)});
+    LightingProperties<double> glass;
+    glass.diffuse = Rgb<double>(0.6);
+    glass.reflectivity = 0.2;
+    glass.transparency = Rgb<double>(0.3);
+    d.materials.push_back({"atom", glass});
+    d.materials.push_back({"floor", LightingProperties<double>{}});
+    ShapeDescription floor;
+    floor.kind = ShapeDescription::Kind::plane;
+    floor.normal = {0, 0, 1};
+    d.objects.push_back({"floor", floor, 1, {}});
+    SphereSetDescription set{"atoms", 0, {}, {}, {}};
+    std::uint64_t state = 7;
+    const auto uniform = [&](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+    };
+    for (int i = 0; i < 3000; ++i) {
+        set.centres.push_back({uniform(-12, 12), uniform(-12, 12), uniform(0.3, 3)});
+        set.radii.push_back(uniform(0.1, 0.5));
+        set.colours.push_back(Rgb<float>(float(uniform(0, 1)), float(uniform(0, 1)), float(uniform(0, 1))));
+    }
+    d.sphere_sets.push_back(std::move(set));
+    auto lab = scenes::build_lab<T, true>(d, 0.0);
+    REQUIRE(lab.scene.object_count() == 3001);
+    check_hits_agree(lab.scene, EmbreeScene(scenes::build_lab<T, true>(d, 0.0).scene), Vec3<T>{0, 0, 1}, 15.0, 53);
+    CHECK(differing_pixels(std::move(lab)) == 0);
+}
+
 TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[embree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     {

@@ -189,7 +189,7 @@ TEST_CASE("a bad scene file is refused with file:line:column, the key path and w
     CHECK_THAT(error_of("objects: [\n  - {sphere: 1\n"), Catch::StartsWith("bad.yaml:") && Catch::Contains("YAML syntax error"));
     // An unknown key, with the closest known one.
     CHECK(error_of("objects:\n  - name: ball\n    shape: {sphere: {radius: 1}}\n    materail: x\n") ==
-          "bad.yaml:4:5: objects[0].materail is not a known key (did you mean 'material'? known: name, shape, material, motion)");
+          "bad.yaml:4:5: objects[0].materail is not a known key (did you mean 'material'? known: name, shape, material, motion, spheres)");
     CHECK_THAT(error_of(good_object + "camra: {yaw: 1}\n"), Catch::Contains("camra is not a known key (did you mean 'camera'?"));
     // A wrong type.
     CHECK_THAT(error_of("objects:\n  - shape: {sphere: {radius: [1, 2]}}\n    material: {phong: {}}\n"),
@@ -309,4 +309,32 @@ TEST_CASE("a scene file's camera takes an up vector, and refuses one along the v
     CHECK_THAT(test::scene_file_error(objects + "camera: {from: [0, -5, 0], to: [0, 0, 0], up: [0, 1, 0]}\n"),
                Catch::Contains("camera.up lies along the view"));
     CHECK_THAT(test::scene_file_error(objects + "camera: {up: [0, 0, 0]}\n"), Catch::Contains("camera.up must not be zero"));
+}
+
+TEST_CASE("a glass material that no object uses leaves the scene opaque and renderable", "[scene_file]") {
+    const scene_file::LoadedScene loaded = scene_file::parse(
+        "materials:\n  unused: {glass: {transparency: 0.5}}\n  stone: {phong: {diffuse: 0.7}}\n"
+        "objects:\n  - {shape: {sphere: {radius: 1}}, material: stone}\n",
+        "unused.yaml");
+    CHECK_FALSE(loaded.scene.transmits());
+    with_described_scene<float>(loaded.scene, 0.0, [](const auto& scene) {
+        using SceneT = std::remove_cvref_t<decltype(scene)>;
+        CHECK(std::is_same_v<SceneT, DescribedScene<float, false>>);
+        CHECK(scene.object_count() == 1);
+    });
+}
+
+TEST_CASE("a number below double's smallest reads as zero, one above its largest as not finite", "[scene_file]") {
+    const auto error = [](const std::string& radius) {
+        try {
+            scene_file::parse("objects:\n  - {shape: {sphere: {radius: " + radius + "}}, material: {phong: {}}}\n", "n.yaml");
+        } catch (const scene_file::SceneFileError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    CHECK_THAT(error("1e-400"), Catch::Contains("objects[0].shape.sphere.radius must be greater than 0 (is 0)"));
+    CHECK_THAT(error("-1e-400"), Catch::Contains("must be greater than 0 (is -0)"));
+    CHECK_THAT(error("1e400"), Catch::Contains("radius must be a finite number"));
+    CHECK(error("1e-300").empty());
 }

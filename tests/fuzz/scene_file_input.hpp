@@ -25,14 +25,23 @@ inline void run_scene_file_input(const std::uint8_t* data, std::size_t size) {
         if (name == "loop.yaml") return scene_file::IncludedFile{"loop.yaml", "include: loop.yaml\n"};
         throw scene_file::SceneFileError(name, 0, 0, "no such scene file");
     };
+    // A sphere set's file too: one small PLY file; every other name is missing.
+    const scene_file::DataResolver data_files = [](const std::string& name, const std::string&) {
+        if (name == "atoms.ply")
+            return scene_file::DataFile{"atoms.ply", scene_file::MappedFile::from_bytes(
+                                                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                                         "property float z\nproperty float radius\nproperty uchar red\nproperty uchar green\n"
+                                                         "property uchar blue\nend_header\n0 0 1 0.5 255 0 0\n1 0 1 0.25 0 255 0\n0 1 1 0.25 0 0 255\n")};
+        throw scene_file::SceneFileError(name, 0, 0, "no such file");
+    };
     scene_file::LoadedScene loaded;
     try {
-        loaded = scene_file::parse(text, "fuzz.yaml", resolve);
+        loaded = scene_file::parse(text, "fuzz.yaml", resolve, data_files);
     } catch (const scene_file::SceneFileError&) {
         return;  // refused with a message: what a bad file should get
     }
     // Keep one input's work bounded: a loaded file of many objects is traced no differently.
-    if (loaded.scene.objects.size() > 64) return;
+    if (loaded.scene.object_count() > 64) return;
     Settings settings = loaded.settings;
     settings.samples_per_pixel = 1;
     settings.max_depth = std::min(settings.max_depth, 4);

@@ -130,6 +130,20 @@ struct ObjectDescription {
     MotionDescription motion;
 };
 
+/// Many spheres of one Phong or glass material, kept as columns (a particle set, read from a
+/// PLY file): each sphere may have its own radius and its own colour, which scales the
+/// material's ambient and diffuse colours. Its spheres are objects of their own type in the
+/// compiled scene, without a material of their own to describe.
+struct SphereSetDescription {
+    std::string name;          ///< every sphere's name (what the viewer reports of a click)
+    std::size_t material = 0;  ///< index into SceneDescription::materials: Phong or glass
+    std::vector<Vec3<double>> centres;
+    std::vector<double> radii;        ///< one per centre
+    std::vector<Rgb<float>> colours;  ///< one per centre, or none: the material's own colours
+
+    std::size_t size() const { return centres.size(); }
+};
+
 struct SceneDescription {
     Rgb<double> background{0};
     Rgb<double> ambient_light{1};
@@ -137,11 +151,20 @@ struct SceneDescription {
     std::vector<PointLight<double>> lights;
     std::vector<MaterialDescription> materials;
     std::vector<ObjectDescription> objects;
+    std::vector<SphereSetDescription> sphere_sets;
 
     bool transmits() const {
         for (const ObjectDescription& o : objects)
             if (materials.at(o.material).transmits()) return true;
+        for (const SphereSetDescription& set : sphere_sets)
+            if (materials.at(set.material).transmits()) return true;
         return false;
+    }
+    /// Every object and every sphere of the sphere sets.
+    std::size_t object_count() const {
+        std::size_t n = objects.size();
+        for (const SphereSetDescription& set : sphere_sets) n += set.size();
+        return n;
     }
     bool animated() const {
         for (const ObjectDescription& o : objects)
@@ -186,6 +209,8 @@ inline ShapeDescription translated(ShapeDescription s, const Vec3<double>& by) {
 /// looks the same from a place far from the world origin (what precision loses there).
 inline SceneDescription translated(SceneDescription d, const Vec3<double>& by) {
     for (ObjectDescription& o : d.objects) o.shape = translated(std::move(o.shape), by);
+    for (SphereSetDescription& set : d.sphere_sets)
+        for (Vec3<double>& c : set.centres) c += by;
     for (PointLight<double>& l : d.lights) l.position += by;
     d.camera.target += by;
     return d;
@@ -282,7 +307,8 @@ using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Trans
                                  Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
                                  Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
                                  Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
+                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Sphere<T>, SimpleMaterial<T, Transmissive>>>;  // a sphere set's
 
 /// The scene a description compiles to, with what it needs to move its objects in time.
 template <class T, bool Transmissive>
@@ -332,11 +358,12 @@ public:
         scene.background = Rgb<T>(d.background);
         scene.ambient_light = Rgb<T>(d.ambient_light);
         for (const PointLight<double>& l : d.lights) scene.add(PointLight<T>{Vec3<T>(l.position), Rgb<T>(l.color)});
-        std::vector<Material> materials;
-        materials.reserve(d.materials.size());
-        for (const MaterialDescription& m : d.materials) materials.emplace_back(m);
+        // Only the materials objects use: an unused glass must not refuse an opaque scene type.
+        std::vector<std::optional<Material>> materials(d.materials.size());
         for (const ObjectDescription& o : d.objects) {
-            const Material& material = materials.at(o.material);
+            std::optional<Material>& used = materials.at(o.material);
+            if (!used) used.emplace(d.materials[o.material]);
+            const Material& material = *used;
             std::visit(
                 [&](auto shape) {
                     using S = decltype(shape);
@@ -348,6 +375,7 @@ public:
                 },
                 compiled_shape(o.shape));
         }
+        add_sphere_sets(scene, d);
         scene.set_time(time);
         return scene;
     }
@@ -373,6 +401,36 @@ public:
     }
 
 private:
+    using SetSphere = Object<Sphere<T>, SimpleMaterial<T, Transmissive>>;
+
+    /// Each sphere of a set with its own Phong properties: the set's material with ambient and
+    /// diffuse scaled by the sphere's colour.
+    static void add_sphere_sets(SceneT& scene, const SceneDescription& d) {
+        std::size_t count = 0;
+        for (const SphereSetDescription& set : d.sphere_sets) count += set.size();
+        if (count == 0) return;
+        scene.template reserve<SetSphere>(count);
+        for (const SphereSetDescription& set : d.sphere_sets) {
+            const MaterialDescription& m = d.materials.at(set.material);
+            const auto* phong = std::get_if<LightingProperties<double>>(&m.model);
+            if (!phong) throw std::invalid_argument("sphere set '" + set.name + "': its material '" + m.name + "' is not Phong or glass");
+            if (!Transmissive && max_channel(phong->transparency) > 0)
+                throw std::invalid_argument("material '" + m.name + "' is transparent but the scene was built opaque");
+            if (set.radii.size() != set.size() || (!set.colours.empty() && set.colours.size() != set.size()))
+                throw std::invalid_argument("sphere set '" + set.name + "': its columns differ in length");
+            const LightingProperties<T> uniform = splat<T>(*phong);
+            for (std::size_t i = 0; i < set.size(); ++i) {
+                LightingProperties<T> p = uniform;
+                if (!set.colours.empty()) {  // scaled in double, as a file that wrote the product would give it
+                    const Rgb<double> c(set.colours[i]);
+                    p.ambient = Rgb<T>(phong->ambient * c);
+                    p.diffuse = Rgb<T>(phong->diffuse * c);
+                }
+                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), SimpleMaterial<T, Transmissive>(p), set.name});
+            }
+        }
+    }
+
     template <class O>
     static std::size_t index_of() {
         std::size_t index = 0, i = 0;

@@ -31,6 +31,8 @@
 
 #include "../render/settings.hpp"
 #include "../scene/scene_description.hpp"
+#include "mapped_file.hpp"
+#include "ply.hpp"
 #include "registry.hpp"
 #include "value.hpp"
 #include "yaml_document.hpp"
@@ -66,6 +68,15 @@ struct IncludedFile {
 };
 using IncludeResolver = std::function<IncludedFile(const std::string& name, const std::string& from)>;
 
+/// Finds a data file that a scene file names (a sphere set's PLY file): `name` as the file
+/// `from` writes it. Gives its name for messages and its bytes; throws SceneFileError if it
+/// cannot.
+struct DataFile {
+    std::string file;
+    MappedFile bytes;
+};
+using DataResolver = std::function<DataFile(const std::string& name, const std::string& from)>;
+
 /// Includes nest at most this deep (a file that includes itself is refused before that).
 inline constexpr int max_include_depth = 8;
 
@@ -94,9 +105,23 @@ inline IncludedFile include_from_disk(const std::string& name, const std::string
     return {path.lexically_normal().string(), read_text(path)};
 }
 
+/// Data files on disk, a name relative to the directory of the scene file that names it;
+/// mapped, not copied.
+inline DataFile data_from_disk(const std::string& name, const std::string& from) {
+    const std::filesystem::path path = (std::filesystem::path(from).parent_path() / name).lexically_normal();
+    try {
+        return {path.string(), MappedFile(path)};
+    } catch (const FileAccessError& e) {
+        throw SceneFileError(path.string(), 0, 0, e.what());
+    }
+}
+
 class Reader {
 public:
-    Reader(std::string file, IncludeResolver resolve) : resolve_(std::move(resolve)) { files_.push_back(std::move(file)); }
+    Reader(std::string file, IncludeResolver resolve, DataResolver data)
+        : resolve_(std::move(resolve)), data_(std::move(data)) {
+        files_.push_back(std::move(file));
+    }
 
     LoadedScene read(const YamlDocument& doc) {
         LoadedScene out;
@@ -157,7 +182,11 @@ private:
             objects.expect_sequence();
             if (objects.size() == 0) objects.fail("is empty: a scene needs at least one object");
             s.objects.reserve(s.objects.size() + objects.size());
-            for (std::size_t i = 0; i < objects.size(); ++i) s.objects.push_back(object(objects.at(i), s.materials));
+            for (std::size_t i = 0; i < objects.size(); ++i) {
+                const Value entry = objects.at(i);
+                if (entry.has("spheres")) s.sphere_sets.push_back(sphere_set(entry, s.materials, file));
+                else s.objects.push_back(object(entry, s.materials));
+            }
         }
         if (root.has("settings")) {
             if (depth > 0) root["settings"].fail("belongs in the file rendered, not in one it includes");
@@ -334,23 +363,122 @@ private:
     }
 
     ObjectDescription object(const Value& v, std::vector<MaterialDescription>& materials) {
-        v.expect_keys({"name", "shape", "material", "motion"});
+        v.expect_keys({"name", "shape", "material", "motion", "spheres"});
         ObjectDescription o;
         o.name = v.has("name") ? v["name"].string() : "object " + v.path().substr(v.path().find('['));
         o.shape = shape(v.required("shape"), 0);
-        const Value m = v.required("material");
+        o.material = material_of(v.required("material"), o.name, materials);
+        if (v.has("motion")) o.motion = motion(v["motion"]);
+        return o;
+    }
+
+    /// The material an entry names or gives inline, as an index into `materials`.
+    std::size_t material_of(const Value& m, const std::string& owner, std::vector<MaterialDescription>& materials) {
         if (m.is_scalar()) {
             const std::string name = m.string();
             const auto it = names_.find(name);
             if (it == names_.end()) m.fail("names no material (defined: " + defined_names(materials) + ")");
-            o.material = it->second;
-        } else {
-            o.material = materials.size();
-            materials.push_back({o.name, material(m, materials)});
-            pending_.push_back(m);  // keeps pending_[i] the Value of material i
+            return it->second;
         }
-        if (v.has("motion")) o.motion = motion(v["motion"]);
-        return o;
+        materials.push_back({owner, material(m, materials)});
+        pending_.push_back(m);  // keeps pending_[i] the Value of material i
+        return materials.size() - 1;
+    }
+
+    /// `{spheres: {file: atoms.ply, material: m, radius: r, name: n}}`: a particle set, the
+    /// centres (and radii and colours where the file has them) of a PLY file's vertices.
+    SphereSetDescription sphere_set(const Value& entry, std::vector<MaterialDescription>& materials, const std::string& from) {
+        entry.expect_keys({"spheres", "name", "material"});
+        const Value v = entry["spheres"];
+        v.expect_keys({"file", "material", "radius", "name"});
+        SphereSetDescription set;
+        if (entry.has("name") && v.has("name")) v["name"].fail("is given twice (beside 'spheres' too)");
+        set.name = entry.has("name") ? entry["name"].string()
+                   : v.has("name")   ? v["name"].string()
+                                     : "spheres " + entry.path().substr(entry.path().find('['));
+        if (entry.has("material") == v.has("material"))
+            v.fail(entry.has("material") ? "has its material twice (inside 'spheres' and beside it)" : "needs the key 'material'");
+        const Value m = v.has("material") ? v["material"] : entry["material"];
+        set.material = material_of(m, set.name, materials);
+        if (!std::holds_alternative<LightingProperties<double>>(materials[set.material].model))
+            m.fail("must be a phong or glass material (a sphere's colour in the file scales its ambient and diffuse colours)");
+
+        const Value file = v.required("file");
+        const std::string name = file.string();
+        DataFile data;
+        try {
+            data = data_(name, from);
+        } catch (const SceneFileError& e) {
+            file.fail("'" + name + "': " + e.what());
+        }
+        try {
+            read_particles(PlyFile::parse(data.bytes.bytes(), data.file), v, set);
+        } catch (const SceneFileError& e) {
+            file.fail("'" + name + "': " + e.what());
+        }
+        return set;
+    }
+
+    /// The vertices of `ply` into `set`: x, y, z, and radius and red, green, blue if present.
+    static void read_particles(const PlyFile& ply, const Value& v, SphereSetDescription& set) {
+        const PlyFile::Element* vertex = ply.element("vertex");
+        if (!vertex) throw SceneFileError(ply.file(), 0, 0, "has no 'vertex' element (the spheres' centres)");
+        const auto column = [&](std::string_view property, bool required) {
+            const int c = vertex->find(property);
+            if (c < 0 && required)
+                throw SceneFileError(ply.file(), vertex->header_line, 1, "element 'vertex' has no property '" + std::string(property) + "'");
+            if (c >= 0 && vertex->properties[std::size_t(c)].is_list)
+                throw SceneFileError(ply.file(), vertex->header_line, 1, "vertex property '" + std::string(property) + "' is a list, not a number");
+            return c;
+        };
+        std::vector<int> columns{column("x", true), column("y", true), column("z", true)};
+        const int radius = column("radius", false);
+        const int red = column("red", false), green = column("green", false), blue = column("blue", false);
+        const bool coloured = red >= 0 || green >= 0 || blue >= 0;
+        if (coloured && (red < 0 || green < 0 || blue < 0))
+            throw SceneFileError(ply.file(), vertex->header_line, 1, "element 'vertex' needs all of red, green and blue, or none");
+        double uniform_radius = 0;
+        if (radius >= 0) {
+            if (v.has("radius")) v["radius"].fail("is given by the file's vertex property 'radius' too: keep one");
+            columns.push_back(radius);
+        } else {
+            uniform_radius = v.required("radius").number_above(0, coordinate_limit);
+        }
+        // A colour's scale by its type: integers span their range, numbers are taken as they are.
+        double colour_scale = 1;
+        if (coloured) {
+            const PlyType t = vertex->properties[std::size_t(red)].type;
+            for (int c : {green, blue})
+                if (vertex->properties[std::size_t(c)].type != t)
+                    throw SceneFileError(ply.file(), vertex->header_line, 1, "vertex red, green and blue must have one type");
+            if (t == PlyType::uint8) colour_scale = 1.0 / 255;
+            else if (t == PlyType::uint16) colour_scale = 1.0 / 65535;
+            else if (ply_is_integer(t))
+                throw SceneFileError(ply.file(), vertex->header_line, 1, "vertex colours must be uchar, ushort, float or double (are " + std::string(ply_name(t)) + ")");
+            for (int c : {red, green, blue}) columns.push_back(c);
+        }
+        const std::size_t n = std::size_t(vertex->count);  // checked against the file's size
+        set.centres.reserve(n);
+        set.radii.reserve(n);
+        if (coloured) set.colours.reserve(n);
+        ply.read(*vertex, columns, [&](std::uint64_t i, const double* x) {
+            const auto fail = [&](const std::string& message) { throw SceneFileError(ply.where(*vertex, i), 0, 0, message); };
+            const Vec3<double> c{x[0], x[1], x[2]};
+            if (!is_finite(c)) fail("its centre is not finite");
+            if (!(std::fabs(c.x) <= coordinate_limit && std::fabs(c.y) <= coordinate_limit && std::fabs(c.z) <= coordinate_limit))
+                fail("its centre lies beyond " + Value::shortest(coordinate_limit));
+            const double r = radius >= 0 ? x[3] : uniform_radius;
+            if (!(r > 0 && r <= coordinate_limit)) fail("its radius must lie in (0, " + Value::shortest(coordinate_limit) + "] (is " + Value::shortest(r) + ")");
+            set.centres.push_back(c);
+            set.radii.push_back(r);
+            if (coloured) {
+                const double* rgb = x + (radius >= 0 ? 4 : 3);
+                const Rgb<double> colour{rgb[0] * colour_scale, rgb[1] * colour_scale, rgb[2] * colour_scale};
+                if (!(colour.r >= 0 && colour.g >= 0 && colour.b >= 0 && colour.r <= 1e3 && colour.g <= 1e3 && colour.b <= 1e3))
+                    fail("its colour must lie in [0, 1000]");
+                set.colours.push_back(Rgb<float>(colour));
+            }
+        });
     }
 
     static MotionDescription motion(const Value& v) {
@@ -469,6 +597,7 @@ private:
     }
 
     IncludeResolver resolve_;
+    DataResolver data_;
     std::deque<std::string> files_;  ///< every file read, for the messages of its Values
     std::vector<std::unique_ptr<YamlDocument>> documents_;  ///< the included files, alive while read
     std::vector<std::string> including_;  ///< the chain of includes being read
@@ -479,17 +608,19 @@ private:
 
 }  // namespace detail
 
-/// Reads a scene from YAML text; `file` names it in messages, and `resolve` finds the files it
-/// includes (by default on disk, relative to `file`'s directory).
+/// Reads a scene from YAML text; `file` names it in messages, `resolve` finds the files it
+/// includes and `data` the data files it names (by default on disk, relative to `file`'s
+/// directory).
 inline LoadedScene parse(const std::string& text, const std::string& file = "<scene>",
-                         const IncludeResolver& resolve = detail::include_from_disk) {
+                         const IncludeResolver& resolve = detail::include_from_disk,
+                         const DataResolver& data = detail::data_from_disk) {
     YamlDocument doc;
     try {
         doc = YamlDocument::parse(text);
     } catch (const YamlSyntaxError& e) {
         throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
     }
-    LoadedScene loaded = detail::Reader(file, resolve).read(doc);
+    LoadedScene loaded = detail::Reader(file, resolve, data).read(doc);
     loaded.settings.validate();
     return loaded;
 }

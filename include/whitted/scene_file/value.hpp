@@ -111,6 +111,33 @@ inline std::string list(std::span<const std::string_view> known) {
     return out;
 }
 
+/// A decimal or scientific number, all of `t` (no leading '+'), in the classic locale whatever
+/// the program's; a magnitude beyond double's range gives ±infinity (which callers refuse as not
+/// finite), one below its smallest ±0. Also reads what from_chars reads as nan and inf.
+inline bool decode_decimal(std::string_view t, double& value) {
+    if (t.empty()) return false;
+#if defined(__cpp_lib_to_chars)
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+    if (ec == std::errc::result_out_of_range && end == t.data() + t.size()) {
+        const std::size_t e = t.find_first_of("eE");
+        const bool underflow = e != std::string_view::npos && e + 1 < t.size() && t[e + 1] == '-';
+        const double sign = t[0] == '-' ? -1.0 : 1.0;
+        value = underflow ? sign * 0.0 : sign * HUGE_VAL;
+        return true;
+    }
+    return ec == std::errc{} && end == t.data() + t.size();
+#else
+    // A standard library without floating-point from_chars (libc++ before 17): a stream in
+    // the classic locale, consumed to the end.
+    std::istringstream in{std::string(t)};
+    in.imbue(std::locale::classic());
+    in >> value;
+    if (in.fail() && (std::isinf(value) || std::fabs(value) == std::numeric_limits<double>::max()))
+        return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // out of range: not finite
+    return !in.fail() && in.peek() == std::char_traits<char>::eof();
+#endif
+}
+
 /// A node of the document and the key path that leads to it, for messages. The path is kept as
 /// links to the parent (a key or an index each) and spelled out only when a message needs it,
 /// so that reading a large file builds no strings.
@@ -283,20 +310,7 @@ private:
             if (t == nan) return value = std::numeric_limits<double>::quiet_NaN(), true;
         if (!t.empty() && t[0] == '+') t.remove_prefix(1);
         if (t.empty() || t[0] == ' ') return false;
-#if defined(__cpp_lib_to_chars)
-        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-        if (ec == std::errc::result_out_of_range) return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // not finite
-        return ec == std::errc{} && end == t.data() + t.size();
-#else
-        // A standard library without floating-point from_chars (libc++ before 17): a stream in
-        // the classic locale, whatever the program's, consumed to the end.
-        std::istringstream in{std::string(t)};
-        in.imbue(std::locale::classic());
-        in >> value;
-        if (in.fail() && (std::isinf(value) || std::fabs(value) == std::numeric_limits<double>::max()))
-            return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // out of range: not finite
-        return !in.fail() && in.peek() == std::char_traits<char>::eof();
-#endif
+        return decode_decimal(t, value);
     }
 
     const Doc* doc_;
