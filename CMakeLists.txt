@@ -48,13 +48,27 @@ target_compile_options(whitted_native INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,
 
 set(whitted_components "")  # the optional components this build has, each exported on its own
 
-# --- whitted::image_io: EXR/PNG through OpenImageIO ------------------------------------------
+# --- whitted::image_files: EXR through OpenEXR, PNG through libpng ----------------------------
+# Without OpenImageIO, whose dependencies cost a program 0.2-0.6 s and 130 MB to start.
+include(WhittedImageFiles)
+if(TARGET OpenEXR::OpenEXR AND TARGET PNG::PNG)
+    add_library(whitted_image_files INTERFACE)
+    add_library(whitted::image_files ALIAS whitted_image_files)
+    set_target_properties(whitted_image_files PROPERTIES EXPORT_NAME image_files)
+    target_link_libraries(whitted_image_files INTERFACE whitted OpenEXR::OpenEXR PNG::PNG)
+    list(APPEND whitted_components image_files)
+else()
+    message(STATUS "whitted: OpenEXR or libpng not found; whitted::image_files, whitted::image_io and the programs are not "
+                   "built (install libopenexr-dev and libpng-dev, or run scripts/setup.sh)")
+endif()
+
+# --- whitted::image_io: every format through OpenImageIO -------------------------------------
 include(WhittedOpenImageIO)
-if(TARGET OpenImageIO::OpenImageIO)
+if(TARGET OpenImageIO::OpenImageIO AND TARGET whitted::image_files)
     add_library(whitted_image_io INTERFACE)
     add_library(whitted::image_io ALIAS whitted_image_io)
     set_target_properties(whitted_image_io PROPERTIES EXPORT_NAME image_io)
-    target_link_libraries(whitted_image_io INTERFACE whitted OpenImageIO::OpenImageIO)
+    target_link_libraries(whitted_image_io INTERFACE whitted_image_files OpenImageIO::OpenImageIO)
     list(APPEND whitted_components image_io)
     set(WHITTED_HAVE_IMAGE_IO TRUE)
 else()
@@ -149,7 +163,7 @@ if(WHITTED_INSTALL)
     install(FILES
         ${CMAKE_CURRENT_BINARY_DIR}/whittedConfig.cmake
         ${CMAKE_CURRENT_BINARY_DIR}/whittedConfigVersion.cmake
-        cmake/WhittedOpenImageIO.cmake
+        cmake/WhittedOpenImageIO.cmake cmake/WhittedImageFiles.cmake cmake/WhittedImath.cmake
         DESTINATION ${whitted_cmake_dir})
     # pkg-config, for Meson and Make users of the header-only core; arch-independent like the headers.
     configure_file(cmake/whitted.pc.in ${CMAKE_CURRENT_BINARY_DIR}/whitted.pc @ONLY)

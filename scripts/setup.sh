@@ -9,7 +9,8 @@ demo_packages=(
   g++ clang cmake ninja-build pkg-config  # clang: the release build; g++: the sanitizer build
   catch2 libbenchmark-dev    # the release build configures its tests and benchmarks too
   libcli11-dev               # the programs' command line
-  libopenimageio-dev         # whitted::image_io (EXR/PNG)
+  libopenexr-dev libpng-dev  # whitted::image_files (EXR and PNG)
+  libopenimageio-dev         # whitted::image_io (every other format)
   libembree-dev              # whitted::embree
   libyaml-dev                # whitted::scene_file (YAML scenes)
   libsdl2-dev                # the viewer

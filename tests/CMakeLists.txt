@@ -199,6 +199,9 @@ whitted_package_test("the package installs headers, version, CMake and pkg-confi
 whitted_package_test("the core header-only library is usable through pkg-config, without CMake" pkgconfig)
 whitted_package_test("add_subdirectory of the source tree builds the README example" subdirectory)
 set(all_components "whitted,native")
+if(TARGET whitted::image_files)
+    string(APPEND all_components ",image_files")
+endif()
 if(TARGET whitted::image_io)
     string(APPEND all_components ",image_io")
 endif()
@@ -207,8 +210,8 @@ if(TARGET whitted::embree)
 endif()
 whitted_package_test("a consumer naming no component gets every installed one, cleanly configured" consumer
     EXPECT_TARGETS "${all_components}")
-whitted_package_test("a consumer without Embree or OpenImageIO configures and builds with the core" consumer
-    DISABLE "embree,OpenImageIO" EXPECT_TARGETS "whitted,native")
+whitted_package_test("a consumer without Embree, OpenImageIO or OpenEXR configures and builds with the core" consumer
+    DISABLE "embree,OpenImageIO,OpenEXR" EXPECT_TARGETS "whitted,native")
 if(TARGET whitted::embree)
     whitted_package_test("a consumer asking for the embree component alone gets it without OpenImageIO" consumer
         COMPONENTS embree DISABLE OpenImageIO EXPECT_TARGETS "whitted,native,embree")
@@ -217,7 +220,7 @@ if(TARGET whitted::embree)
 endif()
 if(TARGET whitted::image_io)
     whitted_package_test("a consumer asking for the image_io component alone gets it without Embree" consumer
-        COMPONENTS image_io DISABLE embree EXPECT_TARGETS "whitted,native,image_io")
+        COMPONENTS image_io DISABLE embree EXPECT_TARGETS "whitted,native,image_files,image_io")
     whitted_package_test("asking for the image_io component without OpenImageIO fails, naming the package" consumer
         COMPONENTS image_io DISABLE OpenImageIO EXPECT_FAILURE "apt-get install libopenimageio-dev")
 endif()

@@ -269,3 +269,19 @@ TEST_CASE("an image records how it was made: software, scene, settings, time and
         }
     }
 }
+
+TEST_CASE("EXR and PNG are written without OpenImageIO; other formats need the formats they are given", "[io]") {
+    Image image(5, 3);
+    image.at(2, 1) = {0.25f, 2.0f, 0.5f};
+    const fs::path dir = scratch("direct");
+    fs::create_directories(dir);
+    ImageFile(dir / "direct.exr").write(image);  // no ImageFormats: OpenEXR and libpng alone
+    ImageFile(dir / "direct.png").write(image);
+    const Image exr = read_image(dir / "direct.exr");
+    CHECK(exr.at(2, 1).g == 2.0f);
+    CHECK(read_image(dir / "direct.png").at(2, 1).r == Approx(srgb_to_linear(linear_to_srgb8(0.25f) / 255.0f)));
+    CHECK_THROWS_WITH(ImageFile(dir / "direct.jpg"), Catch::Contains("no image format for extension '.jpg' (this program writes .exr and .png)"));
+    CHECK_NOTHROW(ImageFile(dir / "through-oiio.jpg", openimageio_formats()));
+    CHECK_THROWS_WITH(encode_image_file(image, dir / "region.png", PictureWindow{1, 1, 10, 10}),
+                      Catch::Contains("has no data window for a region"));
+}

@@ -1,4 +1,4 @@
-set(libraries whitted::image_io whitted_scenes whitted_command_line)
+set(libraries whitted_program_image_formats whitted_scenes whitted_command_line)
 set(definitions "")
 if(TARGET whitted::embree)
     list(APPEND libraries whitted::embree)

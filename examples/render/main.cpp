@@ -15,12 +15,13 @@
 #if defined(WHITTED_HAVE_EMBREE)
 #include <whitted/embree/embree_scene.hpp>
 #endif
-#include <whitted/io/image_io.hpp>
+#include <whitted/io/image_file.hpp>
 #include <whitted/whitted.hpp>
 
 #include "common/cancel_on_signal.hpp"
 #include "common/command_line.hpp"
 #include "common/frames_and_regions.hpp"
+#include "common/image_formats.hpp"
 #include "scenes/lab_scenes.hpp"
 
 namespace {
@@ -96,11 +97,11 @@ void check(const CLI::App& app, Options& o, const std::string& frame_range, cons
         if (o.skip_existing) throw UsageError("--skip-existing: only with --frame-range");
     }
     try {
-        whitted::check_image_format(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out);
+        whitted::image_format_has_windows(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out, whitted::cli::image_formats());
     } catch (const whitted::ImageIoError& e) {
         throw UsageError(std::string("--out: ") + e.what());
     }
-    if (o.region && !whitted::format_has_windows(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out))
+    if (o.region && !whitted::image_format_has_windows(o.frames ? whitted::cli::frame_path(o.out, 0) : o.out, whitted::cli::image_formats()))
         throw UsageError("--region: the output must be an .exr file (its data window holds the region)");
 }
 
@@ -200,7 +201,7 @@ int render_to_files(const Options& o) {
     const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
 
     // Before any work: the format is known and the destination's directory takes a new file.
-    std::optional<whitted::ImageFile> first_file(std::in_place, path_of(frames.empty() ? 0 : frames.front()));
+    std::optional<whitted::ImageFile> first_file(std::in_place, path_of(frames.empty() ? 0 : frames.front()), whitted::cli::image_formats());
     const double first_time = time_of(frames.empty() ? 0 : frames.front());
 
     return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, [&](auto build) {
@@ -227,6 +228,7 @@ int render_to_files(const Options& o) {
                 complete = whitted::render(scene, camera, o.common.settings, image, options);
             }
             const double ms = milliseconds_since(start);
+            const Clock::time_point write_start = Clock::now();
             try {
                 if (!complete) throw whitted::WriteCancelled("cancelled");
                 whitted::Provenance provenance = provenance_base;
@@ -238,9 +240,9 @@ int render_to_files(const Options& o) {
                              file.path().string().c_str());
                 return CancelOnSignal::exit_status();
             }
-            std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s\n", program, o.common.scene.c_str(),
-                        width, height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
-                        file.path().string().c_str());
+            std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s (written in %.1f ms)\n", program,
+                        o.common.scene.c_str(), width, height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
+                        file.path().string().c_str(), milliseconds_since(write_start));
             std::fflush(stdout);
             return 0;
         };
@@ -258,7 +260,7 @@ int render_to_files(const Options& o) {
                     continue;
                 }
                 std::optional<whitted::ImageFile> opened;
-                whitted::ImageFile& file = n == 0 ? *first_file : opened.emplace(path);
+                whitted::ImageFile& file = n == 0 ? *first_file : opened.emplace(path, whitted::cli::image_formats());
                 if (n > 0) lab.set_time(time_of(frame));
                 lab_time = time_of(frame);
                 const std::string label = " frame " + std::to_string(frame);

@@ -3,7 +3,7 @@ if(NOT SDL2_FOUND)
     message(STATUS "whitted: SDL2 not found; whitted-viewer is not built (install libsdl2-dev)")
     return()
 endif()
-set(libraries SDL2::SDL2 whitted::image_io whitted_scenes whitted_command_line)
+set(libraries SDL2::SDL2 whitted::image_files whitted_scenes whitted_command_line)
 set(definitions "")
 if(TARGET whitted_allocation_counter)
     list(APPEND libraries whitted_allocation_counter)  # --frames reports the count

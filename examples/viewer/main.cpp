@@ -21,7 +21,7 @@
 #if defined(WHITTED_HAVE_EMBREE)
 #include <whitted/embree/embree_scene.hpp>
 #endif
-#include <whitted/io/image_io.hpp>
+#include <whitted/io/image_file.hpp>
 #include <whitted/whitted.hpp>
 
 #include "common/command_line.hpp"

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include <whitted/io/image_io.hpp>
+#include <whitted/io/image_file.hpp>
 #include <whitted/render/image.hpp>
 #include <whitted/render/srgb.hpp>
 
@@ -180,7 +180,7 @@ private:
 /// are reported and the viewer goes on.
 inline bool save_screenshot(const char* program, const Image& image, const std::filesystem::path& path) {
     try {
-        write_image(image, path);
+        ImageFile(path).write(image);
         std::printf("%s: saved %s\n", program, path.string().c_str());
         return true;
     } catch (const std::exception& e) {

@@ -1,18 +1,15 @@
 #pragma once
-// Image files through OpenImageIO (target whitted::image_io): linear float EXR, and 8-bit sRGB
-// for every other format (PNG, ...). An image is encoded in memory and written through an
-// AtomicFile: the destination is replaced only by a complete, fsync'ed file, and a failed or
-// cancelled write leaves nothing behind (io/atomic_file.hpp).
+// Image files through OpenImageIO (target whitted::image_io): every format it knows, EXR and PNG
+// through OpenEXR and libpng as io/image_file.hpp writes them (linear float for EXR, HDR and
+// TIFF; 8-bit sRGB for the rest), and reading any of them back.
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <array>
 #include <atomic>
-#include <cctype>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -24,19 +21,12 @@
 #include "../render/provenance.hpp"
 #include "../render/srgb.hpp"
 #include "atomic_file.hpp"
+#include "image_file.hpp"
+#include "image_format.hpp"
 
 namespace whitted {
 
-/// An image file could not be read or written (IoError: the message names the file).
-using ImageIoError = IoError;
-
 namespace image_io_detail {
-
-inline bool is_float_format(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff";
-}
 
 using atomic_file_detail::fail;  // "cannot write 'PATH': WHY", as an ImageIoError
 
@@ -52,34 +42,18 @@ inline std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path
     return output;
 }
 
-/// A matrix as text: 16 numbers, row by row.
-inline std::string matrix_text(const Matrix44& m) {
-    std::string text;
-    for (const double x : m) {
-        char number[32];
-        std::snprintf(number, sizeof number, "%.9g", x);
-        if (!text.empty()) text += ' ';
-        text += number;
-    }
-    return text;
-}
-
 /// The provenance as the file's attributes: OpenEXR's own names where it has them (Software,
 /// worldToCamera, worldToNDC as matrices), whitted:* for the rest; formats without typed
 /// attributes (PNG's text chunks) get every value as text.
 inline void record(OIIO::ImageSpec& spec, const Provenance& p, bool typed) {
-    if (!p.software.empty()) spec.attribute("Software", p.software);
-    if (!p.scene.empty()) spec.attribute("whitted:scene", p.scene);
-    if (!p.scene_digest.empty()) spec.attribute("whitted:sceneDigest", p.scene_digest);
-    if (!p.settings.empty()) spec.attribute("whitted:settings", p.settings);
-    const auto number = [&](const char* name, double value) {
-        if (typed) spec.attribute(name, float(value));
-        else spec.attribute(name, std::to_string(value));
-    };
-    if (!p.scene.empty()) number("whitted:sceneTime", p.scene_time);
-    if (p.render_seconds >= 0) number("whitted:renderSeconds", p.render_seconds);
+    if (!typed) {
+        for (const auto& [name, value] : image_format::all_as_text(p)) spec.attribute(name, value);
+        return;
+    }
+    for (const auto& [name, value] : image_format::text_attributes(p)) spec.attribute(name, value);
+    for (const auto& [name, value] : image_format::number_attributes(p)) spec.attribute(name, float(value));
     if (p.has_camera) {
-        if (typed) {
+        {
             std::array<float, 16> to_camera{}, to_ndc{};
             for (std::size_t i = 0; i < 16; ++i) {
                 to_camera[i] = float(p.world_to_camera[i]);
@@ -87,32 +61,23 @@ inline void record(OIIO::ImageSpec& spec, const Provenance& p, bool typed) {
             }
             spec.attribute("worldToCamera", OIIO::TypeMatrix44, to_camera.data());
             spec.attribute("worldToNDC", OIIO::TypeMatrix44, to_ndc.data());
-        } else {
-            spec.attribute("whitted:worldToCamera", matrix_text(p.world_to_camera));
-            spec.attribute("whitted:worldToNDC", matrix_text(p.world_to_ndc));
         }
     }
 }
 
-}  // namespace image_io_detail
-
-/// Whether files of `path`'s format record where their pixels lie in a larger picture (a data
-/// window inside a display window: OpenEXR; TIFF has an origin but no display window).
-inline bool format_has_windows(const std::filesystem::path& path) {
-    const auto output = image_io_detail::writer_for(path);
+/// OpenImageIO's answer to image_format_has_windows (TIFF has an origin but no display window).
+inline bool openimageio_has_windows(const std::filesystem::path& path) {
+    const auto output = writer_for(path);
     return output->supports("displaywindow") && output->supports("origin");
 }
 
-/// The image file's bytes in `path`'s format (chosen by its extension), in memory. An image that
-/// is a window of a larger picture is written as that data window inside the picture's display
-/// window (formats with windows only).
-inline std::vector<std::byte> encode_image(const Image& image, const std::filesystem::path& path,
-                                           const PictureWindow& window = {}, const Provenance* provenance = nullptr) {
-    using namespace image_io_detail;
+/// A format other than EXR and PNG, through OpenImageIO.
+inline std::vector<std::byte> openimageio_encode(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
+                                                 const Provenance* provenance) {
     if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
     auto output = writer_for(path);
 
-    const bool linear_float = is_float_format(path);
+    const bool linear_float = image_format::is_float_format(path);
     const OIIO::TypeDesc type = linear_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
     if (!window.whole()) {
@@ -157,43 +122,29 @@ inline std::vector<std::byte> encode_image(const Image& image, const std::filesy
     return std::vector<std::byte>(first, first + bytes.size());
 }
 
+}  // namespace image_io_detail
+
+/// Every format OpenImageIO writes into memory, for ImageFile and encode_image_file.
+inline ImageFormats openimageio_formats() { return {&image_io_detail::openimageio_encode, &image_io_detail::openimageio_has_windows}; }
+
+/// Whether files of `path`'s format record where their pixels lie in a larger picture; throws
+/// ImageIoError, naming the file, unless this build can write the format.
+inline bool format_has_windows(const std::filesystem::path& path) { return image_format_has_windows(path, openimageio_formats()); }
+
 /// Throws ImageIoError, naming the file, unless `path`'s extension names a format this build
 /// can write (what ImageFile checks before a render).
-inline void check_image_format(const std::filesystem::path& path) { image_io_detail::writer_for(path); }
+inline void check_image_format(const std::filesystem::path& path) { format_has_windows(path); }
 
-/// An image file to be written, opened before the image exists: constructing it checks the
-/// format (by extension) and that the destination can be written, so that a program learns of
-/// a bad path before it renders. write() encodes and commits; an ImageFile never written (an
-/// error, a cancel) leaves the destination untouched and no temporary file.
-class ImageFile {
-public:
-    explicit ImageFile(const std::filesystem::path& path) : path_(checked_format(path)), file_(path) {}
-
-    /// Writes `image` (the `window` of a larger picture, if given) and replaces the destination
-    /// with it. Throws ImageIoError, or WriteCancelled when `cancel` is raised before the file
-    /// is complete.
-    void write(const Image& image, const std::atomic<bool>* cancel = nullptr, const PictureWindow& window = {},
-               const Provenance* provenance = nullptr) {
-        const std::vector<std::byte> bytes = encode_image(image, path_, window, provenance);
-        file_.write(std::span<const std::byte>(bytes), cancel);
-        file_.commit(cancel);
-    }
-
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    static const std::filesystem::path& checked_format(const std::filesystem::path& path) {
-        check_image_format(path);  // throws for an unknown or unsafe format
-        return path;
-    }
-
-    std::filesystem::path path_;
-    AtomicFile file_;
-};
+/// The image file's bytes in `path`'s format (chosen by its extension), in memory (see
+/// encode_image_file).
+inline std::vector<std::byte> encode_image(const Image& image, const std::filesystem::path& path, const PictureWindow& window = {},
+                                           const Provenance* provenance = nullptr) {
+    return encode_image_file(image, path, window, provenance, openimageio_formats());
+}
 
 /// Writes `image` to `path`, choosing the format by the extension. Throws ImageIoError.
 inline void write_image(const Image& image, const std::filesystem::path& path) {
-    ImageFile(path).write(image);
+    ImageFile(path, openimageio_formats()).write(image);
 }
 
 /// Reads an image as linear float RGB (8-bit files are taken as sRGB and decoded).

@@ -1,0 +1,94 @@
+#pragma once
+// 8-bit sRGB PNG through libpng (target whitted::image_files), encoded in memory, with the
+// sRGB chunk and the provenance as text chunks (Software, whitted:*).
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../render/image.hpp"
+#include "../render/provenance.hpp"
+#include "../render/srgb.hpp"
+#include "atomic_file.hpp"
+#include "image_format.hpp"
+
+namespace whitted {
+
+namespace png_detail {
+
+struct Output {
+    std::vector<std::byte> bytes;
+    std::string error;
+};
+
+inline void append(png_structp png, png_bytep data, png_size_t size) {
+    auto* out = static_cast<Output*>(png_get_io_ptr(png));
+    const auto* first = reinterpret_cast<const std::byte*>(data);
+    out->bytes.insert(out->bytes.end(), first, first + size);
+}
+inline void flush(png_structp) {}
+/// libpng's errors end in a longjmp back to encode_png; the message is kept for it.
+[[noreturn]] inline void error(png_structp png, png_const_charp message) {
+    static_cast<Output*>(png_get_error_ptr(png))->error = message ? message : "libpng failed";
+    png_longjmp(png, 1);
+}
+inline void warning(png_structp, png_const_charp) {}
+
+}  // namespace png_detail
+
+/// The PNG file's bytes for `image` (sRGB-encoded from its linear values). Throws IoError
+/// naming `path` (the file it will be written to).
+inline std::vector<std::byte> encode_png(const Image& image, const std::filesystem::path& path, const Provenance* provenance = nullptr) {
+    if (image.width() <= 0 || image.height() <= 0) atomic_file_detail::fail(path, "the image is empty");
+    // Everything that owns memory exists before the setjmp below, so a longjmp skips no destructor.
+    const std::size_t row_bytes = std::size_t(image.width()) * 3;
+    std::vector<std::uint8_t> encoded(row_bytes * std::size_t(image.height()));
+    const Image::Pixels& pixels = image.pixels();
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
+        encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
+        encoded[3 * i + 2] = linear_to_srgb8(pixels[i].b);
+    }
+    std::vector<png_bytep> rows(std::size_t(image.height()));
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = encoded.data() + y * row_bytes;
+    const std::vector<std::pair<std::string, std::string>> attributes =
+        provenance ? image_format::all_as_text(*provenance) : std::vector<std::pair<std::string, std::string>>{};
+    std::vector<png_text> texts(attributes.size());
+    for (std::size_t i = 0; i < attributes.size(); ++i) {
+        texts[i] = {};
+        texts[i].compression = attributes[i].second.size() > 1000 ? PNG_TEXT_COMPRESSION_zTXt : PNG_TEXT_COMPRESSION_NONE;
+        texts[i].key = const_cast<char*>(attributes[i].first.c_str());
+        texts[i].text = const_cast<char*>(attributes[i].second.c_str());
+        texts[i].text_length = attributes[i].second.size();
+    }
+    png_detail::Output out;
+
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &out, png_detail::error, png_detail::warning);
+    if (!png) atomic_file_detail::fail(path, "libpng: out of memory");
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, info ? &info : nullptr);
+        atomic_file_detail::fail(path, "libpng: " + (out.error.empty() ? std::string("out of memory") : out.error));
+    }
+    png_set_write_fn(png, &out, png_detail::append, png_detail::flush);
+    png_set_IHDR(png, info, png_uint_32(image.width()), png_uint_32(image.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    // zlib level 3 with the Sub filter: a lab picture 5 % larger than level 6 with every filter
+    // tried, in a quarter of the time (10 against 36 ms at 640 × 480).
+    png_set_compression_level(png, 3);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    if (!texts.empty()) png_set_text(png, info, texts.data(), int(texts.size()));
+    png_write_info(png, info);
+    png_write_image(png, rows.data());
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return std::move(out.bytes);
+}
+
+}  // namespace whitted
