@@ -2,6 +2,7 @@
 // refused with file:line:column and the key path.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -221,7 +222,7 @@ TEST_CASE("a bad scene file is refused with file:line:column, the key path and w
     for (int i = 0; i < 40; ++i) deep += "}}";
     CHECK_THAT(error_of(deep + "\n"), Catch::Contains("nests shapes more than 32 deep"));
     CHECK_THAT(error_of("objects:\n  - material: {phong: {}}\n    shape: &s {union: [{sphere: {radius: 1}}, *s]}\n"),
-               Catch::Contains("more than 32 deep") || Catch::Contains("YAML"));
+               Catch::Contains("bad.yaml:3:47: the alias *s is inside the collection it names (a cycle)"));
 }
 
 TEST_CASE("YAML anchors and aliases reuse materials and shapes", "[scene_file]") {
@@ -336,5 +337,158 @@ TEST_CASE("a number below double's smallest reads as zero, one above its largest
     CHECK_THAT(error("1e-400"), Catch::Contains("objects[0].shape.sphere.radius must be greater than 0 (is 0)"));
     CHECK_THAT(error("-1e-400"), Catch::Contains("must be greater than 0 (is -0)"));
     CHECK_THAT(error("1e400"), Catch::Contains("radius must be a finite number"));
-    CHECK(error("1e-300").empty());
+    CHECK(error("1e-3").empty());
+    // 1e-300 is a double, but no float: refused as the float scene would refuse it.
+    CHECK_THAT(error("1e-300"), Catch::Contains("radius cannot be built") || Catch::Contains("shape cannot be built"));
+}
+
+// --- files from strangers: what a file may ask of the reader is bounded ----------------------
+
+namespace {
+
+std::string limit_error(const std::string& text, const scene_file::LoadLimits& limits = {}) {
+    try {
+        scene_file::parse(text, "hostile.yaml", scene_file::detail::include_from_disk, scene_file::detail::data_from_disk, limits);
+    } catch (const scene_file::SceneFileError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+const std::string one_ball = "materials: {m: {phong: {diffuse: 0.5}}}\nobjects:\n  - {material: m, shape: {sphere: {radius: 1}}}\n";
+
+}  // namespace
+
+TEST_CASE("aliases that would expand a file past the limit are refused while it is parsed, before any of it is read", "[scene_file][limits]") {
+    // Seven levels of ten aliases each: 10^7 spheres if expanded, from under a kilobyte.
+    std::string laughs = "materials: {m: {phong: {}}}\nobjects:\n  - {material: m, shape: &s0 {sphere: {radius: 1}}}\n";
+    for (int level = 1; level <= 7; ++level) {
+        std::string operands;
+        for (int i = 0; i < 10; ++i) operands += (i ? ", *s" : "*s") + std::to_string(level - 1);
+        laughs += "  - {material: m, shape: &s" + std::to_string(level) + " {union: [" + operands + "]}}\n";
+    }
+    REQUIRE(laughs.size() < 1000);
+    const auto start = std::chrono::steady_clock::now();
+    CHECK_THAT(limit_error(laughs), Catch::Contains("hostile.yaml:") &&
+                                        Catch::Contains("aliases expand the document by more than 1000000 nodes (the scene-file limit 'alias_nodes')"));
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));  // a bound on the work, not a benchmark
+    // Within the limit an alias is the node it names; a lower limit refuses the same file.
+    const std::string reused = "materials: {m: {phong: {}}}\nobjects:\n  - &o {material: m, shape: {sphere: {radius: 1}}}\n  - *o\n  - *o\n";
+    CHECK(limit_error(reused).empty());
+    scene_file::LoadLimits tight;
+    tight.alias_nodes = 10;
+    CHECK_THAT(limit_error(reused, tight), Catch::Contains("hostile.yaml:5:5: aliases expand the document by more than 10 nodes"));
+    // An alias inside the collection it names would be a tree without end.
+    CHECK_THAT(limit_error("objects:\n  - &c {material: m, shape: {union: [*c, *c]}}\n"),
+               Catch::Contains("hostile.yaml:2:38: the alias *c is inside the collection it names (a cycle)"));
+}
+
+TEST_CASE("nesting deeper than the limit is refused where it crosses it", "[scene_file][limits]") {
+    const std::string deep = "objects: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
+    CHECK_THAT(limit_error(deep), Catch::Contains("hostile.yaml:1:137: nests collections more than 128 deep (the scene-file limit 'depth')"));
+    std::string map = "objects:\n";
+    for (int i = 0; i < 200; ++i) map += std::string(std::size_t(i), ' ') + "a:\n";
+    CHECK_THAT(limit_error(map), Catch::Contains("more than 128 deep"));
+    scene_file::LoadLimits shallower;
+    shallower.depth = 20;
+    CHECK_THAT(limit_error(deep, shallower), Catch::Contains("hostile.yaml:1:29: nests collections more than 20 deep"));
+}
+
+TEST_CASE("objects, lights and knots beyond their limits are refused at the first one too many", "[scene_file][limits]") {
+    std::string lights = "materials: {m: {phong: {}}}\nlights:\n  - &l {position: [0, 0, 5]}\n";
+    for (int i = 0; i < 1000; ++i) lights += "  - *l\n";
+    lights += "objects:\n  - {material: m, shape: {sphere: {radius: 1}}}\n";
+    CHECK_THAT(limit_error(lights), Catch::Contains("lights[1000] makes more than 1000 lights (the scene-file limit 'lights')"));
+    scene_file::LoadLimits more;
+    more.lights = 1001;
+    CHECK(limit_error(lights, more).empty());
+    scene_file::LoadLimits two;
+    two.objects = 2;
+    const std::string three = one_ball + "  - {material: m, shape: {sphere: {radius: 2}}}\n  - {material: m, shape: {sphere: {radius: 3}}}\n";
+    CHECK_THAT(limit_error(three, two), Catch::Contains("hostile.yaml:5:5: objects[2] makes more than 2 objects (the scene-file limit 'objects')"));
+    std::string knots = "objects:\n  - {shape: {sphere: {radius: 1}}, material: {marble: {map: [";
+    for (int i = 0; i < 1025; ++i) knots += (i ? ", " : "") + std::string("{at: ") + std::to_string(i) + ", material: {phong: {}}}";
+    knots += "]}}}\n";
+    CHECK_THAT(limit_error(knots), Catch::Contains("map has more than 1024 knots (the scene-file limit 'knots')"));
+}
+
+TEST_CASE("a scene file larger than the limit, or not a regular file, is refused before it is read", "[scene_file][limits]") {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("whitted-limits-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "ball.yaml") << one_ball;
+    scene_file::LoadLimits small;
+    small.file_bytes = 50;
+    CHECK_THROWS_WITH(scene_file::load(dir / "ball.yaml", small),
+                      Catch::Contains("ball.yaml: has " + std::to_string(one_ball.size()) + " bytes, more than 50 bytes (the scene-file limit 'file_bytes')"));
+    CHECK(scene_file::load(dir / "ball.yaml").scene.objects.size() == 1);
+    // An included file counts on its own.
+    std::ofstream(dir / "includes.yaml") << "include: ball.yaml\n";
+    CHECK_THROWS_WITH(scene_file::load(dir / "includes.yaml", small), Catch::Contains("include 'ball.yaml'") || Catch::Contains("more than 50 bytes"));
+    if (std::filesystem::exists("/dev/zero")) {
+        std::filesystem::create_symlink("/dev/zero", dir / "zero.yaml");
+        CHECK_THROWS_WITH(scene_file::load(dir / "zero.yaml"), Catch::Contains("zero.yaml: is not a regular file"));
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("values are checked in the precision the scene is built in: what float cannot hold is refused at its key", "[scene_file][limits]") {
+    const std::string head = "materials: {m: {phong: {}}}\nobjects:\n  - {material: m, shape: ";
+    CHECK_THAT(limit_error(head + "{sphere: {radius: 1e-300}}}\n"),
+               Catch::Contains("hostile.yaml:3:26: objects[0].shape cannot be built: whitted::Sphere: radius must be positive and finite"));
+    CHECK_THAT(limit_error(head + "{plane: {normal: [1e-40, 0, 1e-40]}}}\n"), Catch::Contains("objects[0].shape cannot be built: whitted::Plane"));
+    CHECK_THAT(limit_error(head + "{transform: {scale: 1e12, shape: {transform: {scale: 1e12, shape: {sphere: {radius: 1}}}}}}}\n"),
+               Catch::Contains("objects[0].shape cannot be built"));
+    CHECK_THAT(limit_error("camera: {from: [1e-30, 0, 0], to: [0, 0, 0]}\n" + one_ball),
+               Catch::Contains("hostile.yaml:1:9: camera cannot be built: whitted::Camera"));
+    // A solid the CSG tree cannot hold is refused at its shape, not by the core when it is built.
+    std::string spheres;
+    for (int i = 0; i < 33; ++i) spheres += (i ? ", " : "") + std::string("{sphere: {centre: [") + std::to_string(i) + ", 0, 0], radius: 0.4}}";
+    CHECK_THAT(limit_error(head + "{union: [" + spheres + "]}}\n"),
+               Catch::Contains("objects[0].shape cannot be built: whitted::CsgTree: the solid could cross a line more than 32 times"));
+}
+
+TEST_CASE("a flat list of CSG operands is as deep as its logarithm, and hits where the operation's definition says", "[scene_file][csg]") {
+    // 40 balls along x, intersected as one flat list.
+    std::string flat;
+    for (int i = 0; i < 40; ++i)
+        flat += (i ? ", " : "") + std::string("{sphere: {centre: [") + std::to_string(0.01 * i) + ", 0, 0], radius: " + std::to_string(1 + 0.01 * i) + "}}";
+    const SceneDescription balanced = scene_file::parse("materials: {m: {phong: {}}}\nobjects:\n  - {material: m, shape: {intersection: [" + flat + "]}}\n").scene;
+    const auto tree = DescribedSceneBuilder<double, true>::compiled_shape(balanced.objects.at(0).shape);
+    const auto& csg = std::get<CsgTree<double>>(tree);
+    CHECK(csg.depth() <= 7);  // 40 leaves: ceil(log2 40) + 1
+    // Every ray's hit is the one the intersection's definition gives: the largest entry and the
+    // smallest exit over the balls, from an independent computation.
+    std::uint64_t state = 3;
+    const auto uniform = [&](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+    };
+    int hits = 0;
+    for (int n = 0; n < 2000; ++n) {
+        const Vec3<double> origin{uniform(-5, 5), uniform(-5, 5), -8};
+        const Vec3<double> direction = normalize(Vec3<double>{0, 0, 0} - origin + Vec3<double>{uniform(-0.5, 0.5), uniform(-0.5, 0.5), 0});
+        double enter = 0, leave = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 40; ++i) {
+            const Vec3<double> c{0.01 * i, 0, 0};
+            const double r = 1 + 0.01 * i;
+            const Vec3<double> oc = origin - c;
+            const double b = dot(oc, direction), disc = b * b - (dot(oc, oc) - r * r);
+            if (disc < 0) {
+                leave = -1;
+                break;
+            }
+            enter = std::max(enter, -b - std::sqrt(disc));
+            leave = std::min(leave, -b + std::sqrt(disc));
+        }
+        const ShapeHit<double> hit = csg.intersect(Ray<double>{origin, direction}, std::numeric_limits<double>::infinity());
+        if (enter < leave) {
+            REQUIRE(hit.hit());
+            CHECK(hit.t == Approx(enter).epsilon(1e-9));
+            ++hits;
+        } else {
+            CHECK_FALSE(hit.hit());
+        }
+    }
+    CHECK(hits > 200);
 }

@@ -122,6 +122,21 @@ inline void add_setting_flags(CLI::App& app, Settings& s) {
     }
 }
 
+/// Sets the limit `NAME=N` names; an empty string if it did, else what is wrong.
+inline std::string set_scene_limit(std::string_view text, scene_file::LoadLimits& limits) {
+    std::string names;
+    for (const auto& e : scene_file::LoadLimits::entries) names += (names.empty() ? "" : ", ") + std::string(e.name);
+    const std::size_t eq = text.find('=');
+    if (eq == std::string_view::npos) return "'" + std::string(text.substr(0, 64)) + "' is not NAME=N (names: " + names + ")";
+    const std::string_view name = text.substr(0, eq), number = text.substr(eq + 1);
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (ec != std::errc{} || end != number.data() + number.size() || number.empty())
+        return "'" + std::string(number.substr(0, 64)) + "' is not a whole number";
+    if (!limits.set(name, value)) return "'" + std::string(name.substr(0, 64)) + "' names no limit (names: " + names + ")";
+    return "";
+}
+
 /// The shared flags, writing into `o`; the defaults shown are o's values now.
 inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     Settings& s = o.settings;
@@ -145,6 +160,17 @@ inline void add_common_flags(CLI::App& app, CommonOptions& o) {
         ->check(finite_number);
     app.add_option_function<double>("--distance", [&o](double v) { o.distance = v; }, "camera distance to the target")
         ->check(finite_number);
+    // Read before the others with the scene file (read_scene_file); here for --help and checking.
+    std::string limits_help = "raise or lower a limit of what a scene file may ask (repeatable):";
+    for (const auto& e : scene_file::LoadLimits::entries)
+        limits_help += " " + std::string(e.name) + " (" + std::string(e.what) + ", default " +
+                       std::to_string(scene_file::LoadLimits{}.*e.value) + ")";
+    app.add_option_function<std::vector<std::string>>("--scene-limit", [](const std::vector<std::string>&) {}, limits_help)
+        ->type_name("NAME=N")
+        ->check([](const std::string& v) {
+            scene_file::LoadLimits probe;
+            return set_scene_limit(v, probe);
+        });
 }
 
 /// The scene list, for a help text's footer.
@@ -168,15 +194,24 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
         const std::string_view arg = argv[i];
         if (arg == "--scene" && i + 1 < argc) name = argv[++i];
         else if (arg.substr(0, 8) == "--scene=") name = std::string(arg.substr(8));
+        else if ((arg == "--scene-limit" && i + 1 < argc) || arg.substr(0, 14) == "--scene-limit=") {
+            const std::string_view limit = arg == "--scene-limit" ? std::string_view(argv[++i]) : arg.substr(14);
+            if (const std::string problem = set_scene_limit(limit, o.scene_limits); !problem.empty())
+                throw UsageError("--scene-limit: " + problem);
+        }
     }
     if (name.empty() || !(name.ends_with(".yaml") || name.ends_with(".yml"))) return;
     try {
-        o.scene_text = scene_file::detail::read_text(name);
-        scene_file::LoadedScene loaded = scene_file::parse(o.scene_text, name);
+        o.scene_text = scene_file::detail::read_text(name, o.scene_limits.file_bytes);
+        scene_file::LoadedScene loaded =
+            scene_file::parse(o.scene_text, name, scene_file::detail::includes_from_disk(o.scene_limits.file_bytes),
+                              scene_file::detail::data_from_disk, o.scene_limits);
         if (loaded.has_settings) o.settings = loaded.settings_over(o.settings);
         o.described = std::make_shared<const SceneDescription>(std::move(loaded.scene));
     } catch (const scene_file::SceneFileError& e) {
-        throw UsageError(e.what());
+        const std::string message = e.what();
+        const bool limit = message.find("(the scene-file limit '") != std::string::npos;
+        throw UsageError(limit ? message + "; --scene-limit NAME=N changes it" : message);
     } catch (const std::invalid_argument& e) {
         throw UsageError(name + ": " + e.what());
     }

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include <whitted/render/image.hpp>
+#include <whitted/scene_file/scene_file.hpp>
 #include <whitted/render/settings.hpp>
 
 #include "scenes/scene_source.hpp"
@@ -59,6 +60,8 @@ struct CommonOptions {
     std::shared_ptr<const SceneDescription> described;
     /// The scene file's text (the file named, not what it includes), for the images' provenance.
     std::string scene_text;
+    /// What a scene file may ask of the reader (--scene-limit NAME=N).
+    scene_file::LoadLimits scene_limits;
 };
 
 #if defined(WHITTED_HAVE_EMBREE)

@@ -388,7 +388,7 @@ bool run(const Options& options) {
         session.present_ms.reserve(std::size_t(*options.frames));
     }
     const auto& list = scenes::lab_scene_list();
-    if (options.common.described) session.watch.emplace(options.common.scene);
+    if (options.common.described) session.watch.emplace(options.common.scene, options.common.scene_limits);
     for (;;) {
         const Next next = scenes::with_scene_builder<T>(session.options.common.scene, session.options.common.described,
                                                         [&](auto build) { return run_scene<T>(window, session, build); });

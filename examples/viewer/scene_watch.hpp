@@ -20,7 +20,9 @@ public:
     /// How often the file's time stamp is looked at (one stat call).
     static constexpr std::chrono::milliseconds poll_interval{200};
 
-    explicit SceneFileWatch(std::filesystem::path path) : path_(std::move(path)) { stamp_ = stamp(); }
+    SceneFileWatch(std::filesystem::path path, const scene_file::LoadLimits& limits) : path_(std::move(path)), limits_(limits) {
+        stamp_ = stamp();
+    }
 
     /// A newly loaded scene when the file changed and loads; null otherwise (unchanged, or an
     /// error, which error() then holds).
@@ -31,7 +33,7 @@ public:
         if (current == stamp_) return nullptr;
         stamp_ = current;
         try {
-            auto loaded = std::make_shared<const SceneDescription>(scene_file::load(path_).scene);
+            auto loaded = std::make_shared<const SceneDescription>(scene_file::load(path_, limits_).scene);
             error_.clear();
             return loaded;
         } catch (const std::exception& e) {  // SceneFileError, or a shape the builder refuses
@@ -60,6 +62,7 @@ private:
     }
 
     std::filesystem::path path_;
+    scene_file::LoadLimits limits_;
     Stamp stamp_;
     std::chrono::steady_clock::time_point last_poll_{};
     std::string error_;

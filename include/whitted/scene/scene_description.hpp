@@ -466,17 +466,25 @@ private:
         case K::unite:
         case K::intersect:
         case K::subtract: {
-            CsgTree<T> result = tree(d.children.at(0), to_world, placed);
-            for (std::size_t i = 1; i < d.children.size(); ++i) {
-                const CsgTree<T> next = tree(d.children[i], to_world, placed);
-                result = d.kind == K::unite ? CsgTree<T>::unite(result, next)
-                         : d.kind == K::intersect ? CsgTree<T>::intersect(result, next)
-                                                  : CsgTree<T>::subtract(result, next);
-            }
-            return result;
+            // A list of operands is combined as a balanced tree, in order, so that its depth grows
+            // with the logarithm of its length: a ∪ b ∪ c ∪ d = (a ∪ b) ∪ (c ∪ d), and
+            // a − b − c − d = a − ((b ∪ c) ∪ d).
+            std::vector<CsgTree<T>> operands;
+            operands.reserve(d.children.size());
+            for (const ShapeDescription& child : d.children) operands.push_back(tree(child, to_world, placed));
+            if (d.kind == K::subtract) return CsgTree<T>::subtract(operands.at(0), balanced(operands, 1, operands.size(), K::unite));
+            return balanced(operands, 0, operands.size(), d.kind);
         }
         }
         throw std::invalid_argument("whitted: unknown shape kind");
+    }
+
+    /// operands[begin, end) combined by `kind` (unite or intersect) as a balanced tree.
+    static CsgTree<T> balanced(const std::vector<CsgTree<T>>& operands, std::size_t begin, std::size_t end, ShapeDescription::Kind kind) {
+        if (end - begin == 1) return operands.at(begin);
+        const std::size_t middle = begin + (end - begin) / 2;
+        const CsgTree<T> left = balanced(operands, begin, middle, kind), right = balanced(operands, middle, end, kind);
+        return kind == ShapeDescription::Kind::unite ? CsgTree<T>::unite(left, right) : CsgTree<T>::intersect(left, right);
     }
 };
 

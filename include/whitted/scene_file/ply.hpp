@@ -36,6 +36,19 @@ inline constexpr std::string_view ply_name(PlyType t) {
     return names[std::size_t(t)];
 }
 
+namespace ply_detail {
+
+/// 'text' (its first 40 characters), for messages. Built by appending: GCC 12 reports a false
+/// -Wrestrict for a literal + std::string temporary here (GCC bug 105651).
+inline std::string quoted(std::string_view text) {
+    std::string q(1, '\'');
+    q.append(text.substr(0, 40));
+    q += '\'';
+    return q;
+}
+
+}  // namespace ply_detail
+
 class PlyFile {
 public:
     enum class Format : std::uint8_t { ascii, binary_little_endian, binary_big_endian };
@@ -152,7 +165,7 @@ private:
         };
         for (const Alias& a : aliases)
             if (a.name == name) return a.type;
-        fail_header(line, "'" + std::string(name.substr(0, 40)) + "' is not a PLY type (char, uchar, short, ushort, int, uint, float, double)");
+        fail_header(line, ply_detail::quoted(name) + " is not a PLY type (char, uchar, short, ushort, int, uint, float, double)");
     }
 
     void read_header() {
@@ -178,8 +191,8 @@ private:
                 if (w[1] == "ascii") format_ = Format::ascii;
                 else if (w[1] == "binary_little_endian") format_ = Format::binary_little_endian;
                 else if (w[1] == "binary_big_endian") format_ = Format::binary_big_endian;
-                else fail_header(number, "format '" + std::string(w[1].substr(0, 40)) + "' is not ascii, binary_little_endian or binary_big_endian");
-                if (w[2] != "1.0") fail_header(number, "format version '" + std::string(w[2].substr(0, 40)) + "' is not 1.0");
+                else fail_header(number, std::string("format ") + ply_detail::quoted(w[1]) + " is not ascii, binary_little_endian or binary_big_endian");
+                if (w[2] != "1.0") fail_header(number, std::string("format version ") + ply_detail::quoted(w[2]) + " is not 1.0");
                 have_format = true;
             } else if (w[0] == "element") {
                 if (!have_format) fail_header(number, "declares an element before its format");
@@ -189,7 +202,7 @@ private:
                 e.header_line = number;
                 const auto [end, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), e.count);
                 if (ec != std::errc{} || end != w[2].data() + w[2].size())
-                    fail_header(number, "element '" + e.name + "' count '" + std::string(w[2].substr(0, 40)) + "' is not a whole number");
+                    fail_header(number, std::string("element ") + ply_detail::quoted(e.name) + " count " + ply_detail::quoted(w[2]) + " is not a whole number");
                 for (const Element& other : elements_)
                     if (other.name == e.name) fail_header(number, "declares the element '" + e.name + "' twice");
                 elements_.push_back(std::move(e));
@@ -213,7 +226,7 @@ private:
                 if (e.properties.size() >= max_properties) fail_header(number, "element '" + e.name + "' has more than 256 properties");
                 e.properties.push_back(std::move(p));
             } else {
-                fail_header(number, "'" + std::string(w[0].substr(0, 40)) + "' is not a PLY header keyword (format, element, property, comment, end_header)");
+                fail_header(number, ply_detail::quoted(w[0]) + " is not a PLY header keyword (format, element, property, comment, end_header)");
             }
         }
         if (!have_format) fail_header(number, "has no format line");
@@ -369,9 +382,9 @@ private:
                 const std::string_view token = w[next++];
                 double v = 0;
                 if (!detail::decode_decimal(token, v))
-                    fail(what + " '" + std::string(token.substr(0, 40)) + "' is not a number");
+                    fail(what + " " + ply_detail::quoted(token) + " is not a number");
                 if (ply_is_integer(t) && (v != std::floor(v) || v < min_of(t) || v > max_of(t)))
-                    fail(what + " '" + std::string(token.substr(0, 40)) + "' is not a " + std::string(ply_name(t)));
+                    fail(what + " " + ply_detail::quoted(token) + " is not a " + std::string(ply_name(t)));
                 return v;
             };
             for (std::size_t p = 0; p < e.properties.size(); ++p) {

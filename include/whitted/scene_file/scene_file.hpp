@@ -77,6 +77,45 @@ struct DataFile {
 };
 using DataResolver = std::function<DataFile(const std::string& name, const std::string& from)>;
 
+/// What a scene file may ask of its reader, so that a file from a stranger costs bounded time
+/// and memory: each limit is checked while the file is read (the aliases' expansion while it is
+/// parsed, before any of it is read) and a file beyond one is refused at the place that
+/// crosses it, naming the limit. Programs raise them with --scene-limit NAME=N.
+struct LoadLimits {
+    std::uint64_t file_bytes = std::uint64_t(1) << 30;  ///< a scene file's (and each included file's) size
+    std::uint64_t depth = 128;                          ///< collections nested in the YAML (a 32-deep CSG tree needs about 70)
+    std::uint64_t alias_nodes = 1'000'000;              ///< nodes aliases add, expanded
+    std::uint64_t objects = 50'000'000;                 ///< objects, each sphere of a sphere set one
+    std::uint64_t lights = 1'000;
+    std::uint64_t knots = 1'024;                        ///< of one marble's map
+
+    struct Entry {
+        std::string_view name;
+        std::uint64_t LoadLimits::*value;
+        std::string_view what;
+    };
+    static constexpr Entry entries[] = {
+        {"file_bytes", &LoadLimits::file_bytes, "bytes of a scene file"},
+        {"depth", &LoadLimits::depth, "collections nested in a scene file"},
+        {"alias_nodes", &LoadLimits::alias_nodes, "nodes that aliases add"},
+        {"objects", &LoadLimits::objects, "objects, each sphere of a sphere set one"},
+        {"lights", &LoadLimits::lights, "lights"},
+        {"knots", &LoadLimits::knots, "knots of a marble's map"},
+    };
+    /// Sets the limit called `name`; false if there is none of that name.
+    bool set(std::string_view name, std::uint64_t value) {
+        for (const Entry& e : entries)
+            if (e.name == name) return this->*e.value = value, true;
+        return false;
+    }
+    YamlLimits yaml() const { return {int(std::min<std::uint64_t>(depth, 1u << 20)), alias_nodes}; }
+};
+
+/// "more than N <what> (the scene-file limit 'NAME')".
+inline std::string beyond_limit(std::uint64_t limit, std::string_view what, std::string_view name) {
+    return "more than " + std::to_string(limit) + " " + std::string(what) + " (the scene-file limit '" + std::string(name) + "')";
+}
+
 /// Includes nest at most this deep (a file that includes itself is refused before that).
 inline constexpr int max_include_depth = 8;
 
@@ -85,12 +124,15 @@ inline constexpr int max_shape_depth = 32;
 
 namespace detail {
 
-inline std::string read_text(const std::filesystem::path& path) {
+inline std::string read_text(const std::filesystem::path& path, std::uint64_t max_bytes = LoadLimits{}.file_bytes) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw SceneFileError(path.string(), 0, 0, "no such scene file");
     if (std::filesystem::is_directory(path, ec)) throw SceneFileError(path.string(), 0, 0, "is a directory, not a scene file");
     // A device or a pipe could be read for ever.
     if (!std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path.string(), 0, 0, "is not a regular file");
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes)
+        throw SceneFileError(path.string(), 0, 0, "has " + std::to_string(size) + " bytes, " + beyond_limit(max_bytes, "bytes", "file_bytes"));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneFileError(path.string(), 0, 0, "cannot be read");
     std::ostringstream text;
@@ -99,10 +141,16 @@ inline std::string read_text(const std::filesystem::path& path) {
     return text.str();
 }
 
-/// Files on disk, a name relative to the directory of the file that includes it.
+/// Files on disk, a name relative to the directory of the file that includes it, each at most
+/// `max_bytes` long.
+inline IncludeResolver includes_from_disk(std::uint64_t max_bytes) {
+    return [max_bytes](const std::string& name, const std::string& from) {
+        const std::filesystem::path path = std::filesystem::path(from).parent_path() / name;
+        return IncludedFile{path.lexically_normal().string(), read_text(path, max_bytes)};
+    };
+}
 inline IncludedFile include_from_disk(const std::string& name, const std::string& from) {
-    const std::filesystem::path path = std::filesystem::path(from).parent_path() / name;
-    return {path.lexically_normal().string(), read_text(path)};
+    return includes_from_disk(LoadLimits{}.file_bytes)(name, from);
 }
 
 /// Data files on disk, a name relative to the directory of the scene file that names it;
@@ -118,8 +166,8 @@ inline DataFile data_from_disk(const std::string& name, const std::string& from)
 
 class Reader {
 public:
-    Reader(std::string file, IncludeResolver resolve, DataResolver data)
-        : resolve_(std::move(resolve)), data_(std::move(data)) {
+    Reader(std::string file, IncludeResolver resolve, DataResolver data, const LoadLimits& limits)
+        : resolve_(std::move(resolve)), data_(std::move(data)), limits_(limits) {
         files_.push_back(std::move(file));
     }
 
@@ -148,12 +196,16 @@ private:
         SceneDescription& s = out.scene;
         if (root.has("background")) s.background = root["background"].colour();
         if (root.has("ambient_light")) s.ambient_light = root["ambient_light"].colour();
-        if (root.has("camera")) s.camera = camera(root["camera"]);
+        if (root.has("camera")) {
+            s.camera = camera(root["camera"]);
+            builds(root["camera"], s.camera);
+        }
         if (root.has("lights")) {
             const Value lights = root["lights"];
             lights.expect_sequence();
             for (std::size_t i = 0; i < lights.size(); ++i) {
                 const Value l = lights.at(i);
+                if (s.lights.size() >= limits_.lights) l.fail("makes " + beyond_limit(limits_.lights, "lights", "lights"));
                 l.expect_keys({"position", "colour"});
                 s.lights.push_back({l.required("position").vec3(-coordinate_limit, coordinate_limit),
                                     l.has("colour") ? l["colour"].colour() : Rgb<double>(1)});
@@ -184,8 +236,17 @@ private:
             s.objects.reserve(s.objects.size() + objects.size());
             for (std::size_t i = 0; i < objects.size(); ++i) {
                 const Value entry = objects.at(i);
-                if (entry.has("spheres")) s.sphere_sets.push_back(sphere_set(entry, s.materials, file));
-                else s.objects.push_back(object(entry, s.materials));
+                if (object_count_ >= limits_.objects) entry.fail("makes " + beyond_limit(limits_.objects, "objects", "objects"));
+                if (entry.has("spheres")) {
+                    s.sphere_sets.push_back(sphere_set(entry, s.materials, file));
+                    object_count_ += s.sphere_sets.back().size();
+                    if (object_count_ > limits_.objects)
+                        entry.fail("brings the scene to " + std::to_string(object_count_) + " objects, " +
+                                   beyond_limit(limits_.objects, "objects", "objects"));
+                } else {
+                    s.objects.push_back(object(entry, s.materials));
+                    ++object_count_;
+                }
             }
         }
         if (root.has("settings")) {
@@ -207,9 +268,11 @@ private:
         if (std::find(including_.begin(), including_.end(), included.file) != including_.end())
             v.fail("'" + name + "' includes the file that includes it");
         const std::string& file = files_.emplace_back(included.file);
+        if (included.text.size() > limits_.file_bytes)
+            v.fail("'" + name + "' has " + std::to_string(included.text.size()) + " bytes, " + beyond_limit(limits_.file_bytes, "bytes", "file_bytes"));
         auto& doc = *documents_.emplace_back(std::make_unique<YamlDocument>());
         try {
-            doc = YamlDocument::parse(included.text);
+            doc = YamlDocument::parse(included.text, limits_.yaml());
         } catch (const YamlSyntaxError& e) {
             throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
         }
@@ -258,6 +321,27 @@ private:
         if (c.has("distance")) rig.distance = c["distance"].number_above(0, coordinate_limit);
         check_up(rig);
         return rig;
+    }
+
+    /// The shape must build in float and in double, as a scene will build it: a value that
+    /// passes the checks above in double may not in float (a radius of 1e-300), and a CSG solid
+    /// must fit the tree's limits. The core's reason becomes the error at the shape.
+    static void builds(const Value& at, const ShapeDescription& shape) {
+        try {
+            (void)DescribedSceneBuilder<float, true>::compiled_shape(shape);
+            (void)DescribedSceneBuilder<double, true>::compiled_shape(shape);
+        } catch (const std::invalid_argument& e) {
+            at.fail(std::string("cannot be built: ") + e.what());
+        }
+    }
+    /// The camera, likewise, in float and in double.
+    static void builds(const Value& at, const OrbitRig<double>& rig) {
+        try {
+            (void)rig_cast<float>(rig).camera(1.0f);
+            (void)rig.camera(1.0);
+        } catch (const std::invalid_argument& e) {
+            at.fail(std::string("cannot be built: ") + e.what());
+        }
     }
 
     static LightingProperties<double> phong(const Value& v, bool glass) {
@@ -331,6 +415,7 @@ private:
         const Value map = v.required("map");
         map.expect_sequence();
         if (map.size() == 0) map.fail("needs at least one knot");
+        if (map.size() > limits_.knots) map.fail("has " + beyond_limit(limits_.knots, "knots", "knots"));
         for (std::size_t i = 0; i < map.size(); ++i) {
             const Value knot = map.at(i);
             knot.expect_keys({"at", "material"});
@@ -367,6 +452,7 @@ private:
         ObjectDescription o;
         o.name = v.has("name") ? v["name"].string() : "object " + v.path().substr(v.path().find('['));
         o.shape = shape(v.required("shape"), 0);
+        builds(v["shape"], o.shape);
         o.material = material_of(v.required("material"), o.name, materials);
         if (v.has("motion")) o.motion = motion(v["motion"]);
         return o;
@@ -598,10 +684,12 @@ private:
 
     IncludeResolver resolve_;
     DataResolver data_;
+    LoadLimits limits_;
     std::deque<std::string> files_;  ///< every file read, for the messages of its Values
     std::vector<std::unique_ptr<YamlDocument>> documents_;  ///< the included files, alive while read
     std::vector<std::string> including_;  ///< the chain of includes being read
     std::map<std::string, std::size_t> names_;
+    std::uint64_t object_count_ = 0;
     std::vector<Value> pending_;
     std::set<std::size_t> resolving_;
 };
@@ -613,20 +701,25 @@ private:
 /// directory).
 inline LoadedScene parse(const std::string& text, const std::string& file = "<scene>",
                          const IncludeResolver& resolve = detail::include_from_disk,
-                         const DataResolver& data = detail::data_from_disk) {
+                         const DataResolver& data = detail::data_from_disk, const LoadLimits& limits = {}) {
+    if (text.size() > limits.file_bytes)
+        throw SceneFileError(file, 0, 0, "has " + std::to_string(text.size()) + " bytes, " + beyond_limit(limits.file_bytes, "bytes", "file_bytes"));
     YamlDocument doc;
     try {
-        doc = YamlDocument::parse(text);
+        doc = YamlDocument::parse(text, limits.yaml());
     } catch (const YamlSyntaxError& e) {
         throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
     }
-    LoadedScene loaded = detail::Reader(file, resolve, data).read(doc);
+    LoadedScene loaded = detail::Reader(file, resolve, data, limits).read(doc);
     loaded.settings.validate();
     return loaded;
 }
 
-/// Reads a scene file.
-inline LoadedScene load(const std::filesystem::path& path) { return parse(detail::read_text(path), path.string()); }
+/// Reads a scene file, and the files it includes, within `limits`.
+inline LoadedScene load(const std::filesystem::path& path, const LoadLimits& limits = {}) {
+    return parse(detail::read_text(path, limits.file_bytes), path.string(), detail::includes_from_disk(limits.file_bytes),
+                 detail::data_from_disk, limits);
+}
 
 /// Whether a --scene argument names a file rather than a built-in scene.
 inline bool is_scene_file_name(std::string_view name) {

@@ -4,8 +4,12 @@
 // in one index array, so a file of 100 000 objects costs a few allocations, not millions; libyaml
 // itself reads about 30 MB/s here, seven times yaml-cpp's (docs/scene-format.md).
 //
-// Anchors and aliases work as YAML gives them: an alias is the anchored node itself (a tree that
-// an alias makes cyclic is the reader's to refuse). Marks are 1-based lines and columns.
+// Anchors and aliases work as YAML gives them: an alias is the anchored node itself. What aliases
+// could make a reader do is bounded while the document is parsed, before any of it is read: the
+// nodes the aliases add when expanded are counted without expanding them (each anchored node
+// knows its expanded size), an alias inside the collection it names (a cycle) is refused, and
+// so is nesting deeper than a limit (libyaml's cost grows with the square of the depth). Marks
+// are 1-based lines and columns.
 
 #include <yaml.h>
 
@@ -30,6 +34,12 @@ struct YamlSyntaxError : std::runtime_error {
     Mark mark;
 };
 
+/// What a document may ask of its reader (YamlDocument::parse).
+struct YamlLimits {
+    int depth = 128;                          ///< collections inside collections
+    std::uint64_t alias_nodes = 1'000'000;    ///< nodes that aliases add to the document, expanded
+};
+
 class YamlDocument {
 public:
     enum class Kind : std::uint8_t { null, scalar, sequence, map };
@@ -42,10 +52,11 @@ public:
         std::uint32_t first = 0, count = 0;  ///< scalar: text_ range; collections: items_ range (maps: key, value, …)
     };
 
-    /// Parses the first document of `text`; throws YamlSyntaxError.
-    static YamlDocument parse(std::string_view text) {
+    /// Parses the first document of `text`; throws YamlSyntaxError, also for a document beyond
+    /// `limits` (the message names the limit).
+    static YamlDocument parse(std::string_view text, const YamlLimits& limits = {}) {
         YamlDocument d;
-        d.read(text);
+        d.read(text, limits);
         return d;
     }
 
@@ -70,9 +81,14 @@ private:
     struct Open {
         Index node;
         std::size_t children_start;  ///< where this collection's children begin on the stack
+        std::uint64_t expanded_before;  ///< the document's expanded node count when it began
+    };
+    struct Anchor {
+        Index node;
+        std::uint64_t expanded;  ///< the nodes it stands for, aliases in it expanded; 0: still open
     };
 
-    void read(std::string_view text) {
+    void read(std::string_view text, const YamlLimits& limits) {
         yaml_parser_t parser;
         if (!yaml_parser_initialize(&parser)) throw std::runtime_error("libyaml: out of memory");
         yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());
@@ -82,7 +98,9 @@ private:
         } guard{&parser};
         std::vector<Open> open;
         std::vector<Index> children;
-        std::map<std::string, Index, std::less<>> anchors;
+        std::vector<std::string> open_anchors;  ///< the anchor of each open collection ("" for none)
+        std::map<std::string, Anchor, std::less<>> anchors;
+        std::uint64_t nodes = 0, expanded = 0;  ///< the document's nodes, and with its aliases expanded
         int documents = 0;
         for (bool done = false; !done;) {
             yaml_event_t event;
@@ -99,10 +117,22 @@ private:
             auto add = [&](Node n, const yaml_char_t* anchor) {
                 const Index i = Index(nodes_.size());
                 nodes_.push_back(n);
-                if (anchor) anchors[reinterpret_cast<const char*>(anchor)] = i;
+                ++nodes;
+                ++expanded;
+                const bool collection = n.kind == Kind::sequence || n.kind == Kind::map;
+                // A scalar's expanded size is 1; a collection's is known when it ends.
+                if (anchor) anchors[reinterpret_cast<const char*>(anchor)] = {i, collection ? 0u : 1u};
                 if (open.empty()) root_ = i;
                 else children.push_back(i);
                 return i;
+            };
+            auto open_collection = [&](Kind kind, const yaml_char_t* anchor) {
+                if (int(open.size()) >= limits.depth)
+                    throw YamlSyntaxError("nests collections more than " + std::to_string(limits.depth) +
+                                              " deep (the scene-file limit 'depth')", mark);
+                const std::uint64_t before = expanded;
+                open.push_back({add({kind, mark, 0, 0}, anchor), children.size(), before});
+                open_anchors.emplace_back(anchor ? reinterpret_cast<const char*>(anchor) : "");
             };
             switch (event.type) {
             case YAML_DOCUMENT_START_EVENT:
@@ -122,20 +152,27 @@ private:
             case YAML_ALIAS_EVENT: {
                 const auto it = anchors.find(reinterpret_cast<const char*>(event.data.alias.anchor));
                 if (it == anchors.end()) throw YamlSyntaxError("YAML syntax error: an alias names no anchor defined before it", mark);
-                if (open.empty()) root_ = it->second;
-                else children.push_back(it->second);
+                if (it->second.expanded == 0)
+                    throw YamlSyntaxError("the alias *" + it->first.substr(0, 64) + " is inside the collection it names (a cycle)", mark);
+                expanded += it->second.expanded;
+                if (expanded - nodes > limits.alias_nodes)
+                    throw YamlSyntaxError("aliases expand the document by more than " + std::to_string(limits.alias_nodes) +
+                                              " nodes (the scene-file limit 'alias_nodes')", mark);
+                if (open.empty()) root_ = it->second.node;
+                else children.push_back(it->second.node);
                 break;
             }
-            case YAML_SEQUENCE_START_EVENT:
-                open.push_back({add({Kind::sequence, mark, 0, 0}, event.data.sequence_start.anchor), children.size()});
-                break;
-            case YAML_MAPPING_START_EVENT:
-                open.push_back({add({Kind::map, mark, 0, 0}, event.data.mapping_start.anchor), children.size()});
-                break;
+            case YAML_SEQUENCE_START_EVENT: open_collection(Kind::sequence, event.data.sequence_start.anchor); break;
+            case YAML_MAPPING_START_EVENT: open_collection(Kind::map, event.data.mapping_start.anchor); break;
             case YAML_SEQUENCE_END_EVENT:
             case YAML_MAPPING_END_EVENT: {
                 const Open o = open.back();
                 open.pop_back();
+                if (!open_anchors.back().empty()) {  // unless a later node took the name over
+                    Anchor& a = anchors[open_anchors.back()];
+                    if (a.node == o.node) a.expanded = expanded - o.expanded_before;
+                }
+                open_anchors.pop_back();
                 if (event.type == YAML_MAPPING_END_EVENT) refuse_repeated_keys(children, o.children_start);
                 // Children were added after the collection: its node is still where it was.
                 nodes_[o.node].first = std::uint32_t(items_.size());
