@@ -64,7 +64,8 @@ std::string ply_file(const std::string& format, const std::vector<Column>& colum
             if (format == "ascii") {
                 char number[64];
                 std::snprintf(number, sizeof number, "%.17g", columns[k].values[r]);
-                out += (k ? " " : "") + std::string(number);
+                if (k) out += ' ';
+                out += number;
             } else {
                 put(out, columns[k].type, columns[k].values[r], format == "binary_big_endian");
             }

@@ -364,7 +364,10 @@ TEST_CASE("aliases that would expand a file past the limit are refused while it 
     std::string laughs = "materials: {m: {phong: {}}}\nobjects:\n  - {material: m, shape: &s0 {sphere: {radius: 1}}}\n";
     for (int level = 1; level <= 7; ++level) {
         std::string operands;
-        for (int i = 0; i < 10; ++i) operands += (i ? ", *s" : "*s") + std::to_string(level - 1);
+        for (int i = 0; i < 10; ++i) {
+            operands += i ? ", *s" : "*s";
+            operands += std::to_string(level - 1);
+        }
         laughs += "  - {material: m, shape: &s" + std::to_string(level) + " {union: [" + operands + "]}}\n";
     }
     REQUIRE(laughs.size() < 1000);
@@ -407,7 +410,10 @@ TEST_CASE("objects, lights and knots beyond their limits are refused at the firs
     const std::string three = one_ball + "  - {material: m, shape: {sphere: {radius: 2}}}\n  - {material: m, shape: {sphere: {radius: 3}}}\n";
     CHECK_THAT(limit_error(three, two), Catch::Contains("hostile.yaml:5:5: objects[2] makes more than 2 objects (the scene-file limit 'objects')"));
     std::string knots = "objects:\n  - {shape: {sphere: {radius: 1}}, material: {marble: {map: [";
-    for (int i = 0; i < 1025; ++i) knots += (i ? ", " : "") + std::string("{at: ") + std::to_string(i) + ", material: {phong: {}}}";
+    for (int i = 0; i < 1025; ++i) {
+        knots += i ? ", {at: " : "{at: ";
+        knots += std::to_string(i) + ", material: {phong: {}}}";
+    }
     knots += "]}}}\n";
     CHECK_THAT(limit_error(knots), Catch::Contains("map has more than 1024 knots (the scene-file limit 'knots')"));
 }
@@ -443,7 +449,10 @@ TEST_CASE("values are checked in the precision the scene is built in: what float
                Catch::Contains("hostile.yaml:1:9: camera cannot be built: whitted::Camera"));
     // A solid the CSG tree cannot hold is refused at its shape, not by the core when it is built.
     std::string spheres;
-    for (int i = 0; i < 33; ++i) spheres += (i ? ", " : "") + std::string("{sphere: {centre: [") + std::to_string(i) + ", 0, 0], radius: 0.4}}";
+    for (int i = 0; i < 33; ++i) {
+        spheres += i ? ", {sphere: {centre: [" : "{sphere: {centre: [";
+        spheres += std::to_string(i) + ", 0, 0], radius: 0.4}}";
+    }
     CHECK_THAT(limit_error(head + "{union: [" + spheres + "]}}\n"),
                Catch::Contains("objects[0].shape cannot be built: whitted::CsgTree: the solid could cross a line more than 32 times"));
 }
@@ -451,8 +460,10 @@ TEST_CASE("values are checked in the precision the scene is built in: what float
 TEST_CASE("a flat list of CSG operands is as deep as its logarithm, and hits where the operation's definition says", "[scene_file][csg]") {
     // 40 balls along x, intersected as one flat list.
     std::string flat;
-    for (int i = 0; i < 40; ++i)
-        flat += (i ? ", " : "") + std::string("{sphere: {centre: [") + std::to_string(0.01 * i) + ", 0, 0], radius: " + std::to_string(1 + 0.01 * i) + "}}";
+    for (int i = 0; i < 40; ++i) {
+        flat += i ? ", {sphere: {centre: [" : "{sphere: {centre: [";
+        flat += std::to_string(0.01 * i) + ", 0, 0], radius: " + std::to_string(1 + 0.01 * i) + "}}";
+    }
     const SceneDescription balanced = scene_file::parse("materials: {m: {phong: {}}}\nobjects:\n  - {material: m, shape: {intersection: [" + flat + "]}}\n").scene;
     const auto tree = DescribedSceneBuilder<double, true>::compiled_shape(balanced.objects.at(0).shape);
     const auto& csg = std::get<CsgTree<double>>(tree);

@@ -39,13 +39,43 @@ inline void flush(png_structp) {}
 }
 inline void warning(png_structp, png_const_charp) {}
 
+/// The libpng calls, alone in a function with no C++ object of its own: libpng's error handler
+/// longjmps to the setjmp here, and nothing it skips needs destroying. False on an error (its
+/// message in out->error).
+inline bool write(Output* out, png_uint_32 width, png_uint_32 height, png_bytep* rows, png_text* texts, int text_count) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, out, error, warning);
+    if (!png) return false;
+    png_infop info = png_create_info_struct(png);
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        return false;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return false;
+    }
+    png_set_write_fn(png, out, append, flush);
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    // zlib level 3 with the Sub filter: a lab picture 5 % larger than level 6 with every filter
+    // tried, in a quarter of the time (10 against 36 ms at 640 × 480).
+    png_set_compression_level(png, 3);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    if (text_count > 0) png_set_text(png, info, texts, text_count);
+    png_write_info(png, info);
+    png_write_image(png, rows);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
 }  // namespace png_detail
 
 /// The PNG file's bytes for `image` (sRGB-encoded from its linear values). Throws IoError
 /// naming `path` (the file it will be written to).
 inline std::vector<std::byte> encode_png(const Image& image, const std::filesystem::path& path, const Provenance* provenance = nullptr) {
     if (image.width() <= 0 || image.height() <= 0) atomic_file_detail::fail(path, "the image is empty");
-    // Everything that owns memory exists before the setjmp below, so a longjmp skips no destructor.
     const std::size_t row_bytes = std::size_t(image.width()) * 3;
     std::vector<std::uint8_t> encoded(row_bytes * std::size_t(image.height()));
     const Image::Pixels& pixels = image.pixels();
@@ -67,27 +97,8 @@ inline std::vector<std::byte> encode_png(const Image& image, const std::filesyst
         texts[i].text_length = attributes[i].second.size();
     }
     png_detail::Output out;
-
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &out, png_detail::error, png_detail::warning);
-    if (!png) atomic_file_detail::fail(path, "libpng: out of memory");
-    png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (!png_detail::write(&out, png_uint_32(image.width()), png_uint_32(image.height()), rows.data(), texts.data(), int(texts.size())))
         atomic_file_detail::fail(path, "libpng: " + (out.error.empty() ? std::string("out of memory") : out.error));
-    }
-    png_set_write_fn(png, &out, png_detail::append, png_detail::flush);
-    png_set_IHDR(png, info, png_uint_32(image.width()), png_uint_32(image.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    // zlib level 3 with the Sub filter: a lab picture 5 % larger than level 6 with every filter
-    // tried, in a quarter of the time (10 against 36 ms at 640 × 480).
-    png_set_compression_level(png, 3);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    if (!texts.empty()) png_set_text(png, info, texts.data(), int(texts.size()));
-    png_write_info(png, info);
-    png_write_image(png, rows.data());
-    png_write_end(png, info);
-    png_destroy_write_struct(&png, &info);
     return std::move(out.bytes);
 }
 
