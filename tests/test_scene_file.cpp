@@ -503,3 +503,13 @@ TEST_CASE("a flat list of CSG operands is as deep as its logarithm, and hits whe
     }
     CHECK(hits > 200);
 }
+
+TEST_CASE("an error is one bounded line, whatever the file quotes back", "[scene_file][limits]") {
+    const std::string huge(10'000'000, '7');
+    const std::string message = limit_error("objects:\n  - {material: m, shape: {sphere: {radius: x" + huge + "}}}\n");
+    CHECK_THAT(message, Catch::StartsWith("hostile.yaml:2:") && Catch::Contains("radius must be a number") && Catch::Contains("characters ...]"));
+    CHECK(message.size() <= 420);
+    const std::string key = limit_error("objects:\n  - {material: m, \"sha\\npe\": {sphere: {radius: 1}}}\n");
+    CHECK(key.find('\n') == std::string::npos);
+    CHECK_THAT(key, Catch::Contains("sha\\npe"));
+}

@@ -25,12 +25,37 @@
 
 namespace whitted::scene_file {
 
+/// A message as one bounded line: control characters (a key with a newline in it) escaped, and
+/// a message longer than `max` characters (a huge value quoted back) cut in its middle.
+inline std::string one_line(std::string_view message, std::size_t max = 400) {
+    std::string out;
+    for (const char c : message) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += "\\t";
+        else if (u < 0x20 || u == 0x7f) {
+            const char hex[] = "0123456789abcdef";
+            out += "\\x";
+            out += hex[u >> 4];
+            out += hex[u & 15];
+        } else out += c;
+    }
+    if (out.size() <= max) return out;
+    const std::size_t head = max / 2, tail = max / 3;  // the place and the path; what is wrong
+    std::size_t cut = head;  // not inside a UTF-8 sequence
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xc0) == 0x80) --cut;
+    std::size_t from = out.size() - tail;
+    while (from < out.size() && (static_cast<unsigned char>(out[from]) & 0xc0) == 0x80) ++from;
+    return out.substr(0, cut) + " [... " + std::to_string(from - cut) + " characters ...] " + out.substr(from);
+}
+
 class SceneFileError : public std::runtime_error {
 public:
     /// line 0: about the file as a whole (it cannot be read).
     SceneFileError(std::string file, int line, int column, const std::string& message)
-        : std::runtime_error(line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message
-                                      : file + ": " + message),
+        : std::runtime_error(one_line(line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message
+                                               : file + ": " + message)),
           file_(std::move(file)), line_(line), column_(column) {}
     const std::string& file() const { return file_; }
     int line() const { return line_; }
