@@ -353,7 +353,9 @@ TEST_CASE("a sphere set renders as the same spheres written as scene-file object
     };
     const Image ply_float = picture(from_ply.scene, std::type_identity<float>{});
     CHECK(same(ply_float, picture(from_yaml.scene, std::type_identity<float>{})) == 0);
+#if !defined(WHITTED_TEST_ONE_SCALAR)  // the sanitizer build instantiates float only
     CHECK(same(picture(from_ply.scene, std::type_identity<double>{}), picture(from_yaml.scene, std::type_identity<double>{})) == 0);
+#endif
     // The spheres are in the picture: it differs from the floor alone.
     const SceneDescription floor_only = [&] {
         SceneDescription d = from_ply.scene;
