@@ -302,13 +302,29 @@ private:
     Model model_;
 };
 
+/// The object type of a sphere set's spheres: a sphere with its own Phong properties, 112 bytes
+/// in float. A build that must instantiate little (WHITTED_ONE_DESCRIBED_SCENE_TYPE, the
+/// sanitizer's test build) gives them the described spheres' type instead, with the same
+/// properties and so the same pictures, and compiles one object type fewer.
+#if defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)
+template <class T, bool Transmissive>
+using SetSphere = Object<Sphere<T>, DescribedMaterial<T, Transmissive>>;
 template <class T, bool Transmissive>
 using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
                                  Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
                                  Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
                                  Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Sphere<T>, SimpleMaterial<T, Transmissive>>>;  // a sphere set's
+                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
+#else
+template <class T, bool Transmissive>
+using SetSphere = Object<Sphere<T>, SimpleMaterial<T, Transmissive>>;
+template <class T, bool Transmissive>
+using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>, SetSphere<T, Transmissive>>;
+#endif
 
 /// The scene a description compiles to, with what it needs to move its objects in time.
 template <class T, bool Transmissive>
@@ -401,7 +417,7 @@ public:
     }
 
 private:
-    using SetSphere = Object<Sphere<T>, SimpleMaterial<T, Transmissive>>;
+    using SetSphere = whitted::SetSphere<T, Transmissive>;
 
     /// Each sphere of a set with its own Phong properties: the set's material with ambient and
     /// diffuse scaled by the sphere's colour.
@@ -418,17 +434,21 @@ private:
                 throw std::invalid_argument("material '" + m.name + "' is transparent but the scene was built opaque");
             if (set.radii.size() != set.size() || (!set.colours.empty() && set.colours.size() != set.size()))
                 throw std::invalid_argument("sphere set '" + set.name + "': its columns differ in length");
-            const LightingProperties<T> uniform = splat<T>(*phong);
             for (std::size_t i = 0; i < set.size(); ++i) {
-                LightingProperties<T> p = uniform;
+                LightingProperties<double> p = *phong;
                 if (!set.colours.empty()) {  // scaled in double, as a file that wrote the product would give it
                     const Rgb<double> c(set.colours[i]);
-                    p.ambient = Rgb<T>(phong->ambient * c);
-                    p.diffuse = Rgb<T>(phong->diffuse * c);
+                    p.ambient = phong->ambient * c;
+                    p.diffuse = phong->diffuse * c;
                 }
-                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), SimpleMaterial<T, Transmissive>(p), set.name});
+                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), set_material(p, set.name), set.name});
             }
         }
+    }
+
+    static typename SetSphere::MaterialType set_material(const LightingProperties<double>& p, const std::string& name) {
+        if constexpr (std::is_same_v<typename SetSphere::MaterialType, Material>) return Material(MaterialDescription{name, p});
+        else return SimpleMaterial<T, Transmissive>(splat<T>(p));
     }
 
     template <class O>

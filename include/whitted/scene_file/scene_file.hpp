@@ -329,7 +329,9 @@ private:
     static void builds(const Value& at, const ShapeDescription& shape) {
         try {
             (void)DescribedSceneBuilder<float, true>::compiled_shape(shape);
+#if !defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)  // a build that must instantiate little checks float, the stricter
             (void)DescribedSceneBuilder<double, true>::compiled_shape(shape);
+#endif
         } catch (const std::invalid_argument& e) {
             at.fail(std::string("cannot be built: ") + e.what());
         }
