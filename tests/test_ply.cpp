@@ -222,22 +222,33 @@ TEST_CASE("ply: ASCII data that is not what its header says is refused naming it
 TEST_CASE("ply: any single corrupted byte is refused or read, never a crash or an endless read", "[ply]") {
     const std::vector<Column> columns = every_type();
     for (const std::string& format : {std::string("ascii"), std::string("binary_big_endian")}) {
+        INFO(format);
         const std::string whole = ply_file(format, columns);
+        int read = 0, refused = 0;
         for (std::size_t i = 0; i < whole.size(); ++i)
             for (unsigned char flip : {0x01, 0x20, 0xff}) {
                 std::string file = whole;
                 file[i] = char(static_cast<unsigned char>(file[i]) ^ flip);
                 try {
                     const PlyFile ply = PlyFile::parse(bytes_of(file), "t.ply");
+                    std::uint64_t items = 0;
                     for (const PlyFile::Element& e : ply.elements()) {
                         std::vector<int> all;
                         for (std::size_t k = 0; k < e.properties.size(); ++k)
                             if (!e.properties[k].is_list) all.push_back(int(k));
-                        ply.read(e, all, [](std::uint64_t, const double*) {});
+                        ply.read(e, all, [&](std::uint64_t, const double*) { ++items; });
+                        // What is read is what the header declares, and no more than the file holds.
+                        CHECK(items <= file.size());
                     }
-                } catch (const SceneFileError&) {
+                    ++read;
+                } catch (const SceneFileError& e) {
+                    CHECK_THAT(e.what(), Catch::StartsWith("t.ply"));  // every refusal names the file
+                    ++refused;
                 }
             }
+        // A header byte flipped breaks its keyword; a data byte flipped in binary is another value.
+        CHECK(refused > 0);
+        CHECK(read > 0);
     }
 }
 

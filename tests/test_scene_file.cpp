@@ -372,10 +372,10 @@ TEST_CASE("aliases that would expand a file past the limit are refused while it 
         laughs += "  - {material: m, shape: &s" + std::to_string(level) + " {union: [" + operands + "]}}\n";
     }
     REQUIRE(laughs.size() < 1000);
-    const auto start = std::chrono::steady_clock::now();
-    CHECK_THAT(limit_error(laughs), Catch::Contains("hostile.yaml:") &&
+    // Refused by the parser within the sixth level's list (line 9), where the aliases pass 10^6 nodes,
+    // before any node is expanded: the message comes from YamlDocument, which expands nothing.
+    CHECK_THAT(limit_error(laughs), Catch::Contains("hostile.yaml:9:") &&
                                         Catch::Contains("aliases expand the document by more than 1000000 nodes (the scene-file limit 'alias_nodes')"));
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));  // a bound on the work, not a benchmark
     // Within the limit an alias is the node it names; a lower limit refuses the same file.
     const std::string reused = "materials: {m: {phong: {}}}\nobjects:\n  - &o {material: m, shape: {sphere: {radius: 1}}}\n  - *o\n  - *o\n";
     CHECK(limit_error(reused).empty());
@@ -431,7 +431,9 @@ TEST_CASE("a scene file larger than the limit, or not a regular file, is refused
     CHECK(scene_file::load(dir / "ball.yaml").scene.objects.size() == 1);
     // An included file counts on its own.
     std::ofstream(dir / "includes.yaml") << "include: ball.yaml\n";
-    CHECK_THROWS_WITH(scene_file::load(dir / "includes.yaml", small), Catch::Contains("include 'ball.yaml'") || Catch::Contains("more than 50 bytes"));
+    CHECK_THROWS_WITH(scene_file::load(dir / "includes.yaml", small),
+                      Catch::Contains("includes.yaml:1:10: include 'ball.yaml': ") &&
+                          Catch::Contains("ball.yaml: has " + std::to_string(one_ball.size()) + " bytes, more than 50 bytes"));
     if (std::filesystem::exists("/dev/zero")) {
         std::filesystem::create_symlink("/dev/zero", dir / "zero.yaml");
         CHECK_THROWS_WITH(scene_file::load(dir / "zero.yaml"), Catch::Contains("zero.yaml: is not a regular file"));

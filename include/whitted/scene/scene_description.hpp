@@ -306,24 +306,22 @@ private:
 /// in float. A build that must instantiate little (WHITTED_ONE_DESCRIBED_SCENE_TYPE, the
 /// sanitizer's test build) gives them the described spheres' type instead, with the same
 /// properties and so the same pictures, and compiles one object type fewer.
+template <class T, bool Transmissive, class... More>
+using DescribedSceneOf = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
+                               Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
+                               Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
+                               Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
+                               Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>, More...>;
 #if defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)
 template <class T, bool Transmissive>
 using SetSphere = Object<Sphere<T>, DescribedMaterial<T, Transmissive>>;
 template <class T, bool Transmissive>
-using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
+using DescribedSceneBase = DescribedSceneOf<T, Transmissive>;
 #else
 template <class T, bool Transmissive>
 using SetSphere = Object<Sphere<T>, SimpleMaterial<T, Transmissive>>;
 template <class T, bool Transmissive>
-using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>, SetSphere<T, Transmissive>>;
+using DescribedSceneBase = DescribedSceneOf<T, Transmissive, SetSphere<T, Transmissive>>;
 #endif
 
 /// The scene a description compiles to, with what it needs to move its objects in time.

@@ -115,6 +115,10 @@ struct LoadLimits {
 inline std::string beyond_limit(std::uint64_t limit, std::string_view what, std::string_view name) {
     return "more than " + std::to_string(limit) + " " + std::string(what) + " (the scene-file limit '" + std::string(name) + "')";
 }
+/// "has N bytes, more than M bytes (the scene-file limit 'file_bytes')".
+inline std::string too_many_bytes(std::uint64_t size, std::uint64_t limit) {
+    return "has " + std::to_string(size) + " bytes, " + beyond_limit(limit, "bytes", "file_bytes");
+}
 
 /// Includes nest at most this deep (a file that includes itself is refused before that).
 inline constexpr int max_include_depth = 8;
@@ -132,7 +136,7 @@ inline std::string read_text(const std::filesystem::path& path, std::uint64_t ma
     if (!std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path.string(), 0, 0, "is not a regular file");
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec && size > max_bytes)
-        throw SceneFileError(path.string(), 0, 0, "has " + std::to_string(size) + " bytes, " + beyond_limit(max_bytes, "bytes", "file_bytes"));
+        throw SceneFileError(path.string(), 0, 0, too_many_bytes(size, max_bytes));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneFileError(path.string(), 0, 0, "cannot be read");
     std::ostringstream text;
@@ -269,7 +273,7 @@ private:
             v.fail("'" + name + "' includes the file that includes it");
         const std::string& file = files_.emplace_back(included.file);
         if (included.text.size() > limits_.file_bytes)
-            v.fail("'" + name + "' has " + std::to_string(included.text.size()) + " bytes, " + beyond_limit(limits_.file_bytes, "bytes", "file_bytes"));
+            v.fail("'" + name + "' " + too_many_bytes(included.text.size(), limits_.file_bytes));
         auto& doc = *documents_.emplace_back(std::make_unique<YamlDocument>());
         try {
             doc = YamlDocument::parse(included.text, limits_.yaml());
@@ -705,7 +709,7 @@ inline LoadedScene parse(const std::string& text, const std::string& file = "<sc
                          const IncludeResolver& resolve = detail::include_from_disk,
                          const DataResolver& data = detail::data_from_disk, const LoadLimits& limits = {}) {
     if (text.size() > limits.file_bytes)
-        throw SceneFileError(file, 0, 0, "has " + std::to_string(text.size()) + " bytes, " + beyond_limit(limits.file_bytes, "bytes", "file_bytes"));
+        throw SceneFileError(file, 0, 0, too_many_bytes(text.size(), limits.file_bytes));
     YamlDocument doc;
     try {
         doc = YamlDocument::parse(text, limits.yaml());

@@ -82,6 +82,7 @@ private:
         Index node;
         std::size_t children_start;  ///< where this collection's children begin on the stack
         std::uint64_t expanded_before;  ///< the document's expanded node count when it began
+        std::string anchor;             ///< its anchor, or empty
     };
     struct Anchor {
         Index node;
@@ -98,9 +99,8 @@ private:
         } guard{&parser};
         std::vector<Open> open;
         std::vector<Index> children;
-        std::vector<std::string> open_anchors;  ///< the anchor of each open collection ("" for none)
         std::map<std::string, Anchor, std::less<>> anchors;
-        std::uint64_t nodes = 0, expanded = 0;  ///< the document's nodes, and with its aliases expanded
+        std::uint64_t expanded = 0;  ///< the document's nodes with its aliases expanded (nodes_ holds them unexpanded)
         int documents = 0;
         for (bool done = false; !done;) {
             yaml_event_t event;
@@ -117,7 +117,6 @@ private:
             auto add = [&](Node n, const yaml_char_t* anchor) {
                 const Index i = Index(nodes_.size());
                 nodes_.push_back(n);
-                ++nodes;
                 ++expanded;
                 const bool collection = n.kind == Kind::sequence || n.kind == Kind::map;
                 // A scalar's expanded size is 1; a collection's is known when it ends.
@@ -131,8 +130,8 @@ private:
                     throw YamlSyntaxError("nests collections more than " + std::to_string(limits.depth) +
                                               " deep (the scene-file limit 'depth')", mark);
                 const std::uint64_t before = expanded;
-                open.push_back({add({kind, mark, 0, 0}, anchor), children.size(), before});
-                open_anchors.emplace_back(anchor ? reinterpret_cast<const char*>(anchor) : "");
+                open.push_back({add({kind, mark, 0, 0}, anchor), children.size(), before,
+                                anchor ? reinterpret_cast<const char*>(anchor) : ""});
             };
             switch (event.type) {
             case YAML_DOCUMENT_START_EVENT:
@@ -155,7 +154,7 @@ private:
                 if (it->second.expanded == 0)
                     throw YamlSyntaxError("the alias *" + it->first.substr(0, 64) + " is inside the collection it names (a cycle)", mark);
                 expanded += it->second.expanded;
-                if (expanded - nodes > limits.alias_nodes)
+                if (expanded - nodes_.size() > limits.alias_nodes)
                     throw YamlSyntaxError("aliases expand the document by more than " + std::to_string(limits.alias_nodes) +
                                               " nodes (the scene-file limit 'alias_nodes')", mark);
                 if (open.empty()) root_ = it->second.node;
@@ -166,13 +165,12 @@ private:
             case YAML_MAPPING_START_EVENT: open_collection(Kind::map, event.data.mapping_start.anchor); break;
             case YAML_SEQUENCE_END_EVENT:
             case YAML_MAPPING_END_EVENT: {
-                const Open o = open.back();
+                const Open o = std::move(open.back());
                 open.pop_back();
-                if (!open_anchors.back().empty()) {  // unless a later node took the name over
-                    Anchor& a = anchors[open_anchors.back()];
+                if (!o.anchor.empty()) {  // unless a later node took the name over
+                    Anchor& a = anchors[o.anchor];
                     if (a.node == o.node) a.expanded = expanded - o.expanded_before;
                 }
-                open_anchors.pop_back();
                 if (event.type == YAML_MAPPING_END_EVENT) refuse_repeated_keys(children, o.children_start);
                 // Children were added after the collection: its node is still where it was.
                 nodes_[o.node].first = std::uint32_t(items_.size());
