@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -324,6 +326,39 @@ TEST_CASE("a glass material that no object uses leaves the scene opaque and rend
         CHECK(std::is_same_v<SceneT, DescribedScene<float, !described_scene_types_by_transparency>>);
         CHECK(scene.object_count() == 1);
     });
+}
+
+TEST_CASE("the decimal grammar of the stream fallback accepts exactly what from_chars reads whole", "[scene_file]") {
+    // The fallback for libraries without floating-point from_chars checks the grammar itself;
+    // where from_chars exists it is the truth the grammar must agree with.
+    const std::vector<std::string> texts = {
+        "0", "1", "-1", "1.", ".5", "-.5", "1.5e3", "1.5E-3", "1e+3", "1e", "1e+", "e3", ".", "-", "",
+        "1.2.3", "1e3.5", "--1", "+1", " 1", "1 ", "0x10", "inf", "-INF", "Infinity", "infin", "nan",
+        "NaN(abc_1)", "nan()", "nan(a-b)", "nan(", "1e-400", "4.9406564584124654e-324", "1e400", "00012", "1_000"};
+    for (const std::string& t : texts) {
+        INFO("'" << t << "'");
+        bool whole = false;
+#if defined(__cpp_lib_to_chars)
+        double v = 0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        whole = ec != std::errc::invalid_argument && end == t.data() + t.size() && !t.empty();
+#else
+        // No from_chars to compare with: the grammar's own rule, spelt out for each text.
+        const std::vector<std::string> accepted = {"0", "1", "-1", "1.", ".5", "-.5", "1.5e3", "1.5E-3", "1e+3", "inf", "-INF",
+                                                   "Infinity", "nan", "NaN(abc_1)", "nan()", "1e-400", "4.9406564584124654e-324",
+                                                   "1e400", "00012"};
+        whole = std::find(accepted.begin(), accepted.end(), t) != accepted.end();
+#endif
+        CHECK(scene_file::detail::is_decimal_syntax(t) == whole);
+        // What is read is what the C library's strtod reads (the process is in the C locale).
+        double read = 0;
+        if (scene_file::detail::decode_decimal(t, read)) {
+            const double expected = std::strtod(t.c_str(), nullptr);
+            CHECK(std::signbit(read) == std::signbit(expected));
+            if (std::isnan(expected)) CHECK(std::isnan(read));
+            else CHECK(read == expected);
+        }
+    }
 }
 
 TEST_CASE("a number below double's smallest reads as zero, one above its largest as not finite", "[scene_file]") {

@@ -136,6 +136,41 @@ inline std::string list(std::span<const std::string_view> known) {
     return out;
 }
 
+/// Whether `t` is a decimal number as from_chars reads one in its general format: a '-', digits
+/// with at most one '.', at least one digit, then an optional exponent ('e' or 'E', a sign,
+/// digits); or inf, infinity or nan (any case, nan with an optional "(chars)").
+constexpr bool is_decimal_syntax(std::string_view t) {
+    const auto lower_equal = [](std::string_view a, std::string_view b) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if ((a[i] >= 'A' && a[i] <= 'Z' ? char(a[i] - 'A' + 'a') : a[i]) != b[i]) return false;
+        return true;
+    };
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    if (!t.empty() && t[0] == '-') t.remove_prefix(1);
+    if (lower_equal(t, "inf") || lower_equal(t, "infinity") || lower_equal(t, "nan")) return true;
+    if (t.size() > 4 && lower_equal(t.substr(0, 4), "nan(") && t.back() == ')') {
+        for (char c : t.substr(4, t.size() - 5))
+            if (!(digit(c) || c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'))) return false;
+        return true;
+    }
+    std::size_t i = 0, digits = 0;
+    while (i < t.size() && digit(t[i])) ++i, ++digits;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        while (i < t.size() && digit(t[i])) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        const std::size_t exponent_begin = i;
+        while (i < t.size() && digit(t[i])) ++i;
+        if (i == exponent_begin) return false;
+    }
+    return i == t.size();
+}
+
 /// A decimal or scientific number, all of `t` (no leading '+'), in the classic locale whatever
 /// the program's; a magnitude beyond double's range gives ±infinity (which callers refuse as not
 /// finite), one below its smallest ±0. Also reads what from_chars reads as nan and inf.
@@ -152,14 +187,24 @@ inline bool decode_decimal(std::string_view t, double& value) {
     }
     return ec == std::errc{} && end == t.data() + t.size();
 #else
-    // A standard library without floating-point from_chars (libc++ before 17): a stream in
-    // the classic locale, consumed to the end.
+    // A standard library without floating-point from_chars (libc++ before 17): a stream in the
+    // classic locale, consumed to the end. The stream sets failbit both for text that is no
+    // number and for a number out of range (where it keeps what strtod gave: ±HUGE_VAL, ±0 or
+    // a subnormal), so the grammar is checked first and a range failure then keeps its value.
+    if (!is_decimal_syntax(t)) return false;
+    const bool negative = t[0] == '-';
+    const char first = t[negative ? 1 : 0];
+    if (first == 'i' || first == 'I') return value = negative ? -HUGE_VAL : HUGE_VAL, true;  // the stream reads no inf
+    if (first == 'n' || first == 'N') return value = std::copysign(std::numeric_limits<double>::quiet_NaN(), negative ? -1.0 : 1.0), true;
     std::istringstream in{std::string(t)};
     in.imbue(std::locale::classic());
     in >> value;
-    if (in.fail() && (std::isinf(value) || std::fabs(value) == std::numeric_limits<double>::max()))
-        return value = t[0] == '-' ? -HUGE_VAL : HUGE_VAL, true;  // out of range: not finite
-    return !in.fail() && in.peek() == std::char_traits<char>::eof();
+    if (in.fail()) {
+        if (std::isinf(value) || std::fabs(value) == std::numeric_limits<double>::max())
+            return value = negative ? -HUGE_VAL : HUGE_VAL, true;  // overflow: not finite
+        return std::isfinite(value) && std::fabs(value) < std::numeric_limits<double>::min();  // underflow
+    }
+    return in.peek() == std::char_traits<char>::eof();
 #endif
 }
 
