@@ -111,9 +111,7 @@ int write_scene(int argc, char** argv) {
             using Shape = std::remove_cvref_t<decltype(o.shape)>;
             const LightingProperties<T> p = o.material.properties(anywhere, MaterialOptions{});
             const bool transparent = max_channel(p.transparency) > 0;
-            int texfunc = 0;  // a sphere set's material is plain Phong
-            if constexpr (requires { o.material.template is<Marble<T>>(); })
-                texfunc = o.material.template is<Marble<T>>() ? 3 : o.material.template is<Wood<T>>() ? 4 : 0;
+            const int texfunc = o.material.template is<Marble<T>>() ? 3 : o.material.template is<Wood<T>>() ? 4 : 0;
             if constexpr (std::is_same_v<Shape, Plane<T>>) {
                 const Vec3<T> n = mirrored(o.shape.unit_normal());
                 const Vec3<T> c = mirrored(o.shape.unit_normal() * o.shape.offset());

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -256,11 +257,14 @@ public:
     static std::string type_name() { return Transmissive ? "described material (with glass)" : "described material"; }
 
     explicit DescribedMaterial(const MaterialDescription& d) : model_(convert(d)) {}
+    /// A Phong or glass material (its transparency checked against Transmissive by the caller).
+    explicit DescribedMaterial(const LightingProperties<double>& p) : model_(Phong(splat<T>(p))) {}
 
     /// Whether the material is of model M (Phong, Marble<T> or Wood<T>).
     template <class M>
     bool is() const {
-        return std::holds_alternative<M>(model_);
+        if constexpr (std::is_same_v<M, Phong>) return std::holds_alternative<Phong>(model_);
+        else return std::holds_alternative<Shared<M>>(model_);
     }
 
     /// V is T or a packet of T; a custom material is asked lane by lane, for the lanes in `active`.
@@ -273,15 +277,19 @@ public:
         // Tested in turn rather than through std::visit, whose table of function pointers keeps
         // each model's code from being inlined into the shading (measured: frames 1–4 % slower).
         if (const auto* phong = std::get_if<Phong>(&model_)) return of(*phong);
-        if (const auto* marble = std::get_if<Marble<T>>(&model_)) return of(*marble);
-        if (const auto* wood = std::get_if<Wood<T>>(&model_)) return of(*wood);
+        if (const auto* marble = std::get_if<Shared<Marble<T>>>(&model_)) return of(**marble);
+        if (const auto* wood = std::get_if<Shared<Wood<T>>>(&model_)) return of(**wood);
         const auto& custom = *std::get_if<ErasedMaterial<T>>(&model_);
         if constexpr (std::is_same_v<V, T>) return custom.properties(p, o);
         else return custom.properties(p, o, active);
     }
 
 private:
-    using Model = std::variant<Phong, Marble<T>, Wood<T>, ErasedMaterial<T>>;
+    // Marble and wood are shared and immutable, so that a material of any model is the size of
+    // a Phong one (72 bytes in float, not 168): a described sphere is 120 bytes, not 216.
+    template <class M>
+    using Shared = std::shared_ptr<const M>;
+    using Model = std::variant<Phong, Shared<Marble<T>>, Shared<Wood<T>>, ErasedMaterial<T>>;
 
     static Model convert(const MaterialDescription& d) {
         if (const auto* p = std::get_if<LightingProperties<double>>(&d.model)) {
@@ -289,40 +297,25 @@ private:
                 throw std::invalid_argument("material '" + d.name + "' is transparent but the scene was built opaque");
             return Phong(splat<T>(*p));
         }
-        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return to_marble<T>(*m);
+        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return std::make_shared<const Marble<T>>(to_marble<T>(*m));
         if (const auto* custom = std::get_if<std::shared_ptr<const CustomMaterialDescription>>(&d.model)) {
             ErasedMaterial<T> m = (*custom)->material(std::type_identity<T>{});
             if (!Transmissive && m.may_transmit())
                 throw std::invalid_argument("material '" + d.name + "' may be transparent but the scene was built opaque");
             return m;
         }
-        return to_wood<T>(std::get<WoodDescription>(d.model));
+        return std::make_shared<const Wood<T>>(to_wood<T>(std::get<WoodDescription>(d.model)));
     }
 
     Model model_;
 };
 
-/// The object type of a sphere set's spheres: a sphere with its own Phong properties, 112 bytes
-/// in float. A build that must instantiate little (WHITTED_ONE_DESCRIBED_SCENE_TYPE, the
-/// sanitizer's test build) gives them the described spheres' type instead, with the same
-/// properties and so the same pictures, and compiles one object type fewer.
-template <class T, bool Transmissive, class... More>
-using DescribedSceneOf = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
-                               Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
-                               Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
-                               Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                               Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>, More...>;
-#if defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)
 template <class T, bool Transmissive>
-using SetSphere = Object<Sphere<T>, DescribedMaterial<T, Transmissive>>;
-template <class T, bool Transmissive>
-using DescribedSceneBase = DescribedSceneOf<T, Transmissive>;
-#else
-template <class T, bool Transmissive>
-using SetSphere = Object<Sphere<T>, SimpleMaterial<T, Transmissive>>;
-template <class T, bool Transmissive>
-using DescribedSceneBase = DescribedSceneOf<T, Transmissive, SetSphere<T, Transmissive>>;
-#endif
+using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
+                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
 
 /// The scene a description compiles to, with what it needs to move its objects in time.
 template <class T, bool Transmissive>
@@ -415,7 +408,10 @@ public:
     }
 
 private:
-    using SetSphere = whitted::SetSphere<T, Transmissive>;
+    /// A sphere set's spheres are described spheres: a sixth object type only for them made
+    /// every described scene's frame 11-17 % slower (2-core AMD EPYC, Zen 5, same run), though
+    /// none of the lab scenes has one.
+    using SetSphere = Object<Sphere<T>, Material>;
 
     /// Each sphere of a set with its own Phong properties: the set's material with ambient and
     /// diffuse scaled by the sphere's colour.
@@ -423,7 +419,7 @@ private:
         std::size_t count = 0;
         for (const SphereSetDescription& set : d.sphere_sets) count += set.size();
         if (count == 0) return;
-        scene.template reserve<SetSphere>(count);
+        scene.template reserve<SetSphere>(scene.template objects<SetSphere>().size() + count);
         for (const SphereSetDescription& set : d.sphere_sets) {
             const MaterialDescription& m = d.materials.at(set.material);
             const auto* phong = std::get_if<LightingProperties<double>>(&m.model);
@@ -439,14 +435,9 @@ private:
                     p.ambient = phong->ambient * c;
                     p.diffuse = phong->diffuse * c;
                 }
-                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), set_material(p, set.name), set.name});
+                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), Material(p), set.name});
             }
         }
-    }
-
-    static typename SetSphere::MaterialType set_material(const LightingProperties<double>& p, const std::string& name) {
-        if constexpr (std::is_same_v<typename SetSphere::MaterialType, Material>) return Material(MaterialDescription{name, p});
-        else return SimpleMaterial<T, Transmissive>(splat<T>(p));
     }
 
     template <class O>
