@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -50,7 +54,7 @@ Image random_image(int w, int h, unsigned seed, float hi) {
     return image;
 }
 
-/// The writers' temporary files in `dir` (".NAME.XXXXXX") and the old fixed name (NAME.partial).
+/// The writers' temporary files in `dir` (".NAME.whitted-HOST-PID.XXXXXX") and the old fixed name (NAME.partial).
 std::vector<fs::path> temporaries_in(const fs::path& dir) {
     std::vector<fs::path> found;
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -142,6 +146,19 @@ TEST_CASE("a cancelled write leaves the previous file and no temporary", "[io]")
     CHECK(temporaries_in(dir).empty());
 }
 
+TEST_CASE("encoders stop at a raised cancel flag, and encode whole in bands when it stays down", "[io]") {
+    // Taller than several bands of either encoder, so a band loop that lost rows shows.
+    const Image image = random_image(40, 1000, 9, 1.0f);
+    const std::atomic<bool> raised{true}, down{false};
+    CHECK_THROWS_AS(encode_exr(image, scratch("c.exr"), {}, nullptr, &raised), WriteCancelled);
+    CHECK_THROWS_AS(encode_png(image, scratch("c.png"), nullptr, &raised), WriteCancelled);
+    CHECK(encode_exr(image, scratch("c.exr"), {}, nullptr, &down) == encode_exr(image, scratch("c.exr")));
+    CHECK(encode_png(image, scratch("c.png"), nullptr, &down) == encode_png(image, scratch("c.png")));
+    const fs::path path = scratch("banded.exr");
+    write_image(image, path);
+    CHECK(read_image(path).pixels() == image.pixels());
+}
+
 TEST_CASE("writers of one destination use distinct temporaries, and the last commit wins whole", "[io]") {
     const fs::path dir = scratch("concurrent");
     fs::create_directories(dir);
@@ -180,6 +197,71 @@ TEST_CASE("a write through a symbolic link replaces the link's target and keeps 
     write_image(image, dir / "links" / "image.exr");
     CHECK(fs::is_symlink(dir / "links" / "image.exr"));
     CHECK(read_image(dir / "real" / "image.exr").pixels() == image.pixels());
+}
+
+TEST_CASE("a destination that is a device, a FIFO or a socket is refused, directly or through a link", "[io]") {
+    const fs::path dir = scratch("special");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path fifo = dir / "pipe.png";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const fs::path socket_path = dir / "socket.png";
+    const int socket_fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    REQUIRE(socket_fd >= 0);
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    REQUIRE(socket_path.native().size() < sizeof address.sun_path);
+    std::copy(socket_path.native().begin(), socket_path.native().end(), address.sun_path);
+    REQUIRE(::bind(socket_fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0);
+    fs::create_symlink("/dev/null", dir / "null.exr");
+    fs::create_symlink("pipe.png", dir / "to-pipe.png");
+
+    const Image image = random_image(2, 2, 3, 1.0f);
+    CHECK_THROWS_WITH(AtomicFile("/dev/null"), Catch::Contains("cannot write '/dev/null': it is a character device, not a regular file"));
+    CHECK_THROWS_AS(ImageFile(dir / "null.exr"), NotARegularFile);
+    CHECK_THROWS_WITH(ImageFile(dir / "null.exr"), Catch::Contains("it is a character device ('/dev/null'), not a regular file"));
+    CHECK_THROWS_WITH(ImageFile(fifo), Catch::EndsWith("it is a FIFO, not a regular file"));
+    CHECK_THROWS_WITH(ImageFile(dir / "to-pipe.png"), Catch::Contains("it is a FIFO"));
+    CHECK_THROWS_WITH(ImageFile(socket_path), Catch::EndsWith("it is a socket, not a regular file"));
+    CHECK_THROWS_AS(write_image(image, fifo), NotARegularFile);
+    ::close(socket_fd);
+    // Nothing was replaced and nothing is left beside them.
+    CHECK(fs::is_character_file("/dev/null"));
+    CHECK(fs::is_fifo(fifo));
+    CHECK(fs::is_socket(socket_path));
+    CHECK(fs::is_symlink(dir / "null.exr"));
+    CHECK(temporaries_in(dir).empty());
+}
+
+TEST_CASE("a killed writer's temporary is removed by the next writer of that file; a live process's is not", "[io]") {
+    const fs::path dir = scratch("stale");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // A pid that has ended: a child that exits at once, waited for.
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) ::_exit(0);
+    REQUIRE(::waitpid(child, nullptr, 0) == child);
+    const std::string host = atomic_file_detail::host_tag();
+    const auto temporary = [&](const std::string& name, const std::string& owner_host, long pid) {
+        const fs::path path = dir / ("." + name + ".whitted-" + owner_host + "-" + std::to_string(pid) + ".AbC123");
+        std::ofstream(path) << "half an image";
+        return path;
+    };
+    const fs::path dead = temporary("frame.png", host, child);
+    const fs::path live = temporary("frame.png", host, ::getppid());
+    const fs::path other_host = temporary("frame.png", host + "x", child);
+    const fs::path other_name = temporary("other.png", host, child);
+    const fs::path users = dir / ".frame.png.whitted-notes";
+    std::ofstream(users) << "the user's own file";
+
+    write_image(random_image(2, 2, 4, 1.0f), dir / "frame.png");
+    CHECK_FALSE(fs::exists(dead));
+    CHECK(fs::exists(live));
+    CHECK(fs::exists(other_host));
+    CHECK(fs::exists(other_name));
+    CHECK(fs::exists(users));
+    CHECK(fs::exists(dir / "frame.png"));
 }
 
 TEST_CASE("every common format is written whole and reads back as the image", "[io]") {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -178,6 +179,55 @@ TEST_CASE("a raised cancel flag stops a render before its tiles, and render says
     CHECK(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});  // no tile was rendered
     const std::atomic<bool> go{false};
     CHECK(render(lab.scene, lab.rig.camera(1.0f), Settings{}, image, {.cancel = &go}));
+    CHECK_FALSE(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});
+}
+
+namespace {
+/// A matte material that raises a cancel flag when it is first shaded: the signal arrives
+/// while the tile is being traced.
+template <class T>
+struct CancellingMaterial {
+    using Scalar = T;
+    static std::string type_name() { return "cancelling"; }
+    std::atomic<bool>* flag;
+    LightingProperties<T> properties(const SurfacePoint<T>&, const MaterialOptions&) const {
+        flag->store(true);
+        return matte(Rgb<T>(T(0.5)));
+    }
+};
+}  // namespace
+
+TEST_CASE("a cancel raised inside a tile stops before the next camera ray, in packets and one ray at a time", "[render]") {
+    std::atomic<bool> cancel{false};
+    using Ball = Object<Sphere<float>, CancellingMaterial<float>>;
+    Scene<float, Ball> scene;
+    scene.add(Ball{Sphere<float>({0, 0, 0}, 1), CancellingMaterial<float>{&cancel}, "ball"});
+    scene.add(PointLight<float>{{0, -5, 5}, {1, 1, 1}});
+    const Camera<float> camera({0, -4, 0}, {0, 0, 0}, 0.8f, 1.0f);
+    for (const bool packets : {true, false}) {
+        INFO((packets ? "packets" : "one ray at a time"));
+        cancel = false;
+        Image image(64, 64);
+        const Rgb<float> unset{7.0f, 7.0f, 7.0f};
+        for (auto& p : image.pixels()) p = unset;
+        // One tile: the whole image. The ball fills its middle, so the flag rises mid-tile.
+        CHECK_FALSE(render(scene, camera, Settings{}, image, {.threads = 1, .tile_size = 64, .packets = packets, .cancel = &cancel}));
+        const auto untouched = std::count(image.pixels().begin(), image.pixels().end(), unset);
+        INFO(untouched << " of 4096 pixels untouched");
+        CHECK(untouched > 1024);  // the rows after the ball's first hit
+        CHECK(untouched < 4096);  // the rows before it were rendered
+    }
+}
+
+TEST_CASE("a render stops taking tiles at its deadline, and says so", "[render]") {
+    const auto lab = test::opaque_lab_scene<float>("lab-demo", 0.0);
+    Image image(64, 64);
+    image.at(10, 10) = {7.0f, 7.0f, 7.0f};
+    const auto past = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    CHECK_FALSE(render(lab.scene, lab.rig.camera(1.0f), Settings{}, image, {.deadline = past}));
+    CHECK(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});
+    const auto later = std::chrono::steady_clock::now() + std::chrono::hours(1);
+    CHECK(render(lab.scene, lab.rig.camera(1.0f), Settings{}, image, {.deadline = later}));
     CHECK_FALSE(image.at(10, 10) == Rgb<float>{7.0f, 7.0f, 7.0f});
 }
 
@@ -510,6 +560,9 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
     Settings deeper = reference;
     deeper.max_depth = 40;
     deeper.min_contribution = 1e-8;
+    deeper.ray_budget = 1'000'000'000'000'000;  // its floor 1.2e-13: the cut-off stays 1e-8
+    REQUIRE_FALSE(ray_budget_binds(reference));
+    REQUIRE_FALSE(ray_budget_binds(deeper));
     const double per_depth = 3.0 / reference.min_contribution;
     for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::lab_scene<double, true>("lab-full", 0.3), reference, deeper)},
                                         std::pair{"lab-glass", worst_pixel(scenes::lab_scene<double, true>("lab-glass", 0.3), reference, deeper)}}) {
@@ -518,6 +571,58 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
         CHECK(result.first < 1000);  // measured 80 here, 204 at 160×120; without a cut-off 1207 at depth 20
         CHECK(result.second < 0.5 / 255.0);
     }
+}
+
+TEST_CASE("the ray budget's floor on min_contribution bounds the tree by the budget, and binds only beyond it", "[render][budget]") {
+    // The bound 1 + 3·max_depth / m meets the budget exactly at the floor 3·max_depth / (budget - 1).
+    Settings s;
+    s.max_depth = 5;
+    s.min_contribution = 0.01;
+    s.ray_budget = 1501;
+    CHECK(effective_min_contribution(s) == 0.01);
+    CHECK_FALSE(ray_budget_binds(s));
+    s.ray_budget = 1500;
+    CHECK(effective_min_contribution(s) == Approx(15.0 / 1499.0));
+    CHECK(ray_budget_binds(s));
+    s.ray_budget = 1;  // the camera ray alone
+    CHECK(effective_min_contribution(s) > 1.0);
+    s.max_depth = 0;  // no secondary rays whatever the budget
+    CHECK(effective_min_contribution(s) == 0.01);
+    for (const char* name : {"realtime", "balanced", "reference"}) {
+        INFO(name);
+        CHECK_FALSE(ray_budget_binds(preset(name)));
+    }
+}
+
+TEST_CASE("nested glass with no cut-off is bounded by the ray budget: every tree within it, packets as single rays", "[render][budget]") {
+    // The hostile case: depth 64 and no cut-off grow the tree 1.62x per level without a budget.
+    const auto lab = scenes::lab_scene<float, true>("lab-glass", 0.3);
+    Settings s = preset("balanced");
+    s.samples_per_pixel = 1;
+    s.max_depth = Settings::max_depth_limit;
+    s.min_contribution = 0;
+    s.ray_budget = 2000;
+    REQUIRE(ray_budget_binds(s));
+    const int w = 48, h = 36;
+    const Camera<float> cam = lab.rig.camera(float(w) / float(h));
+    std::uint64_t most = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            RayCounter counter;
+            const Rgb<float> c = trace(lab.scene, cam.ray((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h)), s, counter);
+            CHECK(std::isfinite(c.r + c.g + c.b));
+            most = std::max(most, counter.primary + counter.reflection + counter.transmission);
+        }
+    INFO("largest tree " << most << " rays");
+    CHECK(most <= std::uint64_t(s.ray_budget));
+    CHECK(most > 4);  // the glass is still traced through
+    Image packets(w, h), single(w, h);
+    REQUIRE(render(lab.scene, cam, s, packets, {.threads = 2}));
+    REQUIRE(render(lab.scene, cam, s, single, {.threads = 2, .packets = false}));
+    // As tests/test_packet.cpp holds them: colours to ~1e-6, a grazing ray or two apart.
+    const ImageDifference d = difference(single, packets, 1e-3);
+    CHECK(d.mean < 2e-5);
+    CHECK(d.above <= 2);
 }
 
 // In the core binary, which the sanitizer build runs too (ThreadSanitizer-like races show there

@@ -374,6 +374,9 @@ TEST_CASE("a number below double's smallest reads as zero, one above its largest
     CHECK_THAT(error("-1e-400"), Catch::Contains("must be greater than 0 (is -0)"));
     CHECK_THAT(error("1e400"), Catch::Contains("radius must be a finite number"));
     CHECK(error("1e-3").empty());
+    // An open lower end and an upper one: the message names the end that was crossed, not
+    // double's largest.
+    CHECK_THAT(error("2e15"), Catch::Contains("objects[0].shape.sphere.radius must be at most 1e+15 (is 2e+15)"));
     // 1e-300 is a double, but no float: refused as the float scene would refuse it.
     CHECK_THAT(error("1e-300"), Catch::Contains("radius cannot be built") || Catch::Contains("shape cannot be built"));
 }

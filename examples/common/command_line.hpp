@@ -59,6 +59,16 @@ inline const CLI::Validator finite_number{[](std::string& text) -> std::string {
                                           },
                                           "FINITE"};
 
+/// Takes a whole number in decimal only: CLI11 also reads 0x10, 0o20 and 0b10000 (as 16), and
+/// 1e3 and 16.0, which no one means as an image size or a sample count.
+inline const CLI::Validator decimal_integer{[](std::string& text) -> std::string {
+                                                std::size_t i = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+                                                const bool digits = i < text.size() &&
+                                                                    text.find_first_not_of("0123456789", i) == std::string::npos;
+                                                return digits ? std::string() : "'" + text + "' is not a whole number in decimal";
+                                            },
+                                            ""};  // nothing added to the help's INT
+
 /// Sets up `app` so that every option added afterwards takes the last of repeated values; the
 /// help flag and the layout of the help. (run_program makes every option take effect as parsed.)
 inline void configure(CLI::App& app) {
@@ -98,7 +108,8 @@ inline void add_setting_flags(CLI::App& app, Settings& s) {
         CLI::Option* option = nullptr;
         switch (row.kind) {
         case SettingKind::integer:
-            option = app.add_option_function<long long>(flags, [&s, &row](long long v) { row.set(s, double(v)); }, help);
+            option = app.add_option_function<long long>(flags, [&s, &row](long long v) { row.set(s, double(v)); }, help)
+                         ->check(decimal_integer);
             break;
         case SettingKind::number:
             option = app.add_option_function<double>(flags, [&s, &row](double v) { row.set(s, v); }, help)->check(finite_number);
@@ -145,12 +156,12 @@ inline void add_common_flags(CLI::App& app, CommonOptions& o) {
     app.add_option_function<std::string>("--preset", [&s](const std::string& name) { s = preset(name); },
                                          "realtime, balanced or reference settings; flags after it adjust them")
         ->check(CLI::IsMember(std::vector<std::string>(preset_names.begin(), preset_names.end())));
-    app.add_option("--width", o.width, "image width in pixels")->capture_default_str();
-    app.add_option("--height", o.height, "image height in pixels")->capture_default_str();
+    app.add_option("--width", o.width, "image width in pixels")->check(decimal_integer)->capture_default_str();
+    app.add_option("--height", o.height, "image height in pixels")->check(decimal_integer)->capture_default_str();
     app.add_option("--time", o.time, "animation time in seconds")->check(finite_number)->capture_default_str();
     add_setting_flags(app, s);
     add_choice(app, "--precision", o.double_precision, precision_choices, "scalar type of the tracer");
-    app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+    app.add_option("--threads", o.threads, "worker threads (0: all cores)")->check(decimal_integer)->capture_default_str();
     add_choice(app, "--accel", o.accel, accel_choices,
                "traversal: Embree's BVH or a loop over objects (auto: Embree from " +
                    std::to_string(embree_crossover_objects) + " objects on)");

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -49,6 +50,7 @@ struct Options {
     bool quiet = false;
     std::optional<whitted::cli::Pixel> explain;
     ExplainFormat explain_format = ExplainFormat::text;
+    double time_limit = 0;  ///< seconds per image; 0: none
 };
 
 /// The renderer's flags: the shared table and its own, writing into `o`.
@@ -61,6 +63,10 @@ void add_flags(CLI::App& app, Options& o, std::string& frame_range, std::string&
     app.add_flag("--skip-existing", o.skip_existing, "with --frame-range: leave frames whose file exists (resumable)");
     app.add_option("--region", region, "X,Y,W,H: only W x H pixels from (X, Y), to an EXR data window");
     app.add_flag("--quiet", o.quiet, "no progress line (there is none when stderr is not a terminal)");
+    app.add_option("--time-limit", o.time_limit,
+                   "SECONDS: stop taking tiles after this long and write the image with the rest black, saying so (0: none)")
+        ->check(whitted::cli::finite_number)
+        ->capture_default_str();
     app.add_option("--explain", explain, "X,Y: print how that pixel's colour came about (its ray tree); no image");
     whitted::cli::add_choice(app, "--explain-format", o.explain_format, explain_format_choices,
                              "the ray tree as indented text or as JSON");
@@ -89,6 +95,7 @@ void check(const CLI::App& app, Options& o, const std::string& frame_range, cons
     if (!frame_range.empty()) o.frames = whitted::cli::parse_frame_range(frame_range);
     if (!region.empty()) o.region = whitted::cli::parse_region(region, o.common.width, o.common.height);
     if (!(o.fps > 0.0 && o.fps <= 1e6)) throw UsageError("--fps: must lie in (0, 1000000]");
+    if (!(o.time_limit >= 0.0 && o.time_limit <= 1e7)) throw UsageError("--time-limit: must lie in [0, 10000000] seconds");
     if (o.frames) {
         if (app.count("--time") > 0) throw UsageError("--time: not with --frame-range (frame k is at time k / fps)");
         whitted::cli::frame_path(o.out, 0);  // throws unless --out has one frame number field
@@ -126,6 +133,8 @@ public:
                      100.0 * fraction, rays_per_second * 1e-6, left);
     }
 
+    long pixels_done() const { return done_.load(std::memory_order_relaxed); }
+
     /// Clears the line (the result is printed on stdout).
     ~Progress() {
         if (enabled_ && next_print_ms_.load() > first_print_ms) std::fprintf(stderr, "\r\033[K");
@@ -141,6 +150,16 @@ private:
     static constexpr long first_print_ms = 500;  // nothing for renders shorter than half a second
     std::atomic<long> next_print_ms_{first_print_ms};
 };
+
+/// What the ray budget does to these settings, for the user and the image; empty when it
+/// leaves min_contribution as it is.
+std::string ray_budget_note(const whitted::Settings& s) {
+    if (!whitted::ray_budget_binds(s)) return {};
+    char note[200];
+    std::snprintf(note, sizeof note, "the ray budget (%lld rays per camera ray) raises min_contribution from %g to %.3g for max_depth %d",
+                  static_cast<long long>(s.ray_budget), s.min_contribution, whitted::effective_min_contribution(s), s.max_depth);
+    return note;
+}
 
 double milliseconds_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -187,6 +206,16 @@ whitted::Provenance provenance_of(const Options& o, const whitted::Camera<T>& ca
     return p;
 }
 
+/// The output file `path`, opened (checked) before its image is rendered. A destination that is
+/// a device, FIFO or socket is bad usage, like an unknown format.
+void open_output(std::optional<whitted::ImageFile>& file, const std::string& path) {
+    try {
+        file.emplace(path, whitted::cli::image_formats());
+    } catch (const whitted::NotARegularFile& e) {
+        throw UsageError(std::string("--out: ") + e.what());
+    }
+}
+
 /// Renders every requested image of the scene (one, a region, or each frame of the range) and
 /// writes it; returns the exit status (128 + N after signal N).
 template <class T>
@@ -201,7 +230,8 @@ int render_to_files(const Options& o) {
     const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
 
     // Before any work: the format is known and the destination's directory takes a new file.
-    std::optional<whitted::ImageFile> first_file(std::in_place, path_of(frames.empty() ? 0 : frames.front()), whitted::cli::image_formats());
+    std::optional<whitted::ImageFile> first_file;
+    open_output(first_file, path_of(frames.empty() ? 0 : frames.front()));
     const double first_time = time_of(frames.empty() ? 0 : frames.front());
 
     return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, [&](auto build) {
@@ -210,13 +240,20 @@ int render_to_files(const Options& o) {
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
         whitted::Image image(width, height);
         double lab_time = first_time;
-        const whitted::Provenance provenance_base = provenance_of(o, camera);
+        whitted::Provenance provenance_base = provenance_of(o, camera);
+        // The ray budget raises the cut-off before anything is traced: said once, and recorded.
+        const std::string budget_note = ray_budget_note(o.common.settings);
+        if (!budget_note.empty()) {
+            std::fprintf(stderr, "%s: %s\n", program, budget_note.c_str());
+            provenance_base.limits = budget_note;
+        }
 
         // One image: renders the scene as it is now into `file`; 0, or the signal's exit status.
         auto render_one = [&](const auto& scene, whitted::ImageFile& file, const char* accel, double build_ms,
                               const std::string& label) {
             const auto start = Clock::now();
             bool complete = false;
+            long rendered = 0;
             {
                 Progress progress(show_progress, label, long(width) * height, o.common.settings.samples_per_pixel);
                 whitted::RenderOptions options{.threads = o.common.threads,
@@ -225,24 +262,39 @@ int render_to_files(const Options& o) {
                                                },
                                                .cancel = CancelOnSignal::flag(),
                                                .window = window};
+                if (o.time_limit > 0) {
+                    options.deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+                    std::fill(image.pixels().begin(), image.pixels().end(), whitted::Rgb<float>(0.0f));  // what no tile reaches is black
+                }
                 complete = whitted::render(scene, camera, o.common.settings, image, options);
+                rendered = progress.pixels_done();
             }
             const double ms = milliseconds_since(start);
             const Clock::time_point write_start = Clock::now();
+            // A render the time limit cut is written, black where no tile was begun, and says so.
+            std::string time_note;
+            if (!complete && !CancelOnSignal::raised()) {
+                char note[160];
+                std::snprintf(note, sizeof note, "the time limit (%g s) cut the render: %.1f %% of the pixels rendered, the rest black",
+                              o.time_limit, 100.0 * double(rendered) / (double(width) * height));
+                time_note = note;
+                std::fprintf(stderr, "%s:%s %s\n", program, label.c_str(), note);
+            }
             try {
-                if (!complete) throw whitted::WriteCancelled("cancelled");
+                if (!complete && time_note.empty()) throw whitted::WriteCancelled("cancelled");
                 whitted::Provenance provenance = provenance_base;
                 provenance.scene_time = lab_time;
                 provenance.render_seconds = ms / 1000.0;
+                if (!time_note.empty()) provenance.limits += (provenance.limits.empty() ? "" : "; ") + time_note;
                 file.write(image, CancelOnSignal::flag(), window, &provenance);
             } catch (const whitted::WriteCancelled&) {
                 std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program,
                              file.path().string().c_str());
                 return CancelOnSignal::exit_status();
             }
-            std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s (written in %.1f ms)\n", program,
+            std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s (written in %.1f ms%s)\n", program,
                         o.common.scene.c_str(), width, height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
-                        file.path().string().c_str(), milliseconds_since(write_start));
+                        file.path().string().c_str(), milliseconds_since(write_start), time_note.empty() ? "" : "; cut by the time limit");
             std::fflush(stdout);
             return 0;
         };
@@ -260,7 +312,8 @@ int render_to_files(const Options& o) {
                     continue;
                 }
                 std::optional<whitted::ImageFile> opened;
-                whitted::ImageFile& file = n == 0 ? *first_file : opened.emplace(path, whitted::cli::image_formats());
+                if (n > 0) open_output(opened, path);
+                whitted::ImageFile& file = n == 0 ? *first_file : *opened;
                 if (n > 0) lab.set_time(time_of(frame));
                 lab_time = time_of(frame);
                 const std::string label = " frame " + std::to_string(frame);
@@ -275,9 +328,17 @@ int render_to_files(const Options& o) {
             using Embree = typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type;
             return render_all([&](whitted::ImageFile& file, const std::string& label) {
                 const auto start = Clock::now();
-                // Embree takes the objects: a copy when later frames need the scene again.
-                const Embree embree(frames.size() > 1 ? decltype(lab.scene)(lab.scene) : std::move(lab.scene));
-                return render_one(embree, file, "embree", milliseconds_since(start), label);
+                // Embree takes the objects: a copy when later frames need the scene again. A
+                // signal stops the build too.
+                std::optional<Embree> embree;
+                try {
+                    embree.emplace(frames.size() > 1 ? decltype(lab.scene)(lab.scene) : std::move(lab.scene),
+                                   std::make_shared<whitted::EmbreeDevice>(), CancelOnSignal::flag());
+                } catch (const whitted::EmbreeBuildCancelled&) {
+                    std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, file.path().string().c_str());
+                    return CancelOnSignal::exit_status();
+                }
+                return render_one(*embree, file, "embree", milliseconds_since(start), label);
             });
 #endif
         }

@@ -14,7 +14,9 @@ expect_failure("unknown flag is rejected" 2 "--bogus is not a flag" ${render} --
 expect_failure("a misspelt flag is rejected with the flag meant" 2 "--widht is not a flag (did you mean --width?)" ${render} --widht 3 --out ${scratch}/never.png)
 expect_failure("a misspelt flag with = is rejected with the flag meant" 2 "--max-dept is not a flag (did you mean --max-depth?)" ${render} --max-dept=3 --out ${scratch}/never.png)
 expect_failure("unknown scene is a usage error naming the flag" 2 "--scene: unknown scene 'nope'" ${render} --scene nope --out ${scratch}/never.png)
-expect_failure("non-numeric width is rejected" 2 "Could not convert: --width = wide" ${render} --width wide --out ${scratch}/never.png)
+expect_failure("non-numeric width is rejected" 2 "--width: 'wide' is not a whole number in decimal" ${render} --width wide --out ${scratch}/never.png)
+expect_failure("a width in hexadecimal is rejected, not read as 16" 2 "--width: '0x10' is not a whole number in decimal" ${render} --width 0x10 --out ${scratch}/never.png)
+expect_failure("a sample count in exponent form is rejected" 2 "'1e2' is not a whole number in decimal" ${render} --spp 1e2 --out ${scratch}/never.png)
 expect_failure("zero height is rejected" 2 "image size must lie" ${render} --height 0 --out ${scratch}/never.png)
 expect_failure("missing value is rejected" 2 "--max-depth: 1 required INT missing" ${render} --out ${scratch}/never.png --max-depth)
 expect_failure("negative contribution is rejected" 2 "min_contribution must lie" ${render} --min-contribution -1 --out ${scratch}/never.png)
@@ -33,8 +35,15 @@ expect_failure("a missing output directory is reported before rendering" 1 "dire
 expect_failure("an unknown extension is a usage error, reported before rendering" 2 "no image format for extension '.unknownext'" ${render} ${hours} --out ${scratch}/never.unknownext)
 expect_failure("an output that is a directory is reported before rendering" 1 "it is a directory" ${render} ${hours} --out ${scratch}/a-directory.png)
 file(MAKE_DIRECTORY ${scratch}/a-directory.png)
+# A device, a FIFO (which would block the write forever) or a link to either is refused, not replaced.
+file(REMOVE ${scratch}/a-fifo.png ${scratch}/null.exr)
+execute_process(COMMAND mkfifo ${scratch}/a-fifo.png COMMAND_ERROR_IS_FATAL ANY)
+file(CREATE_LINK /dev/null ${scratch}/null.exr SYMBOLIC)
+expect_failure("an output that is a FIFO is bad usage, reported before rendering" 2 "--out: cannot write '${scratch}/a-fifo.png': it is a FIFO, not a regular file" ${render} ${hours} --out ${scratch}/a-fifo.png)
+expect_failure("an output that links to a device is bad usage, reported before rendering" 2 "it is a character device ('/dev/null'), not a regular file" ${render} ${hours} --out ${scratch}/null.exr)
 foreach(test IN ITEMS "a missing output directory is reported before rendering" "an unknown extension is a usage error, reported before rendering"
-        "an output that is a directory is reported before rendering")
+        "an output that is a directory is reported before rendering" "an output that is a FIFO is bad usage, reported before rendering"
+        "an output that links to a device is bad usage, reported before rendering")
     set_tests_properties("cli: ${test}" PROPERTIES TIMEOUT 60)
 endforeach()
 

@@ -1,6 +1,6 @@
 # Runs the command after "--", and passes if it exits with STATUS (2: bad usage, 1: a failure at
 # run time) with exactly one line on stderr matching PATTERN, and neither OUT nor a temporary
-# file beside it (".NAME.XXXXXX", or the old "NAME.partial") was left.
+# file beside it (".NAME.whitted-HOST-PID.XXXXXX", or the old "NAME.partial") was left.
 set(cmd "")
 set(seen_separator FALSE)
 foreach(i RANGE ${CMAKE_ARGC})

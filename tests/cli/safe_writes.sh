@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # whitted-render's output is complete or absent: a full disk, a signal, two renderers writing
 # the same file, a symbolic link and a user's file with the old temporary name each leave
-# either the previous file or a complete new image, no temporary file, and an honest exit status.
+# either the previous file or a complete new image, no temporary file, and an honest exit status;
+# the temporary a SIGKILL leaves is removed by the next render of that file.
 # Usage: safe_writes.sh WHITTED_RENDER IDIFF WORK_DIR
 set -uo pipefail
 render=$1
@@ -14,7 +15,8 @@ mkdir -p "$work"
 cd "$work" || exit 1
 small=(--preset realtime --width 320 --height 240)
 
-# No temporary file anywhere under the directory: ".NAME.XXXXXX" (or the old NAME.partial).
+# No temporary file anywhere under the directory: ".NAME.whitted-HOST-PID.XXXXXX" (or the old
+# NAME.partial).
 no_temporaries() {
   local left
   left=$(find "$1" -name '.*.??????' -o -name '*.partial' -newer "$work/started" | grep -v '/mine\.png\.partial$' || true)
@@ -75,6 +77,19 @@ if [ $status -eq 0 ]; then
 elif [ $status -ne 143 ]; then fail "SIGTERM while writing: exit $status (expected 143): $(cat err.txt)"
 elif [ "$(cat big.exr)" != "an older picture" ]; then fail "SIGTERM while writing: the previous file was changed"
 else pass "SIGTERM while writing: exit 143, the previous file intact, '$(cat err.txt)'"; fi
+# SIGKILL cannot be answered: its temporary stays, named for its process, and the next render of
+# the same file removes it (the process is gone) while writing its own.
+"$render" --preset reference --spp 1024 --width 1280 --height 960 --out killed-KILL.exr >/dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -s KILL $pid
+wait $pid 2>/dev/null
+left=$(find . -maxdepth 1 -name ".killed-KILL.exr.whitted-*-$pid.??????")
+if [ -z "$left" ]; then fail "SIGKILL: no temporary named for process $pid: $(ls -a)"
+elif ! "$render" "${small[@]}" --out killed-KILL.exr >/dev/null 2>err.txt; then fail "the render after SIGKILL: $(cat err.txt)"
+elif [ -e "$left" ]; then fail "the render after SIGKILL left the dead process's $left"
+elif [ ! -s killed-KILL.exr ]; then fail "the render after SIGKILL wrote no image"
+else pass "SIGKILL left $left; the next render of that file removed it and wrote its image"; fi
 no_temporaries . "signals"
 
 # --- Two renderers, one --out: both succeed, the file is one whole image of the two. ------------

@@ -26,6 +26,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A build stopped by its cancel flag (EmbreeScene's `cancel`): nothing is wrong.
+class EmbreeBuildCancelled : public EmbreeError {
+public:
+    using EmbreeError::EmbreeError;
+};
+
 inline const char* describe(RTCError code) {
     switch (code) {
         case RTC_ERROR_NONE: return "no error";
@@ -69,6 +75,14 @@ public:
             message.swap(state_->message);
         }
         throw EmbreeError(std::string("Embree: ") + what + ": " + describe(code) + (message.empty() ? "" : " (" + message + ")"));
+    }
+
+    /// Forgets the device's pending error and message (one whose cause is known, such as the
+    /// RTC_ERROR_CANCELLED of a build stopped on purpose), so that the next check sees its own.
+    void discard_error() const {
+        (void)rtcGetDeviceError(device_);
+        std::lock_guard<std::mutex> lock(state_->mutex);
+        state_->message.clear();
     }
 
     /// Bytes Embree currently holds on this device.

@@ -32,6 +32,7 @@
 // embree_api.hpp, the float conversions in float_ray.hpp.
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -63,16 +64,34 @@ public:
     Rgb<T> ambient_light;
 
     /// Takes the objects and lights of `scene` and builds Embree's BVH over the bounded ones.
-    explicit EmbreeScene(Objects_ scene, std::shared_ptr<EmbreeDevice> device = std::make_shared<EmbreeDevice>())
+    /// A raised `cancel` (a signal handler may raise it) stops the build within Embree's next
+    /// progress report, a few milliseconds, with EmbreeBuildCancelled.
+    explicit EmbreeScene(Objects_ scene, std::shared_ptr<EmbreeDevice> device = std::make_shared<EmbreeDevice>(),
+                         const std::atomic<bool>* cancel = nullptr)
         : background(scene.background), ambient_light(scene.ambient_light), objects_(std::move(scene)),
           device_(std::move(device)) {
         rtc_scene_ = rtcNewScene(device_->get());
         device_->check("rtcNewScene");
         // Robust: watertight box tests. Compact: a smaller BVH (measured: docs/embree.md).
         rtcSetSceneFlags(rtc_scene_, RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT));
+        if (cancel) {
+            rtcSetSceneProgressMonitorFunction(
+                rtc_scene_, [](void* flag, double) { return !static_cast<const std::atomic<bool>*>(flag)->load(std::memory_order_relaxed); },
+                const_cast<std::atomic<bool>*>(cancel));
+        }
+        const auto stop_if_cancelled = [&] {
+            if (cancel && cancel->load(std::memory_order_relaxed)) {
+                rtcReleaseScene(rtc_scene_);
+                rtc_scene_ = nullptr;
+                device_->discard_error();  // RTC_ERROR_CANCELLED, if Embree got that far
+                throw EmbreeBuildCancelled("Embree: the build was cancelled");
+            }
+        };
         measure_bounded_objects();
-        [&]<std::size_t... I>(std::index_sequence<I...>) { (add_type<I>(), ...); }(std::index_sequence_for<Objects...>{});
+        stop_if_cancelled();
+        [&]<std::size_t... I>(std::index_sequence<I...>) { ((add_type<I>(), stop_if_cancelled()), ...); }(std::index_sequence_for<Objects...>{});
         rtcCommitScene(rtc_scene_);
+        stop_if_cancelled();  // Embree reports RTC_ERROR_CANCELLED: the flag says why
         device_->check("rtcCommitScene");
     }
     ~EmbreeScene() {

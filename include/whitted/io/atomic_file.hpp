@@ -2,9 +2,12 @@
 // Files that are complete or absent: a file is written under a fresh temporary name in its
 // destination's directory and renamed over the destination only once every byte is on disk.
 // A full disk, a failed write or close, a cancel (a signal) or an exception in between leaves
-// the destination as it was and no temporary behind. POSIX (mkstemp, fsync, rename).
+// the destination as it was and no temporary behind; a process killed outright (SIGKILL, a
+// crash) leaves its temporary, which the next writer into that directory removes: the name says
+// which host and process made it. POSIX (mkstemp, fsync, rename, kill(pid, 0)).
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -15,9 +18,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace whitted {
@@ -30,6 +36,13 @@ public:
 
 /// A write stopped because its cancel flag was raised (SIGINT, SIGTERM, ...); nothing was written.
 class WriteCancelled : public IoError {
+public:
+    using IoError::IoError;
+};
+
+/// The destination exists and is not a regular file (a device, a FIFO, a socket): refused
+/// rather than replaced. Programs report it as bad usage.
+class NotARegularFile : public IoError {
 public:
     using IoError::IoError;
 };
@@ -75,6 +88,81 @@ inline mode_t process_umask() {
     return mask;
 }
 
+/// What a file that exists but is not a regular file is, for messages.
+inline std::string kind_of(std::filesystem::file_type type) {
+    switch (type) {
+    case std::filesystem::file_type::character: return "a character device";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::fifo: return "a FIFO";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return "a special file";
+    }
+}
+
+/// This host's name as it goes into a temporary's name: letters, digits and '-' (others become
+/// '-'), at most 32 characters; "host" when it has none.
+inline std::string host_tag() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "host";
+    std::string tag;
+    for (const char* c = name; *c && tag.size() < 32; ++c) {
+        const bool plain = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
+        tag += plain ? *c : '-';
+    }
+    return tag;
+}
+
+/// Every temporary is named ".NAME.whitted-HOST-PID.XXXXXX": a hidden name that no user file has,
+/// and that says who made it. This is the part before the pid.
+inline std::string temporary_prefix(const std::string& destination_name, const std::string& host) {
+    std::string prefix = ".";  // appended, not operator+: GCC 12 warns falsely (-Wrestrict) on "." + s
+    prefix += destination_name;
+    prefix += ".whitted-";
+    prefix += host;
+    prefix += '-';
+    return prefix;
+}
+
+/// The pid in `name` if it is one of this host's temporaries for `destination_name`, else 0.
+inline long temporary_owner(std::string_view name, const std::string& prefix) {
+    constexpr std::size_t suffix = 7;  // ".XXXXXX"
+    if (name.size() <= prefix.size() + suffix || name.substr(0, prefix.size()) != prefix) return 0;
+    if (name[name.size() - suffix] != '.') return 0;
+    const std::string_view digits = name.substr(prefix.size(), name.size() - suffix - prefix.size());
+    if (digits.empty() || digits.size() > 10) return 0;
+    long pid = 0;
+    for (char c : digits) {
+        if (c < '0' || c > '9') return 0;
+        pid = pid * 10 + (c - '0');
+    }
+    return pid;
+}
+
+/// Removes the temporaries for `destination_name` in `directory` that this host's processes left
+/// when they died (killed before they could remove them). A process that still runs, or whose pid
+/// this process may not signal, keeps its file; so does any file of another host (on a shared
+/// file system) or of another name. Each directory is looked through once per destination name
+/// and process, so a range of frames does not list a big directory once per frame.
+inline void remove_stale_temporaries(const std::filesystem::path& directory, const std::string& destination_name) {
+    namespace fs = std::filesystem;
+    static std::mutex mutex;
+    static std::set<std::string> looked_through;
+    const std::string key = (directory / destination_name).native();
+    {
+        const std::lock_guard lock(mutex);
+        if (!looked_through.insert(key).second) return;
+    }
+    const std::string prefix = temporary_prefix(destination_name, host_tag());
+    std::error_code ec;
+    for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
+        const long pid = temporary_owner(it->path().filename().native(), prefix);
+        if (pid <= 0 || pid == long(::getpid())) continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+        std::error_code type_error;
+        if (it->is_regular_file(type_error)) ::unlink(it->path().c_str());
+    }
+}
+
 }  // namespace atomic_file_detail
 
 /// The file at `destination`, being written. Constructing it checks that the destination can
@@ -82,7 +170,8 @@ inline mode_t process_umask() {
 /// by creating the temporary file, so a program can check before hours of work. commit()
 /// makes the written bytes the destination's content at once; the destructor of an uncommitted
 /// file removes the temporary. Concurrent writers of one destination never share a temporary:
-/// the last to commit wins, with a complete file.
+/// the last to commit wins, with a complete file. A destination that exists and is not a
+/// regular file (a device, a FIFO, a socket, directly or through links) is refused.
 class AtomicFile {
 public:
     explicit AtomicFile(const std::filesystem::path& destination) {
@@ -97,10 +186,14 @@ public:
         if (!fs::is_directory(directory_status)) fail(destination, "'" + directory.string() + "' is not a directory");
         const fs::file_status target_status = fs::status(target_, ec);
         if (fs::is_directory(target_status)) fail(destination, "it is a directory");
-        // A hidden name that no user file has: ".NAME.XXXXXX" (mkstemp fills in the X's).
-        std::string hidden = ".";  // appended, not operator+: GCC 12 warns falsely (-Wrestrict) on "." + s
-        hidden += target_.filename().native();
-        hidden += ".XXXXXX";
+        // A device, FIFO or socket is not replaced by a regular file (nor written into).
+        if (fs::exists(target_status) && !fs::is_regular_file(target_status))
+            throw NotARegularFile("cannot write '" + destination.string() + "': it is " + kind_of(target_status.type()) +
+                                  (target_ == destination ? "" : " ('" + target_.string() + "')") + ", not a regular file");
+        const std::string destination_name = target_.filename().native();
+        remove_stale_temporaries(directory, destination_name);
+        // mkstemp fills in the X's.
+        const std::string hidden = temporary_prefix(destination_name, host_tag()) + std::to_string(::getpid()) + ".XXXXXX";
         const std::string name = (directory / hidden).native();
         std::vector<char> buffer(name.begin(), name.end());
         buffer.push_back('\0');
@@ -155,6 +248,15 @@ public:
         }
     }
 
+    /// Gives up the file: the temporary is removed now (as the destructor would), the
+    /// destination untouched. Nothing may be written after it.
+    void discard() noexcept {
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = -1;
+        if (!temporary_.empty()) ::unlink(temporary_.c_str());
+        temporary_.clear();
+    }
+
     /// The file that commit() replaces (symbolic links followed).
     const std::filesystem::path& target() const { return target_; }
     /// Where the bytes go until commit() (empty once committed or discarded).
@@ -177,13 +279,6 @@ private:
             discard();
             throw WriteCancelled("cancelled: '" + target_.string() + "' was not written");
         }
-    }
-
-    void discard() noexcept {
-        if (fd_ >= 0) ::close(fd_);
-        fd_ = -1;
-        if (!temporary_.empty()) ::unlink(temporary_.c_str());
-        temporary_.clear();
     }
 
     std::filesystem::path target_;

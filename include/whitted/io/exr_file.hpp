@@ -14,6 +14,7 @@
 #include <ImfThreading.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -60,9 +61,10 @@ inline Imath::M44f matrix(const Matrix44& m) {
 }  // namespace exr_detail
 
 /// The EXR file's bytes for `image`, the `window` of a larger picture if given. Throws IoError
-/// naming `path` (the file it will be written to).
+/// naming `path` (the file it will be written to), or WriteCancelled when `cancel` is raised
+/// before the bytes are complete (it is checked between bands of scan lines).
 inline std::vector<std::byte> encode_exr(const Image& image, const std::filesystem::path& path, const PictureWindow& window = {},
-                                         const Provenance* provenance = nullptr) {
+                                         const Provenance* provenance = nullptr, const std::atomic<bool>* cancel = nullptr) {
     if (image.width() <= 0 || image.height() <= 0) atomic_file_detail::fail(path, "the image is empty");
     const PictureWindow w = window.of(image.width(), image.height());
     const Imath::Box2i display({0, 0}, {w.full_width - 1, w.full_height - 1});
@@ -95,7 +97,14 @@ inline std::vector<std::byte> encode_exr(const Image& image, const std::filesyst
             for (std::size_t c = 0; c < 3; ++c)
                 frame.insert(names[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(base + c * sizeof(float)), x_stride, y_stride));
             file.setFrameBuffer(frame);
-            file.writePixels(image.height());
+            // In bands of 128 scan lines (8 of ZIP's 16-line blocks, compressed in parallel): a
+            // cancel is answered within one band, a fraction of a second even at 32768 wide.
+            constexpr int band = 128;
+            for (int y = 0; y < image.height(); y += band) {
+                if (cancel && cancel->load(std::memory_order_relaxed))
+                    throw WriteCancelled("cancelled: '" + path.string() + "' was not written");
+                file.writePixels(std::min(band, image.height() - y));
+            }
         }
         return std::move(stream.bytes());
     } catch (const IoError&) {

@@ -63,13 +63,14 @@ inline bool image_format_has_windows(const std::filesystem::path& path, const Im
 /// is a window of a larger picture is written as that data window inside the picture's display
 /// window (formats with windows only).
 inline std::vector<std::byte> encode_image_file(const Image& image, const std::filesystem::path& path, const PictureWindow& window = {},
-                                                const Provenance* provenance = nullptr, const ImageFormats& others = {}) {
+                                                const Provenance* provenance = nullptr, const ImageFormats& others = {},
+                                                const std::atomic<bool>* cancel = nullptr) {
     using image_file_detail::Format;
     switch (image_file_detail::format_of(path, others)) {
-    case Format::exr: return encode_exr(image, path, window, provenance);
+    case Format::exr: return encode_exr(image, path, window, provenance, cancel);
     case Format::png:
         if (!window.whole()) atomic_file_detail::fail(path, "format 'png' has no data window for a region (use .exr)");
-        return encode_png(image, path, provenance);
+        return encode_png(image, path, provenance, cancel);
     case Format::other: break;
     }
     return others.encode(image, path, window, provenance);
@@ -89,7 +90,13 @@ public:
     /// is complete.
     void write(const Image& image, const std::atomic<bool>* cancel = nullptr, const PictureWindow& window = {},
                const Provenance* provenance = nullptr) {
-        const std::vector<std::byte> bytes = encode_image_file(image, path_, window, provenance, others_);
+        std::vector<std::byte> bytes;
+        try {
+            bytes = encode_image_file(image, path_, window, provenance, others_, cancel);
+        } catch (...) {
+            file_.discard();  // a failed or cancelled encoding leaves no temporary behind, now
+            throw;
+        }
         file_.write(std::span<const std::byte>(bytes), cancel);
         file_.commit(cancel);
     }

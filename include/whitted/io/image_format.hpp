@@ -46,6 +46,7 @@ inline std::vector<std::pair<std::string, std::string>> text_attributes(const Pr
     if (!p.scene.empty()) out.emplace_back("whitted:scene", p.scene);
     if (!p.scene_digest.empty()) out.emplace_back("whitted:sceneDigest", p.scene_digest);
     if (!p.settings.empty()) out.emplace_back("whitted:settings", p.settings);
+    if (!p.limits.empty()) out.emplace_back("whitted:limits", p.limits);
     return out;
 }
 

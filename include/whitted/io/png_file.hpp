@@ -4,6 +4,8 @@
 
 #include <png.h>
 
+#include <algorithm>
+#include <atomic>
 #include <csetjmp>
 #include <cstddef>
 #include <cstdint>
@@ -24,7 +26,12 @@ namespace png_detail {
 struct Output {
     std::vector<std::byte> bytes;
     std::string error;
+    const std::atomic<bool>* cancel = nullptr;  ///< checked between bands of rows
+    bool cancelled = false;
 };
+
+/// Rows per band: a cancel is seen within one band's encoding (milliseconds).
+inline constexpr png_uint_32 rows_per_band = 64;
 
 inline void append(png_structp png, png_bytep data, png_size_t size) {
     auto* out = static_cast<Output*>(png_get_io_ptr(png));
@@ -64,7 +71,14 @@ inline bool write(Output* out, png_uint_32 width, png_uint_32 height, png_bytep*
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     if (text_count > 0) png_set_text(png, info, texts, text_count);
     png_write_info(png, info);
-    png_write_image(png, rows);
+    for (png_uint_32 y = 0; y < height; y += rows_per_band) {
+        if (out->cancel && out->cancel->load(std::memory_order_relaxed)) {
+            out->cancelled = true;
+            png_destroy_write_struct(&png, &info);
+            return false;
+        }
+        png_write_rows(png, rows + y, std::min(rows_per_band, height - y));
+    }
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     return true;
@@ -73,16 +87,23 @@ inline bool write(Output* out, png_uint_32 width, png_uint_32 height, png_bytep*
 }  // namespace png_detail
 
 /// The PNG file's bytes for `image` (sRGB-encoded from its linear values). Throws IoError
-/// naming `path` (the file it will be written to).
-inline std::vector<std::byte> encode_png(const Image& image, const std::filesystem::path& path, const Provenance* provenance = nullptr) {
+/// naming `path` (the file it will be written to), or WriteCancelled when `cancel` is raised
+/// before the bytes are complete (it is checked between bands of rows).
+inline std::vector<std::byte> encode_png(const Image& image, const std::filesystem::path& path, const Provenance* provenance = nullptr,
+                                         const std::atomic<bool>* cancel = nullptr) {
     if (image.width() <= 0 || image.height() <= 0) atomic_file_detail::fail(path, "the image is empty");
+    const auto cancelled = [&] { return cancel && cancel->load(std::memory_order_relaxed); };
+    const auto refuse = [&] { throw WriteCancelled("cancelled: '" + path.string() + "' was not written"); };
     const std::size_t row_bytes = std::size_t(image.width()) * 3;
     std::vector<std::uint8_t> encoded(row_bytes * std::size_t(image.height()));
     const Image::Pixels& pixels = image.pixels();
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
-        encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
-        encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
-        encoded[3 * i + 2] = linear_to_srgb8(pixels[i].b);
+    for (std::size_t y = 0; y < std::size_t(image.height()); ++y) {
+        if (y % png_detail::rows_per_band == 0 && cancelled()) refuse();
+        for (std::size_t i = y * std::size_t(image.width()), end = i + std::size_t(image.width()); i < end; ++i) {
+            encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
+            encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
+            encoded[3 * i + 2] = linear_to_srgb8(pixels[i].b);
+        }
     }
     std::vector<png_bytep> rows(std::size_t(image.height()));
     for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = encoded.data() + y * row_bytes;
@@ -97,8 +118,11 @@ inline std::vector<std::byte> encode_png(const Image& image, const std::filesyst
         texts[i].text_length = attributes[i].second.size();
     }
     png_detail::Output out;
-    if (!png_detail::write(&out, png_uint_32(image.width()), png_uint_32(image.height()), rows.data(), texts.data(), int(texts.size())))
+    out.cancel = cancel;
+    if (!png_detail::write(&out, png_uint_32(image.width()), png_uint_32(image.height()), rows.data(), texts.data(), int(texts.size()))) {
+        if (out.cancelled) refuse();
         atomic_file_detail::fail(path, "libpng: " + (out.error.empty() ? std::string("out of memory") : out.error));
+    }
     return std::move(out.bytes);
 }
 

@@ -8,7 +8,8 @@
 // under total internal reflection, where the transmitted weight joins the reflected ray).
 // A secondary ray is cast only while its weight — the product of the weights along the path to
 // the pixel, per channel — is at least `min_contribution` in some channel and the depth is below
-// `max_depth`: rays that could change the pixel by less than that are not traced.
+// `max_depth`: rays that could change the pixel by less than that are not traced. The ray budget
+// may raise that cut-off so that no tree holds more than `ray_budget` rays (settings.hpp).
 //
 // `shade` is the body: one hit's local colour and the rays it spawns, for every active lane. Two
 // walks of the ray tree drive it:
@@ -67,7 +68,8 @@ public:
           settings_(settings),
           recorder_(recorder),
           filter_(settings.material.texture_filter),
-          error_bound_(settings.ray_offset == RayOffset::error_bound) {}
+          error_bound_(settings.ray_offset == RayOffset::error_bound),
+          min_contribution_(T(effective_min_contribution(settings))) {}
     Integrator(const Integrator&) = delete;
     Integrator& operator=(const Integrator&) = delete;
 
@@ -268,7 +270,7 @@ private:
                 reflected_weight += props.transparency * reflectance;
                 const Rgb<V> transmitted_weight = props.transparency * (V(T(1)) - reflectance);
                 const Rgb<V> path_weight = b.weight * transmitted_weight;
-                const Mask goes_on = transmits && !refracted.total_internal && max_channel(path_weight) >= T(settings_.min_contribution);
+                const Mask goes_on = transmits && !refracted.total_internal && max_channel(path_weight) >= min_contribution_;
                 if (can_recurse && any(goes_on)) {
                     child.ray = Ray<V>{spawn(surface.at, normal, refracted.direction), refracted.direction};
                     child.weight = path_weight;
@@ -287,7 +289,7 @@ private:
         // reflected rays may be written over it (each field from values already taken from b).
         if (settings_.reflections && can_recurse) {
             const Rgb<V> path_weight = b.weight * reflected_weight;
-            const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= T(settings_.min_contribution);
+            const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= min_contribution_;
             if (any(goes_on)) {
                 const Vec3<V> direction = reflect(view, normal);
                 const Ray<V> ray_out{spawn(surface.at, normal, direction), direction};
@@ -398,6 +400,7 @@ private:
     Recorder& recorder_;
     const bool filter_;       ///< materials filter over footprints: ray cones are followed
     const bool error_bound_;  ///< secondary rays start by the error bound (else fixed epsilons)
+    const T min_contribution_;  ///< the cut-off the ray budget allows (effective_min_contribution)
 };
 
 /// The packet walk's sink: the shaded branch is stack[top]; its reflected rays take its place,

@@ -33,6 +33,7 @@ struct Provenance {
     std::string settings;       ///< settings_text(): every knob, name=value
     double scene_time = 0;      ///< the animation time rendered
     double render_seconds = -1; ///< negative: not recorded
+    std::string limits;         ///< what bounded the render (the ray budget, a time limit); empty: nothing
     bool has_camera = false;
     Matrix44 world_to_camera{}, world_to_ndc{};
 };

@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -35,9 +37,12 @@ struct RenderOptions {
     /// averaged together form that pattern (the viewer refines a still image this way).
     unsigned first_sample = 0;
     unsigned sample_pattern = 0;
-    /// When given and raised (a signal handler may raise it: it is lock-free), workers take no
-    /// further tile and render() returns false, the image only partly rendered.
+    /// When given and raised (a signal handler may raise it: it is lock-free), workers stop
+    /// before their next camera ray and render() returns false, the image only partly rendered.
     const std::atomic<bool>* cancel = nullptr;
+    /// Workers take no tile once this time has come, and render() returns false: the tiles
+    /// begun are finished, the others keep the image's pixels (a wall-clock limit for farms).
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
     /// The image is this window of a larger picture (default: the whole picture).
     PictureWindow window{};
 
@@ -55,6 +60,19 @@ struct RenderOptions {
     }
 };
 
+/// What stops a render early: a raised cancel flag (checked before each camera ray, so a
+/// signal is answered within one ray tree, which the ray budget bounds) or a deadline (checked
+/// before each tile).
+struct RenderStop {
+    const std::atomic<bool>* cancel = nullptr;
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+
+    bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+    bool before_tile() const {
+        return cancelled() || (deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= deadline);
+    }
+};
+
 inline int resolve_thread_count(int requested) {
     if (requested > 0) return requested;
     return std::max(1, int(std::thread::hardware_concurrency()));
@@ -62,10 +80,10 @@ inline int resolve_thread_count(int requested) {
 
 /// Runs body(tile_x0, tile_y0, tile_x1, tile_y1, thread_index) over all tiles of a
 /// width × height image on `threads` threads (the calling thread is one of them). Returns
-/// false when `cancel` was raised before every tile was taken.
+/// false when `stop` came before every tile was taken, or a body returned false (it stopped
+/// inside its tile).
 template <class Body>
-bool parallel_for_tiles(int width, int height, int tile_size, int threads, Body&& body,
-                        const std::atomic<bool>* cancel = nullptr) {
+bool parallel_for_tiles(int width, int height, int tile_size, int threads, Body&& body, const RenderStop& stop = {}) {
     const int tiles_x = (width + tile_size - 1) / tile_size;
     const int tiles_y = (height + tile_size - 1) / tile_size;
     const int tile_count = tiles_x * tiles_y;
@@ -74,13 +92,21 @@ bool parallel_for_tiles(int width, int height, int tile_size, int threads, Body&
     auto work = [&](int thread_index) {
         for (int tile = next.fetch_add(1, std::memory_order_relaxed); tile < tile_count;
              tile = next.fetch_add(1, std::memory_order_relaxed)) {
-            if (cancel && cancel->load(std::memory_order_relaxed)) {
+            if (stop.before_tile()) {
                 cancelled.store(true, std::memory_order_relaxed);
                 return;
             }
             const int x0 = (tile % tiles_x) * tile_size;
             const int y0 = (tile / tiles_x) * tile_size;
-            body(x0, y0, std::min(x0 + tile_size, width), std::min(y0 + tile_size, height), thread_index);
+            const int x1 = std::min(x0 + tile_size, width), y1 = std::min(y0 + tile_size, height);
+            if constexpr (std::is_same_v<decltype(body(x0, y0, x1, y1, thread_index)), bool>) {
+                if (!body(x0, y0, x1, y1, thread_index)) {
+                    cancelled.store(true, std::memory_order_relaxed);
+                    return;
+                }
+            } else {
+                body(x0, y0, x1, y1, thread_index);
+            }
         }
     };
     threads = std::clamp(threads, 1, std::max(1, tile_count));
@@ -121,10 +147,11 @@ inline constexpr int packet_block_width = 4;
 
 /// Renders the tile [x0, x1) × [y0, y1) in packets of W pixels (the same sample positions as
 /// one ray at a time, sample_position(s) for s < spp, averaged the same way).
+/// Returns false if `stop` was cancelled before the tile was done.
 template <class SceneT, class Recorder, bool Transmission, class SamplePosition>
-void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
+bool render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
                          Image& image, const PictureWindow& window, int x0, int y0, int x1, int y1, Recorder& recorder,
-                         ScalarOf<typename SceneT::Scalar> spread, SamplePosition&& sample_position) {
+                         ScalarOf<typename SceneT::Scalar> spread, SamplePosition&& sample_position, const RenderStop& stop = {}) {
     using T = typename SceneT::Scalar;
     using P = Packet<T>;
     constexpr int width = Lanes<P>::size;
@@ -144,6 +171,7 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
             const P picture_x = px + T(window.x), picture_y = py + T(window.y);
             Rgb<P> sum(P(T(0)));
             for (unsigned s = 0; s < spp; ++s) {
+                if (stop.cancelled()) return false;
                 const auto [dx, dy] = sample_position(s);
                 sum += integrator.trace(camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h), inside, spread);
             }
@@ -158,11 +186,12 @@ void render_tile_packets(const SceneT& scene, const Camera<typename SceneT::Scal
                 if (inside[k]) image.at(bx + i % block_w, by + i / block_w) = Rgb<float>(Rgb<T>(r[k], g[k], b[k]));
             }
         }
+    return true;
 }
 
 /// Renders `settings.samples_per_pixel` stratified samples per pixel (one, at the centre, by
 /// default) and stores their mean. `recorders[i]` (if given) observes thread i. Returns true
-/// when every pixel was rendered, false when `options.cancel` stopped it.
+/// when every pixel was rendered, false when `options.cancel` or `options.deadline` stopped it.
 template <class SceneT, class Recorder = NoRecorder, bool Transmission = SceneT::may_transmit>
 bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, const Settings& settings,
             Image& image, const RenderOptions& options = {}, std::vector<Recorder>* recorders = nullptr) {
@@ -175,8 +204,9 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
     const T inv_w = T(1) / T(window.full_width);
     const T inv_h = T(1) / T(window.full_height);
     const T spread = options.sample_spread(camera, settings, window.full_height);
+    const RenderStop stop{options.cancel, options.deadline};
     return parallel_for_tiles(image.width(), image.height(), std::max(1, options.tile_size), threads,
-                       [&](int x0, int y0, int x1, int y1, int thread_index) {
+                       [&](int x0, int y0, int x1, int y1, int thread_index) -> bool {
                            Recorder local;
                            Recorder& recorder = recorders ? (*recorders)[std::size_t(thread_index)] : local;
                            // A scene may ask for a floating-point mode while it is traced
@@ -184,11 +214,12 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                            [[maybe_unused]] const auto mode = thread_guard(scene);
                            if constexpr (PacketScene<SceneT> && PacketRecorder<Recorder>) {
                                if (options.packets) {
-                                   render_tile_packets<SceneT, Recorder, Transmission>(
-                                       scene, camera, settings, image, window, x0, y0, x1, y1, recorder, spread,
-                                       [&](unsigned s) { return options.sample_position(s, spp); });
+                                   if (!render_tile_packets<SceneT, Recorder, Transmission>(
+                                           scene, camera, settings, image, window, x0, y0, x1, y1, recorder, spread,
+                                           [&](unsigned s) { return options.sample_position(s, spp); }, stop))
+                                       return false;
                                    if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
-                                   return;
+                                   return true;
                                }
                            }
                            Integrator<SceneT, T, Recorder, Transmission> integrator(scene, settings, recorder);
@@ -197,6 +228,7 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    const T picture_x = T(window.x + x), picture_y = T(window.y + y);
                                    Rgb<T> sum{T(0)};
                                    for (unsigned s = 0; s < spp; ++s) {
+                                       if (stop.cancelled()) return false;
                                        const auto [dx, dy] = options.sample_position(s, spp);
                                        const Ray<T> ray = camera.ray((picture_x + T(dx)) * inv_w, (picture_y + T(dy)) * inv_h);
                                        sum += integrator.trace(ray, true, spread);
@@ -204,7 +236,8 @@ bool render(const SceneT& scene, const Camera<typename SceneT::Scalar>& camera, 
                                    image.at(x, y) = Rgb<float>(sum * (T(1) / T(spp)));
                                }
                            if (options.on_tile_done) options.on_tile_done(x0, y0, x1, y1);
-                       }, options.cancel);
+                           return true;
+                       }, stop);
 }
 
 }  // namespace whitted

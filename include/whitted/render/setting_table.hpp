@@ -115,12 +115,15 @@ struct SettingRow {
 };
 
 // The rows. Their preset columns are realtime, balanced, reference (settings.hpp says why).
-inline constexpr std::array<SettingRow, 11> setting_rows{{
+inline constexpr std::array<SettingRow, 12> setting_rows{{
     {"max_depth", "reflection and transmission bounces after the primary ray", SettingKind::integer, 0,
      Settings::max_depth_limit, {}, {}, {}, {5, 5, 24},
      [](const Settings& s) { return double(s.max_depth); }, [](Settings& s, double v) { s.max_depth = int(v); }},
     {"min_contribution", "smallest weight of a secondary ray", SettingKind::number, 0, 1, {}, {}, {}, {0.1, 0.01, 1e-5},
      [](const Settings& s) { return s.min_contribution; }, [](Settings& s, double v) { s.min_contribution = v; }},
+    {"ray_budget", "most rays in one camera ray's tree: min_contribution is raised to keep within it", SettingKind::integer, 1,
+     1e15, {}, {}, {}, {1000, 10000, 10000000},
+     [](const Settings& s) { return double(s.ray_budget); }, [](Settings& s, double v) { s.ray_budget = std::int64_t(v); }},
     {"samples_per_pixel", "stratified samples per pixel, averaged", SettingKind::integer, 1, 1024, {}, {"--spp"}, {}, {1, 4, 64},
      [](const Settings& s) { return double(s.samples_per_pixel); }, [](Settings& s, double v) { s.samples_per_pixel = int(v); }},
     {"noise_octaves", "noise octaves of procedural materials", SettingKind::integer, 1, 16, {}, {"--octaves"}, {}, {4, 4, 8},

@@ -31,6 +31,8 @@ struct Settings {
     FresnelModel fresnel = FresnelModel::none;  ///< the lab's model by default
     RayOffset ray_offset = RayOffset::error_bound;
     int samples_per_pixel = 1;      ///< stratified samples averaged per pixel (anti-aliasing)
+    /// The most rays one camera ray's tree may hold (see effective_min_contribution).
+    std::int64_t ray_budget = 10000;
     MaterialOptions material{};
 
     /// Throws std::invalid_argument naming the first knob out of its range (setting_table.hpp).
@@ -56,6 +58,27 @@ struct Settings {
 ///   lab-full or lab-glass moves by more than 0.002 (half an 8-bit step) — tests/test_integrator.cpp.
 /// Each knob's value in each preset is a column of setting_table.hpp.
 inline Settings preset(std::string_view name);
+
+/// The smallest weight a secondary ray is traced with: min_contribution, raised where needed so
+/// that no camera ray's tree holds more than ray_budget rays, whatever max_depth and
+/// min_contribution ask. At each depth the traced rays' weights add up to at most 1 per channel
+/// (a material's reflectivity + transparency is at most 1, and the Fresnel split moves weight,
+/// never adds it), and each traced ray weighs at least m in some channel, so a depth holds at
+/// most 3 / m rays and a tree at most 1 + 3·max_depth / m. The floor 3·max_depth / (budget − 1)
+/// keeps that under the budget. Raising the cut-off, rather than stopping a tree when it has
+/// spent its rays, drops the lightest rays of every tree alike: the picture does not depend on
+/// the order rays are traced in, and packets and single rays agree. The presets' budgets are
+/// above their own bounds (realtime 151 rays, balanced 1 501, reference 7.2 million), so only
+/// a depth or cut-off beyond them meets the floor.
+constexpr double effective_min_contribution(const Settings& s) {
+    if (s.max_depth <= 0) return s.min_contribution;  // no secondary rays: one ray per tree
+    if (s.ray_budget <= 1) return 2.0;                 // above any weight: the camera ray alone
+    const double floor = 3.0 * double(s.max_depth) / double(s.ray_budget - 1);
+    return s.min_contribution >= floor ? s.min_contribution : floor;
+}
+
+/// Whether the ray budget raises min_contribution (what a render reports when it does).
+constexpr bool ray_budget_binds(const Settings& s) { return effective_min_contribution(s) > s.min_contribution; }
 
 }  // namespace whitted
 

@@ -314,13 +314,20 @@ public:
         double value = 0;
         if (!decode_number(text(), value)) fail("must be a number, not '" + std::string(text()) + "'");
         if (!std::isfinite(value)) fail("must be a finite number");
-        if (!(value >= lo && value <= hi)) fail("must lie in [" + shortest(lo) + ", " + shortest(hi) + "] (is " + shortest(value) + ")");
+        // An end at double's largest is no end a reader needs to see ("at most 1e+15", not
+        // "in [-1.79769e+308, 1e+15]").
+        constexpr double largest = std::numeric_limits<double>::max();
+        const std::string is = " (is " + shortest(value) + ")";
+        if (lo == -largest && hi != largest && !(value <= hi)) fail("must be at most " + shortest(hi) + is);
+        if (hi == largest && lo != -largest && !(value >= lo)) fail("must be at least " + shortest(lo) + is);
+        if (!(value >= lo && value <= hi)) fail("must lie in [" + shortest(lo) + ", " + shortest(hi) + "]" + is);
         return value;
     }
     /// A number greater than lo (an open lower end).
     double number_above(double lo, double hi) const {
-        const double value = number(-std::numeric_limits<double>::max(), hi);
+        const double value = number(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
         if (!(value > lo)) fail("must be greater than " + shortest(lo) + " (is " + shortest(value) + ")");
+        if (!(value <= hi)) fail("must be at most " + shortest(hi) + " (is " + shortest(value) + ")");
         return value;
     }
     long long integer(long long lo, long long hi) const {
