@@ -264,7 +264,7 @@ public:
     template <class M>
     bool is() const {
         if constexpr (std::is_same_v<M, Phong>) return std::holds_alternative<Phong>(model_);
-        else return std::holds_alternative<Shared<M>>(model_);
+        else return std::holds_alternative<Boxed<M>>(model_);
     }
 
     /// V is T or a packet of T; a custom material is asked lane by lane, for the lanes in `active`.
@@ -277,19 +277,37 @@ public:
         // Tested in turn rather than through std::visit, whose table of function pointers keeps
         // each model's code from being inlined into the shading (measured: frames 1–4 % slower).
         if (const auto* phong = std::get_if<Phong>(&model_)) return of(*phong);
-        if (const auto* marble = std::get_if<Shared<Marble<T>>>(&model_)) return of(**marble);
-        if (const auto* wood = std::get_if<Shared<Wood<T>>>(&model_)) return of(**wood);
+        if (const auto* marble = std::get_if<Boxed<Marble<T>>>(&model_)) return of(**marble);
+        if (const auto* wood = std::get_if<Boxed<Wood<T>>>(&model_)) return of(**wood);
         const auto& custom = *std::get_if<ErasedMaterial<T>>(&model_);
         if constexpr (std::is_same_v<V, T>) return custom.properties(p, o);
         else return custom.properties(p, o, active);
     }
 
 private:
-    // Marble and wood are shared and immutable, so that a material of any model is the size of
-    // a Phong one (72 bytes in float, not 168): a described sphere is 120 bytes, not 216.
+    // Marble and wood are held on the heap, so that a material of any model is the size of a
+    // Phong one (72 bytes in float, not 168): a described sphere is 120 bytes, not 216. A copy
+    // copies the model (objects are copied once per scene, not per ray). Not a shared_ptr: with its
+    // atomic counts GCC's sanitizer build of the packet tests compiled for over 34 minutes
+    // instead of 6 (2-core AMD EPYC, Zen 5).
     template <class M>
-    using Shared = std::shared_ptr<const M>;
-    using Model = std::variant<Phong, Shared<Marble<T>>, Shared<Wood<T>>, ErasedMaterial<T>>;
+    class Boxed {
+    public:
+        explicit Boxed(M model) : model_(std::make_unique<const M>(std::move(model))) {}
+        Boxed(const Boxed& other) : model_(std::make_unique<const M>(*other.model_)) {}
+        Boxed(Boxed&&) noexcept = default;
+        Boxed& operator=(const Boxed& other) {
+            model_ = std::make_unique<const M>(*other.model_);
+            return *this;
+        }
+        Boxed& operator=(Boxed&&) noexcept = default;
+        ~Boxed() = default;
+        const M& operator*() const { return *model_; }
+
+    private:
+        std::unique_ptr<const M> model_;
+    };
+    using Model = std::variant<Phong, Boxed<Marble<T>>, Boxed<Wood<T>>, ErasedMaterial<T>>;
 
     static Model convert(const MaterialDescription& d) {
         if (const auto* p = std::get_if<LightingProperties<double>>(&d.model)) {
@@ -297,14 +315,14 @@ private:
                 throw std::invalid_argument("material '" + d.name + "' is transparent but the scene was built opaque");
             return Phong(splat<T>(*p));
         }
-        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return std::make_shared<const Marble<T>>(to_marble<T>(*m));
+        if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return Boxed<Marble<T>>(to_marble<T>(*m));
         if (const auto* custom = std::get_if<std::shared_ptr<const CustomMaterialDescription>>(&d.model)) {
             ErasedMaterial<T> m = (*custom)->material(std::type_identity<T>{});
             if (!Transmissive && m.may_transmit())
                 throw std::invalid_argument("material '" + d.name + "' may be transparent but the scene was built opaque");
             return m;
         }
-        return std::make_shared<const Wood<T>>(to_wood<T>(std::get<WoodDescription>(d.model)));
+        return Boxed<Wood<T>>(to_wood<T>(std::get<WoodDescription>(d.model)));
     }
 
     Model model_;
