@@ -57,7 +57,8 @@ EOF
 # The nested-glass file rendered whole: bounded by the ray budget.
 walls=()
 for _ in $(seq "$repeats"); do
-    walls+=("$( { /usr/bin/time -f '%e %M' "$render" --scene "$work/nested-glass.yaml" --out "$work/glass.png" >/dev/null 2>"$work/glass.err"; } 2>&1 | tail -1)")
+    /usr/bin/time -o "$work/time" -f '%e %M' "$render" --scene "$work/nested-glass.yaml" --out "$work/glass.png" >/dev/null 2>"$work/glass.err"
+    walls+=("$(cat "$work/time")")
 done
 printf '%-44s whole run %s s, peak %s KB (last run); %s\n' "nested glass, depth 64, no cut-off" \
     "$(median "$(for w in "${walls[@]}"; do echo "${w% *}"; done)")" "${walls[-1]#* }" "$(head -1 "$work/glass.err")"

@@ -97,9 +97,9 @@ inline std::vector<std::byte> encode_exr(const Image& image, const std::filesyst
             for (std::size_t c = 0; c < 3; ++c)
                 frame.insert(names[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(base + c * sizeof(float)), x_stride, y_stride));
             file.setFrameBuffer(frame);
-            // In bands of 128 scan lines (8 of ZIP's 16-line blocks, compressed in parallel): a
-            // cancel is answered within one band, a fraction of a second even at 32768 wide.
-            constexpr int band = 128;
+            // In bands of 32 scan lines (two of ZIP's 16-line blocks, one per core of a 2-core
+            // machine): a cancel is answered within one band, about 0.1 s at 16384 wide.
+            constexpr int band = 32;
             for (int y = 0; y < image.height(); y += band) {
                 if (cancel && cancel->load(std::memory_order_relaxed))
                     throw WriteCancelled("cancelled: '" + path.string() + "' was not written");
