@@ -92,6 +92,17 @@ elif [ ! -s killed-KILL.exr ]; then fail "the render after SIGKILL wrote no imag
 else pass "SIGKILL left $left; the next render of that file removed it and wrote its image"; fi
 no_temporaries . "signals"
 
+# --- A time limit cuts a render: the image is written, black where no tile was begun, and the
+# cut is said on stderr, in the result line and in the image's whitted:limits. ------------------
+"$render" --preset reference --spp 1024 --width 1280 --height 960 --time-limit 0.5 --out limited.exr >out.txt 2>err.txt
+status=$?
+limits=$(iinfo -v limited.exr 2>/dev/null | grep 'whitted:limits' || true)
+if [ $status -ne 0 ]; then fail "--time-limit: exit $status: $(cat err.txt)"
+elif ! grep -q "the time limit (0.5 s) cut the render: .* of the pixels rendered, the rest black" err.txt; then fail "--time-limit: stderr does not say so: $(cat err.txt)"
+elif ! grep -q "cut by the time limit" out.txt; then fail "--time-limit: the result line does not say so: $(cat out.txt)"
+elif [[ "$limits" != *"time limit (0.5 s) cut the render"* ]]; then fail "--time-limit: whitted:limits is '$limits'"
+else pass "--time-limit 0.5: exit 0, '$(cat err.txt)', recorded in the image"; fi
+
 # --- Two renderers, one --out: both succeed, the file is one whole image of the two. ------------
 for trial in 1 2 3 4; do
   "$render" "${small[@]}" --scene lab-demo --out shared.png >/dev/null 2>err-a.txt &
