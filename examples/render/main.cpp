@@ -112,12 +112,14 @@ void check(const CLI::App& app, Options& o, const std::string& frame_range, cons
         throw UsageError("--region: the output must be an .exr file (its data window holds the region)");
 }
 
-/// A single updating line on a terminal: percentage, primary rays per second, time left.
+/// A single updating line on a terminal: percentage, primary rays per second, time left, and
+/// what bounds the render (`bounds`: the ray budget's cut-off, a time limit), if anything.
 /// Workers report finished tiles; whichever reports when the line is due prints it.
 class Progress {
 public:
-    Progress(bool enabled, std::string label, long pixels, int samples_per_pixel)
-        : enabled_(enabled), label_(std::move(label)), pixels_(pixels), spp_(samples_per_pixel), start_(Clock::now()) {}
+    Progress(bool enabled, std::string label, long pixels, int samples_per_pixel, std::string bounds)
+        : enabled_(enabled), label_(std::move(label)), bounds_(bounds.empty() ? "" : "  [" + bounds + "]"), pixels_(pixels),
+          spp_(samples_per_pixel), start_(Clock::now()) {}
 
     void tile_done(int x0, int y0, int x1, int y1) {
         const long done = done_.fetch_add(long(x1 - x0) * (y1 - y0), std::memory_order_relaxed) + long(x1 - x0) * (y1 - y0);
@@ -129,8 +131,8 @@ public:
         const double fraction = double(done) / double(pixels_);
         const double rays_per_second = seconds > 0 ? double(done) * spp_ / seconds : 0.0;
         const double left = fraction > 0 ? seconds * (1.0 - fraction) / fraction : 0.0;
-        std::fprintf(stderr, "\r%s%s: %5.1f%%  %.2f Mrays/s (primary)  %.0f s left\033[K", program, label_.c_str(),
-                     100.0 * fraction, rays_per_second * 1e-6, left);
+        std::fprintf(stderr, "\r%s%s: %5.1f%%  %.2f Mrays/s (primary)  %.0f s left%s\033[K", program, label_.c_str(),
+                     100.0 * fraction, rays_per_second * 1e-6, left, bounds_.c_str());
     }
 
     long pixels_done() const { return done_.load(std::memory_order_relaxed); }
@@ -143,6 +145,7 @@ public:
 private:
     bool enabled_;
     std::string label_;
+    std::string bounds_;
     long pixels_;
     int spp_;
     Clock::time_point start_;
@@ -247,6 +250,17 @@ int render_to_files(const Options& o) {
             std::fprintf(stderr, "%s: %s\n", program, budget_note.c_str());
             provenance_base.limits = budget_note;
         }
+        std::string progress_bounds;
+        if (whitted::ray_budget_binds(o.common.settings)) {
+            char bound[64];
+            std::snprintf(bound, sizeof bound, "ray budget: min_contribution %.3g", whitted::effective_min_contribution(o.common.settings));
+            progress_bounds = bound;
+        }
+        if (o.time_limit > 0) {
+            char bound[64];
+            std::snprintf(bound, sizeof bound, "time limit %g s", o.time_limit);
+            progress_bounds += (progress_bounds.empty() ? "" : ", ") + std::string(bound);
+        }
 
         // One image: renders the scene as it is now into `file`; 0, or the signal's exit status.
         auto render_one = [&](const auto& scene, whitted::ImageFile& file, const char* accel, double build_ms,
@@ -255,7 +269,7 @@ int render_to_files(const Options& o) {
             bool complete = false;
             long rendered = 0;
             {
-                Progress progress(show_progress, label, long(width) * height, o.common.settings.samples_per_pixel);
+                Progress progress(show_progress, label, long(width) * height, o.common.settings.samples_per_pixel, progress_bounds);
                 whitted::RenderOptions options{.threads = o.common.threads,
                                                .on_tile_done = [&](int x0, int y0, int x1, int y1) {
                                                    progress.tile_done(x0, y0, x1, y1);
