@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <memory>
+
 #include <whitted/embree/embree_scene.hpp>
 #include <whitted/whitted.hpp>
 
@@ -228,6 +231,17 @@ TEST_CASE("an Embree error becomes an exception carrying Embree's message", "[em
                       Catch::Contains("invalid operation") && Catch::Contains("user geometries"));
     rtcReleaseGeometry(triangles);
     CHECK_NOTHROW(device.check("nothing"));  // the error was consumed
+}
+
+TEST_CASE("a raised cancel flag stops Embree's build, and the device builds the next scene", "[embree]") {
+    using Embree = EmbreeSceneFor<scenes::SpheresScene<float>>::type;
+    const auto device = std::make_shared<EmbreeDevice>();
+    const std::atomic<bool> raised{true}, down{false};
+    CHECK_THROWS_AS(Embree(scenes::make_spheres<float>(2000).scene, device, &raised), EmbreeBuildCancelled);
+    // The device's pending error, if Embree got as far as reporting it, was discarded.
+    const Embree built(scenes::make_spheres<float>(2000).scene, device, &down);
+    CHECK(built.object_count() >= 2000);
+    CHECK_NOTHROW(device->check("after a cancelled build"));
 }
 
 TEST_CASE("Embree's memory is counted", "[embree]") {
