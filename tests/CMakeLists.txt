@@ -35,7 +35,6 @@ add_executable(whitted-tests
     test_refraction.cpp
     test_accuracy.cpp
     test_packet.cpp
-    test_packet_render.cpp
     test_frame_budget.cpp
     test_frames_and_regions.cpp
     test_ray_cone.cpp

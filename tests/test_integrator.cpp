@@ -619,7 +619,7 @@ TEST_CASE("nested glass with no cut-off is bounded by the ray budget: every tree
     Image packets(w, h), single(w, h);
     REQUIRE(render(lab.scene, cam, s, packets, {.threads = 2}));
     REQUIRE(render(lab.scene, cam, s, single, {.threads = 2, .packets = false}));
-    // As tests/test_packet_render.cpp holds them: colours to ~1e-6, a grazing ray or two apart.
+    // As tests/test_packet.cpp holds them: colours to ~1e-6, a grazing ray or two apart.
     const ImageDifference d = difference(single, packets, 1e-3);
     CHECK(d.mean < 2e-5);
     CHECK(d.above <= 2);

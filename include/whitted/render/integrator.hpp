@@ -23,7 +23,7 @@
 //   the packet being traced — the reflected sibling, or a spent packet whose only child was
 //   transmitted — so max_depth + 2 entries suffice and nothing is allocated or copied whole.
 // The two differ only in the order of the sums and in `pow` over float lanes (polynomials,
-// math/lane_pow.hpp); tests/test_packet_render.cpp holds them to the same image.
+// math/lane_pow.hpp); tests/test_packet.cpp holds them to the same image.
 //
 // Transparency is decided at compile time: for a scene none of whose material types can
 // transmit (`SceneT::may_transmit`), the refraction path and tinted shadows are not compiled.

@@ -287,9 +287,9 @@ public:
 private:
     // Marble and wood are held on the heap, so that a material of any model is the size of a
     // Phong one (72 bytes in float, not 168): a described sphere is 120 bytes, not 216. A copy
-    // copies the model (objects are copied once per scene, not per ray). Not a shared_ptr: with its
-    // atomic counts GCC's sanitizer build of the packet tests compiled for over 34 minutes
-    // instead of 6 (2-core AMD EPYC, Zen 5).
+    // copies the model (objects are copied once per scene, not per ray). Not a shared_ptr: with one, GCC's
+    // sanitizer build of tests/test_packet.cpp compiled for over 34 minutes instead of 6 (2-core
+    // AMD EPYC, Zen 5).
     template <class M>
     class Boxed {
     public:
