@@ -251,7 +251,7 @@ int render_to_files(const Options& o) {
             provenance_base.limits = budget_note;
         }
         std::string progress_bounds;
-        if (whitted::ray_budget_binds(o.common.settings)) {
+        if (!budget_note.empty()) {
             char bound[64];
             std::snprintf(bound, sizeof bound, "ray budget: min_contribution %.3g", whitted::effective_min_contribution(o.common.settings));
             progress_bounds = bound;
@@ -261,6 +261,12 @@ int render_to_files(const Options& o) {
             std::snprintf(bound, sizeof bound, "time limit %g s", o.time_limit);
             progress_bounds += (progress_bounds.empty() ? "" : ", ") + std::string(bound);
         }
+
+        // A signal stopped the work for `file`: said, and the signal's exit status.
+        auto interrupted = [&](const whitted::ImageFile& file) {
+            std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, file.path().string().c_str());
+            return CancelOnSignal::exit_status();
+        };
 
         // One image: renders the scene as it is now into `file`; 0, or the signal's exit status.
         auto render_one = [&](const auto& scene, whitted::ImageFile& file, const char* accel, double build_ms,
@@ -287,24 +293,22 @@ int render_to_files(const Options& o) {
             const Clock::time_point write_start = Clock::now();
             // A render the time limit cut is written, black where no tile was begun, and says so.
             std::string time_note;
-            if (!complete && !CancelOnSignal::raised()) {
+            if (!complete && o.time_limit > 0 && !CancelOnSignal::raised()) {  // not a signal: the deadline
                 char note[160];
                 std::snprintf(note, sizeof note, "the time limit (%g s) cut the render: %.1f %% of the pixels rendered, the rest black",
                               o.time_limit, 100.0 * double(rendered) / (double(width) * height));
                 time_note = note;
                 std::fprintf(stderr, "%s:%s %s\n", program, label.c_str(), note);
             }
+            if (!complete && time_note.empty()) return interrupted(file);
             try {
-                if (!complete && time_note.empty()) throw whitted::WriteCancelled("cancelled");
                 whitted::Provenance provenance = provenance_base;
                 provenance.scene_time = lab_time;
                 provenance.render_seconds = ms / 1000.0;
                 if (!time_note.empty()) provenance.limits += (provenance.limits.empty() ? "" : "; ") + time_note;
                 file.write(image, CancelOnSignal::flag(), window, &provenance);
             } catch (const whitted::WriteCancelled&) {
-                std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program,
-                             file.path().string().c_str());
-                return CancelOnSignal::exit_status();
+                return interrupted(file);
             }
             std::printf("%s: %s %dx%d (%s, %s, build %.1f ms) in %.1f ms -> %s (written in %.1f ms%s)\n", program,
                         o.common.scene.c_str(), width, height, sizeof(T) == 4 ? "float" : "double", accel, build_ms, ms,
@@ -349,8 +353,7 @@ int render_to_files(const Options& o) {
                     embree.emplace(frames.size() > 1 ? decltype(lab.scene)(lab.scene) : std::move(lab.scene),
                                    std::make_shared<whitted::EmbreeDevice>(), CancelOnSignal::flag());
                 } catch (const whitted::EmbreeBuildCancelled&) {
-                    std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, file.path().string().c_str());
-                    return CancelOnSignal::exit_status();
+                    return interrupted(file);
                 }
                 return render_one(*embree, file, "embree", milliseconds_since(start), label);
             });

@@ -53,6 +53,12 @@ namespace atomic_file_detail {
     throw IoError("cannot write '" + path.string() + "': " + why);
 }
 
+/// Throws WriteCancelled for `path` if `cancel` is given and raised: the one check of every
+/// step of a write (encoding, writing, committing).
+inline void throw_if_cancelled(const std::atomic<bool>* cancel, const std::filesystem::path& path) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) throw WriteCancelled("cancelled: '" + path.string() + "' was not written");
+}
+
 [[noreturn]] inline void fail_errno(const std::filesystem::path& path, const char* step, int error) {
     fail(path, std::string(step) + ": " + std::strerror(error));
 }
@@ -138,12 +144,14 @@ inline long temporary_owner(std::string_view name, const std::string& prefix) {
     return pid;
 }
 
-/// Removes the temporaries for `destination_name` in `directory` that this host's processes left
+/// Removes the temporaries for `destination_name` in `directory` (named from `prefix`,
+/// temporary_prefix's) that this host's processes left
 /// when they died (killed before they could remove them). A process that still runs, or whose pid
 /// this process may not signal, keeps its file; so does any file of another host (on a shared
 /// file system) or of another name. Each directory is looked through once per destination name
 /// and process, so a range of frames does not list a big directory once per frame.
-inline void remove_stale_temporaries(const std::filesystem::path& directory, const std::string& destination_name) {
+inline void remove_stale_temporaries(const std::filesystem::path& directory, const std::string& destination_name,
+                                     const std::string& prefix) {
     namespace fs = std::filesystem;
     static std::mutex mutex;
     static std::set<std::string> looked_through;
@@ -152,7 +160,6 @@ inline void remove_stale_temporaries(const std::filesystem::path& directory, con
         const std::lock_guard lock(mutex);
         if (!looked_through.insert(key).second) return;
     }
-    const std::string prefix = temporary_prefix(destination_name, host_tag());
     std::error_code ec;
     for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
         const long pid = temporary_owner(it->path().filename().native(), prefix);
@@ -191,9 +198,9 @@ public:
             throw NotARegularFile("cannot write '" + destination.string() + "': it is " + kind_of(target_status.type()) +
                                   (target_ == destination ? "" : " ('" + target_.string() + "')") + ", not a regular file");
         const std::string destination_name = target_.filename().native();
-        remove_stale_temporaries(directory, destination_name);
-        // mkstemp fills in the X's.
-        const std::string hidden = temporary_prefix(destination_name, host_tag()) + std::to_string(::getpid()) + ".XXXXXX";
+        const std::string prefix = temporary_prefix(destination_name, host_tag());
+        remove_stale_temporaries(directory, destination_name, prefix);
+        const std::string hidden = prefix + std::to_string(::getpid()) + ".XXXXXX";  // mkstemp fills in the X's
         const std::string name = (directory / hidden).native();
         std::vector<char> buffer(name.begin(), name.end());
         buffer.push_back('\0');
@@ -277,7 +284,7 @@ private:
     void check_cancel(const std::atomic<bool>* cancel) {
         if (cancel && cancel->load(std::memory_order_relaxed)) {
             discard();
-            throw WriteCancelled("cancelled: '" + target_.string() + "' was not written");
+            atomic_file_detail::throw_if_cancelled(cancel, target_);
         }
     }
 

@@ -98,11 +98,10 @@ inline std::vector<std::byte> encode_exr(const Image& image, const std::filesyst
                 frame.insert(names[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(base + c * sizeof(float)), x_stride, y_stride));
             file.setFrameBuffer(frame);
             // In bands of 32 scan lines (two of ZIP's 16-line blocks, one per core of a 2-core
-            // machine): a cancel is answered within one band, about 0.1 s at 16384 wide.
+            // machine): a cancel is answered within one band (0.37 s at 16384 wide, 2-core AMD EPYC).
             constexpr int band = 32;
             for (int y = 0; y < image.height(); y += band) {
-                if (cancel && cancel->load(std::memory_order_relaxed))
-                    throw WriteCancelled("cancelled: '" + path.string() + "' was not written");
+                atomic_file_detail::throw_if_cancelled(cancel, path);
                 file.writePixels(std::min(band, image.height() - y));
             }
         }

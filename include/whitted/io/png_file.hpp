@@ -92,13 +92,11 @@ inline bool write(Output* out, png_uint_32 width, png_uint_32 height, png_bytep*
 inline std::vector<std::byte> encode_png(const Image& image, const std::filesystem::path& path, const Provenance* provenance = nullptr,
                                          const std::atomic<bool>* cancel = nullptr) {
     if (image.width() <= 0 || image.height() <= 0) atomic_file_detail::fail(path, "the image is empty");
-    const auto cancelled = [&] { return cancel && cancel->load(std::memory_order_relaxed); };
-    const auto refuse = [&] { throw WriteCancelled("cancelled: '" + path.string() + "' was not written"); };
     const std::size_t row_bytes = std::size_t(image.width()) * 3;
     std::vector<std::uint8_t> encoded(row_bytes * std::size_t(image.height()));
     const Image::Pixels& pixels = image.pixels();
     for (std::size_t y = 0; y < std::size_t(image.height()); ++y) {
-        if (y % png_detail::rows_per_band == 0 && cancelled()) refuse();
+        if (y % png_detail::rows_per_band == 0) atomic_file_detail::throw_if_cancelled(cancel, path);
         for (std::size_t i = y * std::size_t(image.width()), end = i + std::size_t(image.width()); i < end; ++i) {
             encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
             encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
@@ -120,7 +118,7 @@ inline std::vector<std::byte> encode_png(const Image& image, const std::filesyst
     png_detail::Output out;
     out.cancel = cancel;
     if (!png_detail::write(&out, png_uint_32(image.width()), png_uint_32(image.height()), rows.data(), texts.data(), int(texts.size()))) {
-        if (out.cancelled) refuse();
+        if (out.cancelled) atomic_file_detail::throw_if_cancelled(cancel, path);
         atomic_file_detail::fail(path, "libpng: " + (out.error.empty() ? std::string("out of memory") : out.error));
     }
     return std::move(out.bytes);

@@ -257,8 +257,9 @@ public:
     static std::string type_name() { return Transmissive ? "described material (with glass)" : "described material"; }
 
     explicit DescribedMaterial(const MaterialDescription& d) : model_(convert(d)) {}
-    /// A Phong or glass material (its transparency checked against Transmissive by the caller).
-    explicit DescribedMaterial(const LightingProperties<double>& p) : model_(Phong(splat<T>(p))) {}
+    /// A Phong or glass material named `name` (for the message when it is transparent and the
+    /// scene was built opaque).
+    DescribedMaterial(const LightingProperties<double>& p, const std::string& name) : model_(phong(p, name)) {}
 
     /// Whether the material is of model M (Phong, Marble<T> or Wood<T>).
     template <class M>
@@ -287,9 +288,9 @@ public:
 private:
     // Marble and wood are held on the heap, so that a material of any model is the size of a
     // Phong one (72 bytes in float, not 168): a described sphere is 120 bytes, not 216. A copy
-    // copies the model (objects are copied once per scene, not per ray). Not a shared_ptr: with one, GCC's
-    // sanitizer build of tests/test_packet.cpp compiled for over 34 minutes instead of 6 (2-core
-    // AMD EPYC, Zen 5).
+    // copies the model (objects are copied once per scene, not per ray). Not a shared_ptr: with
+    // one, GCC's sanitizer build of tests/test_packet.cpp compiled for over 34 minutes instead
+    // of 6 (2-core AMD EPYC, Zen 5).
     template <class M>
     class Boxed {
     public:
@@ -309,12 +310,14 @@ private:
     };
     using Model = std::variant<Phong, Boxed<Marble<T>>, Boxed<Wood<T>>, ErasedMaterial<T>>;
 
+    static Phong phong(const LightingProperties<double>& p, const std::string& name) {
+        if (!Transmissive && max_channel(p.transparency) > 0)
+            throw std::invalid_argument("material '" + name + "' is transparent but the scene was built opaque");
+        return Phong(splat<T>(p));
+    }
+
     static Model convert(const MaterialDescription& d) {
-        if (const auto* p = std::get_if<LightingProperties<double>>(&d.model)) {
-            if (!Transmissive && max_channel(p->transparency) > 0)
-                throw std::invalid_argument("material '" + d.name + "' is transparent but the scene was built opaque");
-            return Phong(splat<T>(*p));
-        }
+        if (const auto* p = std::get_if<LightingProperties<double>>(&d.model)) return phong(*p, d.name);
         if (const auto* m = std::get_if<MarbleDescription>(&d.model)) return Boxed<Marble<T>>(to_marble<T>(*m));
         if (const auto* custom = std::get_if<std::shared_ptr<const CustomMaterialDescription>>(&d.model)) {
             ErasedMaterial<T> m = (*custom)->material(std::type_identity<T>{});
@@ -442,8 +445,6 @@ private:
             const MaterialDescription& m = d.materials.at(set.material);
             const auto* phong = std::get_if<LightingProperties<double>>(&m.model);
             if (!phong) throw std::invalid_argument("sphere set '" + set.name + "': its material '" + m.name + "' is not Phong or glass");
-            if (!Transmissive && max_channel(phong->transparency) > 0)
-                throw std::invalid_argument("material '" + m.name + "' is transparent but the scene was built opaque");
             if (set.radii.size() != set.size() || (!set.colours.empty() && set.colours.size() != set.size()))
                 throw std::invalid_argument("sphere set '" + set.name + "': its columns differ in length");
             for (std::size_t i = 0; i < set.size(); ++i) {
@@ -453,7 +454,7 @@ private:
                     p.ambient = phong->ambient * c;
                     p.diffuse = phong->diffuse * c;
                 }
-                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), Material(p), set.name});
+                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), Material(p, m.name), set.name});
             }
         }
     }
