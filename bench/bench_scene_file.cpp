@@ -40,12 +40,21 @@ void BM_SceneFileParse(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneFileParse)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-/// libyaml's part of reading: the document tree alone, without the scene format's checks.
+/// The YAML part of reading: the document tree alone, without the scene format's checks, by
+/// the subset's reader (which reads this file) and by libyaml, the reader of everything else.
 void BM_SceneFileYamlOnly(benchmark::State& state) {
     const std::string text = spheres_file(int(state.range(0)));
     for (auto _ : state) benchmark::DoNotOptimize(scene_file::YamlDocument::parse(text));
+    state.counters["MB/s"] = benchmark::Counter(double(text.size()) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_SceneFileYamlOnly)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BM_SceneFileLibyamlOnly(benchmark::State& state) {
+    const std::string text = spheres_file(int(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(scene_file::YamlDocument::parse_with_libyaml(text));
+    state.counters["MB/s"] = benchmark::Counter(double(text.size()) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SceneFileLibyamlOnly)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 void BM_SceneFileBuild(benchmark::State& state) {
     const scene_file::LoadedScene loaded = scene_file::parse(spheres_file(int(state.range(0))), "spheres.yaml");

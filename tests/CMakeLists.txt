@@ -41,6 +41,7 @@ add_executable(whitted-tests
     test_csg_tree.cpp
     test_scene_file.cpp
     test_ply.cpp
+    test_yaml_subset.cpp
     test_settings.cpp
     test_extend.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)

@@ -167,7 +167,8 @@ TEMPLATE_TEST_CASE("EmbreeScene renders a sphere set exactly as Scene does", "[e
     floor.kind = ShapeDescription::Kind::plane;
     floor.normal = {0, 0, 1};
     d.objects.push_back({"floor", floor, 1, {}});
-    SphereSetDescription set{"atoms", 0, {}, {}, {}};
+    SphereSetDescription set;
+    set.name = "atoms";
     std::uint64_t state = 7;
     const auto uniform = [&](double lo, double hi) {
         state = state * 6364136223846793005ull + 1442695040888963407ull;

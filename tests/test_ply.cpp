@@ -344,7 +344,10 @@ TEST_CASE("a sphere set renders as the same spheres written as scene-file object
         yaml += line;
     }
     const scene_file::LoadedScene from_yaml = scene_file::parse(yaml, "objects.yaml");
-    REQUIRE(from_yaml.scene.objects.size() == 41);
+    // The plain spheres are read as a set too, with their own properties.
+    REQUIRE(from_yaml.scene.objects.size() == 1);
+    REQUIRE(from_yaml.scene.sphere_sets.size() == 1);
+    REQUIRE(from_yaml.scene.sphere_sets[0].properties.size() == 40);
     Settings settings = preset("balanced");
     const auto picture = [&]<class T>(const SceneDescription& d, std::type_identity<T>) {
         return with_described_scene<T>(d, 0.0, [&](const auto& scene) {

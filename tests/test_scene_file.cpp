@@ -554,3 +554,110 @@ TEST_CASE("an error is one bounded line, whatever the file quotes back", "[scene
     CHECK(key.find('\n') == std::string::npos);
     CHECK_THAT(key, Catch::Contains("sha\\npe"));
 }
+
+TEST_CASE("plain spheres read while the file is parsed make the picture the same spheres make as objects", "[scene_file]") {
+    // A sphere with a Phong or glass material written inline, and nothing else, is read as the
+    // parse reaches it into a set of such spheres (a generated file holds millions: their tree
+    // is never kept). The same spheres given names go the way of every other object; named as
+    // the set names its spheres, the two files must render alike, bit for bit.
+    std::string plain = "camera: {target: [0, 0, 0.5], yaw: 0.4, pitch: 0.35, distance: 7}\nlights:\n  - {position: [3, -4, 8]}\n"
+                        "materials:\n  floor: {phong: {diffuse: 0.6, reflectivity: 0.2}}\nobjects:\n"
+                        "  - {shape: {plane: {normal: [0, 0, 1]}}, material: floor}\n";
+    std::string named = plain;
+    std::uint64_t state = 7;
+    const auto uniform = [&state](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+    };
+    for (int i = 1; i <= 30; ++i) {
+        char shape[160], material[200];
+        std::snprintf(shape, sizeof shape, "{sphere: {centre: [%.6f, %.6f, %.6f], radius: %.4f}}", uniform(-2, 2), uniform(-2, 2),
+                      uniform(0.3, 1.2), uniform(0.1, 0.4));
+        if (i % 5 == 0)
+            std::snprintf(material, sizeof material, "{glass: {diffuse: %.3f, transparency: 0.7, reflectivity: 0.1, index_of_refraction: 1.4}}",
+                          uniform(0, 0.2));
+        else
+            std::snprintf(material, sizeof material, "{phong: {diffuse: [%.3f, %.3f, %.3f], reflectivity: %.2f}}", uniform(0.1, 1),
+                          uniform(0.1, 1), uniform(0.1, 1), uniform(0, 0.5));
+        plain += std::string("  - {shape: ") + shape + ", material: " + material + "}\n";
+        named += "  - {name: 'object [" + std::to_string(i) + "]', shape: " + shape + ", material: " + material + "}\n";
+    }
+    const scene_file::LoadedScene a = scene_file::parse(plain, "plain.yaml");
+    const scene_file::LoadedScene b = scene_file::parse(named, "named.yaml");
+    REQUIRE(a.scene.objects.size() == 1);
+    REQUIRE(a.scene.sphere_sets.size() == 1);
+    const SphereSetDescription& set = a.scene.sphere_sets[0];
+    REQUIRE(set.size() == 30);
+    CHECK(set.name_of(0) == "object [1]");
+    CHECK(set.name_of(29) == "object [30]");
+    REQUIRE(b.scene.objects.size() == 31);
+    CHECK(b.scene.sphere_sets.empty());
+    CHECK(a.scene.transmits());
+    CHECK(a.scene.object_count() == b.scene.object_count());
+    for (std::size_t i = 0; i < 30; ++i) {
+        CHECK(set.centres[i] == b.scene.objects[i + 1].shape.centre);
+        CHECK(set.radii[i] == b.scene.objects[i + 1].shape.radius);
+    }
+    const auto picture = [&]<class T>(const SceneDescription& d, std::type_identity<T>) {
+        return with_described_scene<T>(d, 0.0, [&](const auto& scene) {
+            Image image(64, 48);
+            render(scene, rig_cast<T>(d.camera).camera(T(64) / T(48)), preset("balanced"), image, RenderOptions{.threads = 1});
+            return image;
+        });
+    };
+    const auto differing = [](const Image& p, const Image& q) {
+        int n = 0;
+        for (int y = 0; y < p.height(); ++y)
+            for (int x = 0; x < p.width(); ++x) n += !(p.at(x, y).r == q.at(x, y).r && p.at(x, y).g == q.at(x, y).g && p.at(x, y).b == q.at(x, y).b);
+        return n;
+    };
+    const Image float_picture = picture(a.scene, std::type_identity<float>{});
+    CHECK(differing(float_picture, picture(b.scene, std::type_identity<float>{})) == 0);
+#if !defined(WHITTED_TEST_ONE_SCALAR)
+    CHECK(differing(picture(a.scene, std::type_identity<double>{}), picture(b.scene, std::type_identity<double>{})) == 0);
+#endif
+    SceneDescription floor_only = a.scene;
+    floor_only.sphere_sets.clear();
+    CHECK(differing(float_picture, picture(floor_only, std::type_identity<float>{})) > 64 * 48 / 10);  // the spheres are seen
+}
+
+TEST_CASE("plain spheres read during the parse are checked, counted and located as every object is", "[scene_file]") {
+    const std::string head = "objects:\n  - {shape: {plane: {normal: [0, 0, 1]}}, material: {phong: {diffuse: 0.5}}}\n";
+    const std::string ball = "  - {shape: {sphere: {radius: 0.5}}, material: {phong: {diffuse: 0.5}}}\n";
+    CHECK(error_of(head + ball + "  - {shape: {sphere: {radius: -1}}, material: {phong: {diffuse: 0.5}}}\n") ==
+          "bad.yaml:4:31: objects[2].shape.sphere.radius must be greater than 0 (is -1)");
+    CHECK(error_of(head + "  - {shape: {sphere: {radius: 1}}, material: {glass: {transparency: 0.8, reflectivity: 0.5}}}\n") ==
+          "bad.yaml:3:69: objects[1].material.glass.transparency plus reflectivity must not exceed 1 (a surface makes no light)");
+    CHECK_THAT(error_of(head + "  - {shape: {sphere: {radius: 1}}, material: {phong: {difuse: 0.5}}}\n"),
+               Catch::StartsWith("bad.yaml:3:55: objects[1].material.phong.difuse is not a known key (did you mean 'diffuse'?"));
+    // In float a radius of 1e-300 is no sphere: refused at the shape, as for any object.
+    CHECK_THAT(error_of(head + "  - {shape: {sphere: {radius: 1e-300}}, material: {phong: {diffuse: 0.5}}}\n"),
+               Catch::StartsWith("bad.yaml:3:13: objects[1].shape cannot be built"));
+    // The object limit counts them while the file is read.
+    scene_file::LoadLimits limits;
+    limits.objects = 3;
+    std::string four = head;
+    for (int i = 0; i < 3; ++i) four += ball;
+    try {
+        scene_file::parse(four, "bad.yaml", scene_file::detail::include_from_disk, scene_file::detail::data_from_disk, limits);
+        FAIL("four objects loaded under a limit of three");
+    } catch (const scene_file::SceneFileError& e) {
+        CHECK(std::string(e.what()) == "bad.yaml:5:5: objects[3] makes more than 3 objects (the scene-file limit 'objects')");
+    }
+    // A named material, a motion, an anchor: not plain, read as objects from the tree; an alias
+    // of an anchored sphere is the same sphere again.
+    const scene_file::LoadedScene loaded = scene_file::parse(
+        "materials:\n  red: {phong: {diffuse: [1, 0, 0]}}\nobjects:\n  - {shape: {sphere: {radius: 1}}, material: red}\n"
+        "  - &s {shape: {sphere: {centre: [3, 0, 0], radius: 1}}, material: {phong: {diffuse: 0.5}}}\n  - *s\n" + ball,
+        "good.yaml");
+    CHECK(loaded.scene.objects.size() == 3);
+    CHECK(loaded.scene.objects[2].shape.centre.x == 3);
+    CHECK(loaded.scene.objects[2].name == "object [2]");
+    REQUIRE(loaded.scene.sphere_sets.size() == 1);
+    CHECK(loaded.scene.sphere_sets[0].name_of(0) == "object [3]");
+    // A file the subset's reader declines late is read again by libyaml: its spheres once.
+    std::string late = head;
+    for (int i = 0; i < 5; ++i) late += ball;
+    late += "background: &grey 0.2\n";
+    CHECK(scene_file::parse(late, "late.yaml").scene.sphere_sets.at(0).size() == 5);
+}

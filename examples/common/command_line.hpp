@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <whitted/version.hpp>
+#include <whitted/render/provenance.hpp>
 #include <whitted/scene_file/scene_file.hpp>
 
 #include "lanes_description.hpp"
@@ -213,10 +214,13 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
     }
     if (name.empty() || !(name.ends_with(".yaml") || name.ends_with(".yml"))) return;
     try {
-        o.scene_text = scene_file::detail::read_text(name, o.scene_limits.file_bytes);
-        scene_file::LoadedScene loaded =
-            scene_file::parse(o.scene_text, name, scene_file::detail::includes_from_disk(o.scene_limits.file_bytes),
-                              scene_file::detail::data_from_disk, o.scene_limits);
+        scene_file::LoadedScene loaded;
+        {
+            const std::string text = scene_file::detail::read_text(name, o.scene_limits.file_bytes);
+            o.scene_digest = whitted::scene_digest(text);
+            loaded = scene_file::parse(text, name, scene_file::detail::includes_from_disk(o.scene_limits.file_bytes),
+                                       scene_file::detail::data_from_disk, o.scene_limits);
+        }
         if (loaded.has_settings) o.settings = loaded.settings_over(o.settings);
         o.described = std::make_shared<const SceneDescription>(std::move(loaded.scene));
     } catch (const scene_file::SceneFileError& e) {

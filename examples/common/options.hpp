@@ -58,8 +58,9 @@ struct CommonOptions {
     Accel accel = Accel::automatic;
     /// The scene read from `scene` when it names a scene file (else null: a built-in scene).
     std::shared_ptr<const SceneDescription> described;
-    /// The scene file's text (the file named, not what it includes), for the images' provenance.
-    std::string scene_text;
+    /// A digest of the scene file's text (the file named, not what it includes), for the images'
+    /// provenance: the text itself is not kept (a generated file may be large).
+    std::string scene_digest;
     /// What a scene file may ask of the reader (--scene-limit NAME=N).
     scene_file::LoadLimits scene_limits;
 };

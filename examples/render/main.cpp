@@ -202,7 +202,7 @@ whitted::Provenance provenance_of(const Options& o, const whitted::Camera<T>& ca
     whitted::Provenance p;
     p.software = std::string("whitted ") + WHITTED_VERSION_STRING + " (" + program + ", " + (sizeof(T) == 4 ? "float" : "double") + ")";
     p.scene = o.common.scene;
-    if (o.common.described) p.scene_digest = whitted::scene_digest(o.common.scene_text);
+    if (o.common.described) p.scene_digest = o.common.scene_digest;
     else if (const auto* built_in = whitted::scenes::built_in_file(o.common.scene)) p.scene_digest = whitted::scene_digest(built_in->text);
     p.settings = whitted::settings_text(o.common.settings);
     whitted::set_camera(p, camera);

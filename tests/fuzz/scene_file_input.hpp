@@ -10,12 +10,16 @@
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
 
+#include "yaml_agreement.hpp"
+
 namespace whitted::fuzz {
 
 /// Never throws anything but the loader's own errors (caught here); anything else, a crash, a
 /// hang or a sanitizer report is a bug.
 inline void run_scene_file_input(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
+    // The fast reader of YAML's plain subset must read what it reads as libyaml does.
+    if (!subset_agrees(text)) __builtin_trap();
     // Includes come from memory, not from the disk: one file that includes nothing and one that
     // includes itself; every other name is refused as a missing file is.
     const scene_file::IncludeResolver resolve = [](const std::string& name, const std::string&) {

@@ -131,18 +131,33 @@ struct ObjectDescription {
     MotionDescription motion;
 };
 
-/// Many spheres of one Phong or glass material, kept as columns (a particle set, read from a
-/// PLY file): each sphere may have its own radius and its own colour, which scales the
-/// material's ambient and diffuse colours. Its spheres are objects of their own type in the
-/// compiled scene, without a material of their own to describe.
+/// Many spheres that do not move, kept as columns: a particle set read from a PLY file (one
+/// Phong or glass material; each sphere may have its own radius and its own colour, which
+/// scales the material's ambient and diffuse colours), or the plain spheres of a scene file,
+/// each with Phong or glass properties of its own (a generated file has them by the million:
+/// kept so, a sphere costs 156 bytes, not an object and a material of its own). In the compiled
+/// scene its spheres are Phong spheres as any other.
 struct SphereSetDescription {
-    std::string name;          ///< every sphere's name (what the viewer reports of a click)
-    std::size_t material = 0;  ///< index into SceneDescription::materials: Phong or glass
+    std::string name;          ///< every sphere's name (what the viewer reports of a click), unless `positions` is given
+    std::size_t material = 0;  ///< index into SceneDescription::materials: Phong or glass; unused with `properties`
     std::vector<Vec3<double>> centres;
     std::vector<double> radii;        ///< one per centre
     std::vector<Rgb<float>> colours;  ///< one per centre, or none: the material's own colours
+    /// One per centre, or none: each sphere's own Phong or glass properties, in place of the material's.
+    std::vector<LightingProperties<double>> properties;
+    /// One per centre, or none: each sphere is named "object [i]" by its place i in its file's
+    /// `objects`, as a scene file's other objects are, rather than by `name`.
+    std::vector<std::uint32_t> positions;
 
     std::size_t size() const { return centres.size(); }
+    /// The name of sphere i.
+    std::string name_of(std::size_t i) const { return positions.empty() ? name : "object [" + std::to_string(positions[i]) + "]"; }
+    bool transmits(const std::vector<MaterialDescription>& materials) const {
+        if (properties.empty()) return materials.at(material).transmits();
+        for (const LightingProperties<double>& p : properties)
+            if (max_channel(p.transparency) > 0) return true;
+        return false;
+    }
 };
 
 struct SceneDescription {
@@ -158,7 +173,7 @@ struct SceneDescription {
         for (const ObjectDescription& o : objects)
             if (materials.at(o.material).transmits()) return true;
         for (const SphereSetDescription& set : sphere_sets)
-            if (materials.at(set.material).transmits()) return true;
+            if (set.transmits(materials)) return true;
         return false;
     }
     /// Every object and every sphere of the sphere sets.
@@ -442,19 +457,28 @@ private:
         if (count == 0) return;
         scene.template reserve<SetSphere>(scene.template objects<SetSphere>().size() + count);
         for (const SphereSetDescription& set : d.sphere_sets) {
-            const MaterialDescription& m = d.materials.at(set.material);
-            const auto* phong = std::get_if<LightingProperties<double>>(&m.model);
-            if (!phong) throw std::invalid_argument("sphere set '" + set.name + "': its material '" + m.name + "' is not Phong or glass");
-            if (set.radii.size() != set.size() || (!set.colours.empty() && set.colours.size() != set.size()))
+            const auto column_fits = [&](const auto& column) { return column.empty() || column.size() == set.size(); };
+            if (set.radii.size() != set.size() || !column_fits(set.colours) || !column_fits(set.properties) || !column_fits(set.positions))
                 throw std::invalid_argument("sphere set '" + set.name + "': its columns differ in length");
+            const LightingProperties<double>* phong = nullptr;
+            std::string material_name;
+            if (set.properties.empty()) {
+                const MaterialDescription& m = d.materials.at(set.material);
+                phong = std::get_if<LightingProperties<double>>(&m.model);
+                if (!phong) throw std::invalid_argument("sphere set '" + set.name + "': its material '" + m.name + "' is not Phong or glass");
+                material_name = m.name;
+            }
             for (std::size_t i = 0; i < set.size(); ++i) {
-                LightingProperties<double> p = *phong;
+                const LightingProperties<double>& own = phong ? *phong : set.properties[i];
+                LightingProperties<double> p = own;
                 if (!set.colours.empty()) {  // scaled in double, as a file that wrote the product would give it
                     const Rgb<double> c(set.colours[i]);
-                    p.ambient = phong->ambient * c;
-                    p.diffuse = phong->diffuse * c;
+                    p.ambient = own.ambient * c;
+                    p.diffuse = own.diffuse * c;
                 }
-                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), Material(p, m.name), set.name});
+                std::string name = set.name_of(i);
+                Material material(p, phong ? material_name : name);  // a sphere's own properties go by its name
+                scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), std::move(material), std::move(name)});
             }
         }
     }

@@ -139,10 +139,17 @@ inline std::string read_text(const std::filesystem::path& path, std::uint64_t ma
         throw SceneFileError(path.string(), 0, 0, too_many_bytes(size, max_bytes));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneFileError(path.string(), 0, 0, "cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
+    // Read into one string of the file's size (a stream's buffer and its copy would hold the
+    // text twice), then on to the end in case the file grew.
+    std::string text(ec ? 0 : std::size_t(size), '\0');
+    in.read(text.data(), std::streamsize(text.size()));
+    text.resize(std::size_t(in.gcount()));
+    for (char chunk[1 << 16]; in.read(chunk, sizeof chunk) || in.gcount() > 0;) {
+        text.append(chunk, std::size_t(in.gcount()));
+        if (text.size() > max_bytes) throw SceneFileError(path.string(), 0, 0, too_many_bytes(text.size(), max_bytes));
+    }
     if (in.bad()) throw SceneFileError(path.string(), 0, 0, "cannot be read");
-    return text.str();
+    return text;
 }
 
 /// Files on disk, a name relative to the directory of the file that includes it, each at most
@@ -175,17 +182,67 @@ public:
         files_.push_back(std::move(file));
     }
 
-    LoadedScene read(const YamlDocument& doc) {
+    /// The root file's document, its plain spheres read while it is parsed (`taken`).
+    YamlDocument parse_root(std::string_view text, SphereSetDescription& taken) { return parse_document(text, files_.front(), taken); }
+
+    LoadedScene read(const YamlDocument& doc, SphereSetDescription taken) {
         LoadedScene out;
         including_.push_back(files_.front());
-        read_into(doc, files_.front(), 0, out);
+        read_into(doc, files_.front(), 0, out, std::move(taken));
         return out;
     }
 
 private:
+    /// Parses a file's text. The plain spheres of its `objects` (a sphere, a Phong or glass
+    /// material written inline, nothing else) are read as the parse reaches them, into `taken`,
+    /// so that their tree is never held: a generated file of a million spheres would need
+    /// about 600 MB for it. Every other object is read from the tree afterwards.
+    YamlDocument parse_document(std::string_view text, const std::string& file, SphereSetDescription& taken) {
+        const YamlDocument::ItemReader items{
+            "objects",
+            [&](const YamlDocument& doc, YamlDocument::Index item, std::size_t position) {
+                return take_plain_sphere(Value(doc, item, "objects[" + std::to_string(position) + "]", &file), position, taken);
+            },
+            [&] { taken = SphereSetDescription{}; }};
+        try {
+            return YamlDocument::parse(text, limits_.yaml(), &items);
+        } catch (const YamlSyntaxError& e) {
+            throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
+        }
+    }
+
+    /// Reads `entry` into `taken` if it is a plain sphere, with the checks and errors object()
+    /// would give it; false (nothing read) for any other object.
+    bool take_plain_sphere(const Value& entry, std::size_t position, SphereSetDescription& taken) {
+        if (!entry.is_map() || entry.size() != 2 || !entry.has("shape") || !entry.has("material")) return false;
+        if (position > std::numeric_limits<std::uint32_t>::max()) return false;
+        const Value shape_value = entry["shape"], material_value = entry["material"];
+        const auto single_key_is = [](const Value& v, std::initializer_list<std::string_view> names) {
+            if (!v.is_map() || v.size() != 1 || !v.key_at(0).is_scalar()) return std::string_view();
+            const std::string_view key = v.key_text(0);
+            for (std::string_view name : names)
+                if (key == name) return name;
+            return std::string_view();
+        };
+        if (single_key_is(shape_value, {"sphere"}).empty() || shape_kinds().find("sphere")) return false;
+        const std::string_view kind = single_key_is(material_value, {"phong", "glass"});
+        if (kind.empty() || material_kinds().find(kind)) return false;
+        if (object_count_ + taken.size() >= limits_.objects) entry.fail("makes " + beyond_limit(limits_.objects, "objects", "objects"));
+        const ShapeDescription sphere = shape(shape_value, 0);
+        builds(shape_value, sphere);
+        const auto [material_kind, body] = material_value.single_key(material_kinds().names());
+        const LightingProperties<double> properties = phong(body, material_kind == "glass");
+        taken.centres.push_back(sphere.centre);
+        taken.radii.push_back(sphere.radius);
+        taken.properties.push_back(properties);
+        taken.positions.push_back(std::uint32_t(position));
+        return true;
+    }
+
     /// Reads one file into `out`: first what it includes, in order, then its own keys, which
     /// add materials, lights and objects and replace the camera, background and ambient light.
-    void read_into(const YamlDocument& doc, const std::string& file, int depth, LoadedScene& out) {
+    /// `taken`: the plain spheres read while it was parsed.
+    void read_into(const YamlDocument& doc, const std::string& file, int depth, LoadedScene& out, SphereSetDescription taken) {
         const Value root(doc, doc.root(), "", &file);
         if (root.is_null()) root.fail("is empty: a scene needs at least 'objects'");
         root.expect_keys({"include", "camera", "background", "ambient_light", "lights", "materials", "objects", "settings"});
@@ -237,11 +294,13 @@ private:
             const Value objects = root.required("objects");
             objects.expect_sequence();
             if (objects.size() == 0) objects.fail("is empty: a scene needs at least one object");
-            s.objects.reserve(s.objects.size() + objects.size());
+            s.objects.reserve(s.objects.size() + objects.size() - taken.size());
             for (std::size_t i = 0; i < objects.size(); ++i) {
                 const Value entry = objects.at(i);
                 if (object_count_ >= limits_.objects) entry.fail("makes " + beyond_limit(limits_.objects, "objects", "objects"));
-                if (entry.has("spheres")) {
+                if (entry.kind() == YamlDocument::Kind::taken) {  // a plain sphere, in `taken`
+                    ++object_count_;
+                } else if (entry.has("spheres")) {
                     s.sphere_sets.push_back(sphere_set(entry, s.materials, file));
                     object_count_ += s.sphere_sets.back().size();
                     if (object_count_ > limits_.objects)
@@ -251,6 +310,10 @@ private:
                     s.objects.push_back(object(entry, s.materials));
                     ++object_count_;
                 }
+            }
+            if (taken.size() > 0) {
+                taken.name = "the plain spheres of " + file;
+                s.sphere_sets.push_back(std::move(taken));
             }
         }
         if (root.has("settings")) {
@@ -275,13 +338,10 @@ private:
         if (included.text.size() > limits_.file_bytes)
             v.fail("'" + name + "' " + too_many_bytes(included.text.size(), limits_.file_bytes));
         auto& doc = *documents_.emplace_back(std::make_unique<YamlDocument>());
-        try {
-            doc = YamlDocument::parse(included.text, limits_.yaml());
-        } catch (const YamlSyntaxError& e) {
-            throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
-        }
+        SphereSetDescription taken;
+        doc = parse_document(included.text, file, taken);
         including_.push_back(included.file);
-        read_into(doc, file, depth + 1, out);
+        read_into(doc, file, depth + 1, out, std::move(taken));
         including_.pop_back();
     }
 
@@ -710,13 +770,10 @@ inline LoadedScene parse(const std::string& text, const std::string& file = "<sc
                          const DataResolver& data = detail::data_from_disk, const LoadLimits& limits = {}) {
     if (text.size() > limits.file_bytes)
         throw SceneFileError(file, 0, 0, too_many_bytes(text.size(), limits.file_bytes));
-    YamlDocument doc;
-    try {
-        doc = YamlDocument::parse(text, limits.yaml());
-    } catch (const YamlSyntaxError& e) {
-        throw SceneFileError(file, e.mark.line, e.mark.column, e.what());
-    }
-    LoadedScene loaded = detail::Reader(file, resolve, data, limits).read(doc);
+    detail::Reader reader(file, resolve, data, limits);
+    SphereSetDescription taken;
+    const YamlDocument doc = reader.parse_root(text, taken);
+    LoadedScene loaded = reader.read(doc, std::move(taken));
     loaded.settings.validate();
     return loaded;
 }

@@ -265,6 +265,8 @@ public:
         const auto& n = doc_->node(index_);
         return n.kind == Doc::Kind::map ? n.count / 2 : n.count;
     }
+    /// The text of pair i's key (a scalar's; empty for any other key).
+    std::string_view key_text(std::size_t i) const { return key_at(i).text(); }
     /// Pair i of a map: its key (as a value) and its value.
     Value key_at(std::size_t i) const { return Value(*doc_, doc_->item(index_, std::uint32_t(2 * i)), this, i); }
     Value value_at(std::size_t i) const { return Value(*doc_, doc_->item(index_, std::uint32_t(2 * i + 1)), this, i); }
@@ -278,10 +280,12 @@ public:
         for (std::size_t i = 0; i < size(); ++i) {
             const Value key = key_at(i);
             if (!key.is_scalar()) key.fail("has a key that is not a name");
-            const std::string name(key.text());
-            if (std::find(known.begin(), known.end(), name) == known.end())
+            const std::string_view text = key.text();
+            if (std::find(known.begin(), known.end(), text) == known.end()) {
+                const std::string name(text);
                 Value(*doc_, key.index_, this, name.c_str())
                     .fail("is not a known key (did you mean '" + closest(name, known) + "'? known: " + list(known) + ")");
+            }
         }
     }
     bool has(const char* key) const { return is_map() && doc_->find(index_, key) != Doc::none; }
@@ -316,12 +320,12 @@ public:
         if (!std::isfinite(value)) fail("must be a finite number");
         // An end at double's largest is no end a reader needs to see ("at most 1e+15", not
         // "in [-1.79769e+308, 1e+15]").
+        if (value >= lo && value <= hi) return value;
         constexpr double largest = std::numeric_limits<double>::max();
         const std::string is = " (is " + shortest(value) + ")";
-        if (lo == -largest && hi != largest && !(value <= hi)) fail("must be at most " + shortest(hi) + is);
-        if (hi == largest && lo != -largest && !(value >= lo)) fail("must be at least " + shortest(lo) + is);
-        if (!(value >= lo && value <= hi)) fail("must lie in [" + shortest(lo) + ", " + shortest(hi) + "]" + is);
-        return value;
+        if (lo == -largest && hi != largest) fail("must be at most " + shortest(hi) + is);
+        if (hi == largest && lo != -largest) fail("must be at least " + shortest(lo) + is);
+        fail("must lie in [" + shortest(lo) + ", " + shortest(hi) + "]" + is);
     }
     /// A number greater than lo (an open lower end).
     double number_above(double lo, double hi) const {

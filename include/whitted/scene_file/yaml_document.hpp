@@ -1,8 +1,10 @@
 #pragma once
-// A YAML document as a compact read-only tree, parsed by libyaml (Debian's libyaml-dev, the
-// reference C parser). Nodes sit in one array, their scalars in one string and their children
-// in one index array, so a file of 100 000 objects costs a few allocations, not millions; libyaml
-// itself reads about 30 MB/s here, seven times yaml-cpp's (docs/scene-format.md).
+// A YAML document as a compact read-only tree. Nodes sit in one array, their scalars in one
+// string and their children in one index array, so a file of 100 000 objects costs a few
+// allocations, not millions. The plain subset of YAML that generated files use is read by
+// yaml_subset.hpp, about ten times faster than libyaml; the rest, and every error, by libyaml
+// (Debian's libyaml-dev, the reference C parser), which reads about 30 MB/s here
+// (docs/scene-format.md). Both give the same tree.
 //
 // Anchors and aliases work as YAML gives them: an alias is the anchored node itself. What aliases
 // could make a reader do is bounded while the document is parsed, before any of it is read: the
@@ -15,11 +17,15 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "yaml_subset.hpp"
 
 namespace whitted::scene_file {
 
@@ -42,7 +48,8 @@ struct YamlLimits {
 
 class YamlDocument {
 public:
-    enum class Kind : std::uint8_t { null, scalar, sequence, map };
+    /// taken: an item an ItemReader read while the document was parsed (only its mark is kept).
+    enum class Kind : std::uint8_t { null, scalar, sequence, map, taken };
     using Index = std::uint32_t;
     static constexpr Index none = ~Index(0);
 
@@ -52,11 +59,45 @@ public:
         std::uint32_t first = 0, count = 0;  ///< scalar: text_ range; collections: items_ range (maps: key, value, …)
     };
 
+    /// Reads the items of one sequence, the root mapping's value under `key`, while the document
+    /// is parsed: a file of a million objects then never holds their tree. `take` is called as
+    /// each item that is a collection ends, with no anchor in it (a later alias could name what
+    /// it holds); if it returns true, the document keeps only a node of kind `taken` with the
+    /// item's mark in its place. `restart` is called if the parse starts over (the subset's
+    /// reader declined the text): what was taken is to be forgotten.
+    struct ItemReader {
+        std::string_view key;
+        std::function<bool(const YamlDocument&, Index item, std::size_t position)> take;
+        std::function<void()> restart;
+    };
+
     /// Parses the first document of `text`; throws YamlSyntaxError, also for a document beyond
-    /// `limits` (the message names the limit).
-    static YamlDocument parse(std::string_view text, const YamlLimits& limits = {}) {
+    /// `limits` (the message names the limit), and what `items` throws.
+    static YamlDocument parse(std::string_view text, const YamlLimits& limits = {}, const ItemReader* items = nullptr) {
         YamlDocument d;
-        d.read(text, limits);
+        if (d.read_subset(text, limits, items)) return d;
+        if (items && items->restart) items->restart();
+        d = YamlDocument();
+        d.read_libyaml(text, limits, items);
+        d.reader_ = Reader::libyaml;
+        return d;
+    }
+
+    /// Which reader parsed a document: the subset's, or libyaml for what lies outside it.
+    enum class Reader : std::uint8_t { subset, libyaml };
+    Reader reader() const { return reader_; }
+
+    /// The document as libyaml alone reads it (to check the subset's reader against).
+    static YamlDocument parse_with_libyaml(std::string_view text, const YamlLimits& limits = {}) {
+        YamlDocument d;
+        d.read_libyaml(text, limits);
+        d.reader_ = Reader::libyaml;
+        return d;
+    }
+    /// The document as the subset's reader reads it, or nothing if it lies outside the subset.
+    static std::optional<YamlDocument> parse_subset(std::string_view text, const YamlLimits& limits = {}) {
+        YamlDocument d;
+        if (!d.read_subset(text, limits)) return std::nullopt;
         return d;
     }
 
@@ -78,18 +119,130 @@ public:
     }
 
 private:
-    struct Open {
-        Index node;
-        std::size_t children_start;  ///< where this collection's children begin on the stack
-        std::uint64_t expanded_before;  ///< the document's expanded node count when it began
-        std::string anchor;             ///< its anchor, or empty
-    };
-    struct Anchor {
-        Index node;
-        std::uint64_t expanded;  ///< the nodes it stands for, aliases in it expanded; 0: still open
+    /// Turns a reader's events into the tree, bounding what aliases and nesting may cost.
+    class Builder {
+    public:
+        Builder(YamlDocument& d, const YamlLimits& limits, const ItemReader* items) : d_(d), limits_(limits), items_(items) {}
+
+        void document_start(Mark mark) {
+            if (++documents_ > 1) throw YamlSyntaxError("YAML syntax error: a scene file holds one YAML document, this is a second", mark);
+        }
+        void document_start() { document_start({}); }
+        void scalar(std::string_view value, bool plain, Mark mark, const char* anchor = nullptr) {
+            const bool null_spelling = value.empty() || (value.size() <= 4 && (value == "~" || value == "null" || value == "Null" || value == "NULL"));
+            if (plain && null_spelling) {
+                add({Kind::null, mark, 0, 0}, anchor);
+            } else {
+                add({Kind::scalar, mark, std::uint32_t(d_.text_.size()), std::uint32_t(value.size())}, anchor);
+                d_.text_ += value;
+            }
+        }
+        void scalar(std::string_view value, bool plain, yaml_subset::Position at) { scalar(value, plain, Mark{at.line, at.column}); }
+        void alias(const char* name, Mark mark) {
+            const auto it = anchors_.find(name);
+            if (it == anchors_.end()) throw YamlSyntaxError("YAML syntax error: an alias names no anchor defined before it", mark);
+            if (it->second.expanded == 0)
+                throw YamlSyntaxError("the alias *" + it->first.substr(0, 64) + " is inside the collection it names (a cycle)", mark);
+            expanded_ += it->second.expanded;
+            if (expanded_ - (d_.nodes_.size() + forgotten_) > limits_.alias_nodes)
+                throw YamlSyntaxError("aliases expand the document by more than " + std::to_string(limits_.alias_nodes) +
+                                          " nodes (the scene-file limit 'alias_nodes')", mark);
+            if (open_.empty()) d_.root_ = it->second.node;
+            else children_.push_back(it->second.node);
+        }
+        void open(bool map, Mark mark, const char* anchor = nullptr) {
+            if (int(open_.size()) >= limits_.depth)
+                throw YamlSyntaxError("nests collections more than " + std::to_string(limits_.depth) + " deep (the scene-file limit 'depth')", mark);
+            const std::uint64_t before = expanded_;
+            const bool streamed = !map && streams_under_key();
+            const std::size_t anchors_before = anchors_defined_;
+            open_.push_back({add({map ? Kind::map : Kind::sequence, mark, 0, 0}, anchor), children_.size(), before,
+                             anchor ? anchor : "", streamed, anchors_before, d_.items_.size(), d_.text_.size()});
+        }
+        void open(bool map, yaml_subset::Position at) { open(map, Mark{at.line, at.column}); }
+        void close(bool map) {
+            const Open o = std::move(open_.back());
+            open_.pop_back();
+            if (!o.anchor.empty()) {  // unless a later node took the name over
+                Anchor& a = anchors_[o.anchor];
+                if (a.node == o.node) a.expanded = expanded_ - o.expanded_before;
+            }
+            if (map) d_.refuse_repeated_keys(children_, o.children_start);
+            // Children were added after the collection: its node is still where it was.
+            d_.nodes_[o.node].first = std::uint32_t(d_.items_.size());
+            d_.nodes_[o.node].count = std::uint32_t(children_.size() - o.children_start);
+            d_.items_.insert(d_.items_.end(), children_.begin() + std::ptrdiff_t(o.children_start), children_.end());
+            children_.resize(o.children_start);
+            if (!open_.empty() && open_.back().streamed && anchors_defined_ == o.anchors_before) {
+                const std::size_t position = children_.size() - open_.back().children_start - 1;
+                if (items_->take(d_, o.node, position)) {  // keep only a placeholder
+                    forgotten_ += d_.nodes_.size() - (o.node + 1);
+                    d_.nodes_.resize(o.node + 1);
+                    d_.items_.resize(o.items_before);
+                    d_.text_.resize(o.text_before);
+                    d_.nodes_[o.node] = {Kind::taken, d_.nodes_[o.node].mark, 0, 0};
+                }
+            }
+        }
+
+    private:
+        struct Open {
+            Index node;
+            std::size_t children_start;     ///< where this collection's children begin on the stack
+            std::uint64_t expanded_before;  ///< the document's expanded node count when it began
+            std::string anchor;             ///< its anchor, or empty
+            bool streamed;                  ///< the sequence whose items go to the ItemReader
+            std::size_t anchors_before;     ///< anchors defined before it began
+            std::size_t items_before, text_before;  ///< the document's sizes when it began
+        };
+        struct Anchor {
+            Index node;
+            std::uint64_t expanded;  ///< the nodes it stands for, aliases in it expanded; 0: still open
+        };
+
+        Index add(Node n, const char* anchor) {
+            const Index i = Index(d_.nodes_.size());
+            d_.nodes_.push_back(n);
+            ++expanded_;
+            const bool collection = n.kind == Kind::sequence || n.kind == Kind::map;
+            // A scalar's expanded size is 1; a collection's is known when it ends.
+            if (anchor) {
+                anchors_[anchor] = {i, collection ? 0u : 1u};
+                ++anchors_defined_;
+            }
+            if (open_.empty()) d_.root_ = i;
+            else children_.push_back(i);
+            return i;
+        }
+
+        /// Whether a sequence opened now is the one the ItemReader reads: the root mapping's
+        /// value under its key.
+        bool streams_under_key() const {
+            if (!items_ || open_.size() != 1 || d_.nodes_[open_[0].node].kind != Kind::map) return false;
+            const std::size_t in_root = children_.size() - open_[0].children_start;
+            if (in_root % 2 == 0) return false;  // a key, not a value
+            const Node& key = d_.nodes_[children_.back()];
+            return key.kind == Kind::scalar && std::string_view(d_.text_).substr(key.first, key.count) == items_->key;
+        }
+
+        YamlDocument& d_;
+        const YamlLimits& limits_;
+        const ItemReader* items_;
+        std::size_t anchors_defined_ = 0;
+        std::uint64_t forgotten_ = 0;  ///< nodes of taken items, gone from nodes_
+        std::vector<Open> open_;
+        std::vector<Index> children_;
+        std::map<std::string, Anchor, std::less<>> anchors_;
+        std::uint64_t expanded_ = 0;  ///< the document's nodes with its aliases expanded (nodes_ holds them unexpanded)
+        int documents_ = 0;
     };
 
-    void read(std::string_view text, const YamlLimits& limits) {
+    bool read_subset(std::string_view text, const YamlLimits& limits, const ItemReader* items = nullptr) {
+        Builder builder(*this, limits, items);
+        return yaml_subset::read(text, builder);
+    }
+
+    void read_libyaml(std::string_view text, const YamlLimits& limits, const ItemReader* items = nullptr) {
         yaml_parser_t parser;
         if (!yaml_parser_initialize(&parser)) throw std::runtime_error("libyaml: out of memory");
         yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()), text.size());
@@ -97,11 +250,8 @@ private:
             yaml_parser_t* p;
             ~Guard() { yaml_parser_delete(p); }
         } guard{&parser};
-        std::vector<Open> open;
-        std::vector<Index> children;
-        std::map<std::string, Anchor, std::less<>> anchors;
-        std::uint64_t expanded = 0;  ///< the document's nodes with its aliases expanded (nodes_ holds them unexpanded)
-        int documents = 0;
+        Builder builder(*this, limits, items);
+        const auto name = [](const yaml_char_t* anchor) { return reinterpret_cast<const char*>(anchor); };
         for (bool done = false; !done;) {
             yaml_event_t event;
             if (!yaml_parser_parse(&parser, &event)) {
@@ -114,71 +264,17 @@ private:
                 ~EventGuard() { yaml_event_delete(e); }
             } event_guard{&event};
             const Mark mark{int(event.start_mark.line) + 1, int(event.start_mark.column) + 1};
-            auto add = [&](Node n, const yaml_char_t* anchor) {
-                const Index i = Index(nodes_.size());
-                nodes_.push_back(n);
-                ++expanded;
-                const bool collection = n.kind == Kind::sequence || n.kind == Kind::map;
-                // A scalar's expanded size is 1; a collection's is known when it ends.
-                if (anchor) anchors[reinterpret_cast<const char*>(anchor)] = {i, collection ? 0u : 1u};
-                if (open.empty()) root_ = i;
-                else children.push_back(i);
-                return i;
-            };
-            auto open_collection = [&](Kind kind, const yaml_char_t* anchor) {
-                if (int(open.size()) >= limits.depth)
-                    throw YamlSyntaxError("nests collections more than " + std::to_string(limits.depth) +
-                                              " deep (the scene-file limit 'depth')", mark);
-                const std::uint64_t before = expanded;
-                open.push_back({add({kind, mark, 0, 0}, anchor), children.size(), before,
-                                anchor ? reinterpret_cast<const char*>(anchor) : ""});
-            };
             switch (event.type) {
-            case YAML_DOCUMENT_START_EVENT:
-                if (++documents > 1) throw YamlSyntaxError("YAML syntax error: a scene file holds one YAML document, this is a second", mark);
+            case YAML_DOCUMENT_START_EVENT: builder.document_start(mark); break;
+            case YAML_SCALAR_EVENT:
+                builder.scalar(std::string_view(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length),
+                               event.data.scalar.style == YAML_PLAIN_SCALAR_STYLE, mark, name(event.data.scalar.anchor));
                 break;
-            case YAML_SCALAR_EVENT: {
-                const std::string_view value(reinterpret_cast<const char*>(event.data.scalar.value), event.data.scalar.length);
-                const bool plain = event.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
-                if (plain && (value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL")) {
-                    add({Kind::null, mark, 0, 0}, event.data.scalar.anchor);
-                } else {
-                    add({Kind::scalar, mark, std::uint32_t(text_.size()), std::uint32_t(value.size())}, event.data.scalar.anchor);
-                    text_ += value;
-                }
-                break;
-            }
-            case YAML_ALIAS_EVENT: {
-                const auto it = anchors.find(reinterpret_cast<const char*>(event.data.alias.anchor));
-                if (it == anchors.end()) throw YamlSyntaxError("YAML syntax error: an alias names no anchor defined before it", mark);
-                if (it->second.expanded == 0)
-                    throw YamlSyntaxError("the alias *" + it->first.substr(0, 64) + " is inside the collection it names (a cycle)", mark);
-                expanded += it->second.expanded;
-                if (expanded - nodes_.size() > limits.alias_nodes)
-                    throw YamlSyntaxError("aliases expand the document by more than " + std::to_string(limits.alias_nodes) +
-                                              " nodes (the scene-file limit 'alias_nodes')", mark);
-                if (open.empty()) root_ = it->second.node;
-                else children.push_back(it->second.node);
-                break;
-            }
-            case YAML_SEQUENCE_START_EVENT: open_collection(Kind::sequence, event.data.sequence_start.anchor); break;
-            case YAML_MAPPING_START_EVENT: open_collection(Kind::map, event.data.mapping_start.anchor); break;
-            case YAML_SEQUENCE_END_EVENT:
-            case YAML_MAPPING_END_EVENT: {
-                const Open o = std::move(open.back());
-                open.pop_back();
-                if (!o.anchor.empty()) {  // unless a later node took the name over
-                    Anchor& a = anchors[o.anchor];
-                    if (a.node == o.node) a.expanded = expanded - o.expanded_before;
-                }
-                if (event.type == YAML_MAPPING_END_EVENT) refuse_repeated_keys(children, o.children_start);
-                // Children were added after the collection: its node is still where it was.
-                nodes_[o.node].first = std::uint32_t(items_.size());
-                nodes_[o.node].count = std::uint32_t(children.size() - o.children_start);
-                items_.insert(items_.end(), children.begin() + std::ptrdiff_t(o.children_start), children.end());
-                children.resize(o.children_start);
-                break;
-            }
+            case YAML_ALIAS_EVENT: builder.alias(name(event.data.alias.anchor), mark); break;
+            case YAML_SEQUENCE_START_EVENT: builder.open(false, mark, name(event.data.sequence_start.anchor)); break;
+            case YAML_MAPPING_START_EVENT: builder.open(true, mark, name(event.data.mapping_start.anchor)); break;
+            case YAML_SEQUENCE_END_EVENT: builder.close(false); break;
+            case YAML_MAPPING_END_EVENT: builder.close(true); break;
             case YAML_STREAM_END_EVENT: done = true; break;
             default: break;
             }
@@ -219,6 +315,7 @@ private:
     std::vector<Index> items_;
     std::string text_;
     Index root_ = none;
+    Reader reader_ = Reader::subset;
 };
 
 }  // namespace whitted::scene_file
