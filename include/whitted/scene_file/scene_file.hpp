@@ -417,11 +417,12 @@ private:
         if (glass) v.expect_keys({"ambient", "diffuse", "specular", "shininess", "reflectivity", "transparency", "index_of_refraction"});
         else v.expect_keys({"ambient", "diffuse", "specular", "shininess", "reflectivity"});
         LightingProperties<double> p;
-        if (v.has("ambient")) p.ambient = v["ambient"].colour();
-        if (v.has("diffuse")) p.diffuse = v["diffuse"].colour();
-        if (v.has("specular")) p.specular = v["specular"].colour();
-        if (v.has("shininess")) p.shininess = v["shininess"].number(0, 1e4);
-        if (v.has("reflectivity")) p.reflectivity = v["reflectivity"].number(0, 1);
+        // Each key looked up once: a generated file has a material per sphere.
+        if (const Value x = v["ambient"]; x.defined()) p.ambient = x.colour();
+        if (const Value x = v["diffuse"]; x.defined()) p.diffuse = x.colour();
+        if (const Value x = v["specular"]; x.defined()) p.specular = x.colour();
+        if (const Value x = v["shininess"]; x.defined()) p.shininess = x.number(0, 1e4);
+        if (const Value x = v["reflectivity"]; x.defined()) p.reflectivity = x.number(0, 1);
         if (glass) {
             p.transparency = v.required("transparency").colour(1);
             if (v.has("index_of_refraction")) p.index_of_refraction = v["index_of_refraction"].number(1e-3, 100);
@@ -667,7 +668,7 @@ private:
         } else if (kind == "sphere") {
             body.expect_keys({"centre", "radius"});
             s.kind = K::sphere;
-            if (body.has("centre")) s.centre = body["centre"].vec3(-coordinate_limit, coordinate_limit);
+            if (const Value centre = body["centre"]; centre.defined()) s.centre = centre.vec3(-coordinate_limit, coordinate_limit);
             s.radius = body.required("radius").number_above(0, coordinate_limit);
         } else if (kind == "plane" || kind == "half_space") {
             body.expect_keys({"normal", "point"});

@@ -383,6 +383,9 @@ private:
     /// YAML's numbers: decimal and scientific, a leading +, and .inf, -.inf, .nan in their three
     /// spellings (then refused as not finite, with that message).
     static bool decode_number(std::string_view t, double& value) {
+        // The common case first: a digit, or '-' and a digit, is no special spelling.
+        if (!t.empty() && ((t[0] >= '0' && t[0] <= '9') || (t[0] == '-' && t.size() > 1 && t[1] >= '0' && t[1] <= '9')))
+            return decode_decimal(t, value);
         for (std::string_view inf : {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"})
             if (t == inf) return value = std::numeric_limits<double>::infinity(), true;
         for (std::string_view inf : {"-.inf", "-.Inf", "-.INF"})

@@ -156,16 +156,18 @@ private:
             const std::uint64_t before = expanded_;
             const bool streamed = !map && streams_under_key();
             const std::size_t anchors_before = anchors_defined_;
+            if (anchor) open_anchors_.emplace_back(anchor);
             open_.push_back({add({map ? Kind::map : Kind::sequence, mark, 0, 0}, anchor), children_.size(), before,
-                             anchor ? anchor : "", streamed, anchors_before, d_.items_.size(), d_.text_.size()});
+                             anchor != nullptr, streamed, anchors_before, d_.items_.size(), d_.text_.size()});
         }
         void open(bool map, yaml_subset::Position at) { open(map, Mark{at.line, at.column}); }
         void close(bool map) {
-            const Open o = std::move(open_.back());
+            const Open o = open_.back();
             open_.pop_back();
-            if (!o.anchor.empty()) {  // unless a later node took the name over
-                Anchor& a = anchors_[o.anchor];
+            if (o.anchored) {  // unless a later node took the name over
+                Anchor& a = anchors_[open_anchors_.back()];
                 if (a.node == o.node) a.expanded = expanded_ - o.expanded_before;
+                open_anchors_.pop_back();
             }
             if (map) d_.refuse_repeated_keys(children_, o.children_start);
             // Children were added after the collection: its node is still where it was.
@@ -190,7 +192,7 @@ private:
             Index node;
             std::size_t children_start;     ///< where this collection's children begin on the stack
             std::uint64_t expanded_before;  ///< the document's expanded node count when it began
-            std::string anchor;             ///< its anchor, or empty
+            bool anchored;                  ///< it has an anchor (on open_anchors_)
             bool streamed;                  ///< the sequence whose items go to the ItemReader
             std::size_t anchors_before;     ///< anchors defined before it began
             std::size_t items_before, text_before;  ///< the document's sizes when it began
@@ -231,6 +233,7 @@ private:
         std::size_t anchors_defined_ = 0;
         std::uint64_t forgotten_ = 0;  ///< nodes of taken items, gone from nodes_
         std::vector<Open> open_;
+        std::vector<std::string> open_anchors_;  ///< the anchors of the anchored collections in open_
         std::vector<Index> children_;
         std::map<std::string, Anchor, std::less<>> anchors_;
         std::uint64_t expanded_ = 0;  ///< the document's nodes with its aliases expanded (nodes_ holds them unexpanded)
