@@ -3,6 +3,7 @@
 // file and where, and a sphere set that renders as the same spheres written out in YAML.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,8 @@
 #include <whitted/scene_file/ply.hpp>
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
+
+#include "scenes/lab_scenes.hpp"
 
 using namespace whitted;
 using scene_file::PlyFile;
@@ -432,4 +435,29 @@ TEST_CASE("a sphere set's file is found beside the scene file on disk, and what 
     if (std::filesystem::exists("/dev/zero"))
         CHECK_THROWS_WITH(scene_file::load(dir / "device.yaml"), Catch::Contains("'/dev/zero': /dev/zero: is not a regular file"));
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a raised cancel flag stops a described scene's build, objects and sphere sets alike", "[ply][scene_file]") {
+    // The programs raise it on a signal: ten million spheres take 0.4 s to build, and a render
+    // farm's SIGTERM must not wait for them.
+    SceneDescription d;
+    d.materials.push_back({"paint", LightingProperties<double>{}});
+    ShapeDescription ball;
+    ball.radius = 0.5;
+    d.objects.push_back({"ball", ball, 0, {}});
+    SphereSetDescription set;
+    set.name = "atoms";
+    for (int i = 0; i < 10000; ++i) {
+        set.centres.push_back({double(i), 0, 0});
+        set.radii.push_back(0.25);
+    }
+    d.sphere_sets.push_back(set);
+    using Builder = DescribedSceneBuilder<float, false>;
+    std::atomic<bool> cancel{false};
+    CHECK(Builder::build(d, 0.0, &cancel).object_count() == 10001);
+    cancel = true;
+    CHECK_THROWS_AS(Builder::build(d, 0.0, &cancel), SceneBuildCancelled);
+    d.objects.clear();  // the sets' loop looks at the flag too
+    CHECK_THROWS_AS(Builder::build(d, 0.0, &cancel), SceneBuildCancelled);
+    CHECK_THROWS_AS(scenes::make_spheres<float>(10000, 1, &cancel), SceneBuildCancelled);
 }

@@ -237,8 +237,8 @@ int render_to_files(const Options& o) {
     open_output(first_file, path_of(frames.empty() ? 0 : frames.front()));
     const double first_time = time_of(frames.empty() ? 0 : frames.front());
 
-    return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, [&](auto build) {
-        auto lab = build(first_time);
+    const auto build_and_render = [&](auto build) {
+        auto lab = build(first_time, CancelOnSignal::flag());
         const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
         whitted::Image image(width, height);
@@ -362,7 +362,14 @@ int render_to_files(const Options& o) {
         return render_all([&](whitted::ImageFile& file, const std::string& label) {
             return render_one(lab.scene, file, "brute force", 0.0, label);
         });
-    });
+    };
+    // A signal while the scene is built stops the build (ten million spheres take 0.4 s).
+    try {
+        return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, build_and_render);
+    } catch (const whitted::SceneBuildCancelled&) {
+        std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, path_of(frames.empty() ? 0 : frames.front()).c_str());
+        return CancelOnSignal::exit_status();
+    }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // the scene and the orbit rig it is best seen from; `with_lab_scene` looks a scene up by name
 // and hands it, with its own static type, to a generic callback.
 
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -130,10 +131,10 @@ inline std::shared_ptr<const SceneDescription> lab_room() { return built_in_desc
 /// Transmissive chooses the scene type (true compiles the refraction path even for an opaque
 /// description; false refuses a transparent one).
 template <class T, bool Transmissive>
-LabScene<DescribedScene<T, Transmissive>> build_lab(const SceneDescription& d, double time) {
+LabScene<DescribedScene<T, Transmissive>> build_lab(const SceneDescription& d, double time, const std::atomic<bool>* cancel = nullptr) {
     using SceneT = DescribedScene<T, Transmissive>;
     LabScene<SceneT> lab;
-    lab.scene = DescribedSceneBuilder<T, Transmissive>::build(d, time);
+    lab.scene = DescribedSceneBuilder<T, Transmissive>::build(d, time, cancel);
     lab.rig = rig_cast<T>(d.camera);
     if (lab.scene.animated()) lab.animate = [](SceneT& s, double t) { s.set_time(t); };
     return lab;
@@ -148,14 +149,16 @@ LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, doubl
     return build_lab<T, Transmissive>(translated(*d, origin), time);
 }
 
-/// f(build) with a callable build(time) -> LabScene for a described scene: a scene type with
-/// the refraction path only if a material is transparent.
+/// f(build) with a callable build(time, cancel = nullptr) -> LabScene for a described scene: a
+/// scene type with the refraction path only if a material is transparent. A raised cancel flag
+/// stops the build (SceneBuildCancelled).
 template <class T, class F>
 decltype(auto) with_described_scene_builder(std::shared_ptr<const SceneDescription> d, F&& f) {
     if constexpr (described_scene_types_by_transparency) {
-        if (!d->transmits()) return f([d](double time) { return build_lab<T, false>(*d, time); });
+        if (!d->transmits())
+            return f([d](double time, const std::atomic<bool>* cancel = nullptr) { return build_lab<T, false>(*d, time, cancel); });
     }
-    return f([d](double time) { return build_lab<T, true>(*d, time); });
+    return f([d](double time, const std::atomic<bool>* cancel = nullptr) { return build_lab<T, true>(*d, time, cancel); });
 }
 
 // --- spheres:N: a generator ---------------------------------------------------------------------
@@ -169,7 +172,7 @@ using SpheresScene = Scene<T, MirrorBall<T>, Object<Plane<T>, SimpleMaterial<T>>
 /// `spheres:N`: N random reflective spheres over a plain floor, one light. Their density is the
 /// same for every N (a square of side 2·sqrt(N)), so N measures scene size, not clutter.
 template <class T>
-LabScene<SpheresScene<T>> make_spheres(std::size_t count, std::uint64_t seed = 1) {
+LabScene<SpheresScene<T>> make_spheres(std::size_t count, std::uint64_t seed = 1, const std::atomic<bool>* cancel = nullptr) {
     LabScene<SpheresScene<T>> lab;
     SpheresScene<T>& s = lab.scene;
     s.background = Rgb<T>(T(0.02), T(0.03), T(0.06));
@@ -185,6 +188,7 @@ LabScene<SpheresScene<T>> make_spheres(std::size_t count, std::uint64_t seed = 1
     };
     s.template reserve<MirrorBall<T>>(count);
     for (std::size_t i = 0; i < count; ++i) {
+        if (cancel && i % 4096 == 0 && cancel->load(std::memory_order_relaxed)) throw SceneBuildCancelled();
         const double r = uniform(0.15, 0.6);
         const Vec3<T> centre{T(uniform(-side / 2, side / 2)), T(uniform(-side / 2, side / 2)), T(r + uniform(0, 1.5))};
         LightingProperties<T> p;
@@ -235,7 +239,8 @@ inline void check_scene_name(std::string_view name) {
 /// an unknown name.
 template <class T, class F>
 decltype(auto) with_lab_scene_builder(std::string_view name, F&& f) {
-    if (const auto n = spheres_count(name)) return f([n = *n](double) { return make_spheres<T>(n); });
+    if (const auto n = spheres_count(name))
+        return f([n = *n](double, const std::atomic<bool>* cancel = nullptr) { return make_spheres<T>(n, 1, cancel); });
     return with_described_scene_builder<T>(lab_description(name), std::forward<F>(f));
 }
 

@@ -10,6 +10,7 @@
 // description without a transparent material gets a scene type that cannot transmit, so the
 // refraction path is not compiled into it.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -262,6 +263,11 @@ Wood<T> to_wood(const WoodDescription& w) {
 
 // --- the compiled scene -----------------------------------------------------------------------
 
+/// A build of a described scene stopped by its cancel flag (a signal, in the programs).
+struct SceneBuildCancelled : std::runtime_error {
+    SceneBuildCancelled() : std::runtime_error("the scene's build was cancelled") {}
+};
+
 /// One of the materials a description can name; Transmissive says whether glass is among them.
 template <class T, bool Transmissive>
 class DescribedMaterial {
@@ -396,14 +402,18 @@ public:
     using SceneT = DescribedScene<T, Transmissive>;
     using Material = DescribedMaterial<T, Transmissive>;
 
-    static SceneT build(const SceneDescription& d, double time) {
+    /// The scene at `time`. A raised `cancel` stops the build within a few thousand objects
+    /// (a millisecond) with SceneBuildCancelled: ten million spheres take about 0.4 s.
+    static SceneT build(const SceneDescription& d, double time, const std::atomic<bool>* cancel = nullptr) {
         SceneT scene;
         scene.background = Rgb<T>(d.background);
         scene.ambient_light = Rgb<T>(d.ambient_light);
         for (const PointLight<double>& l : d.lights) scene.add(PointLight<T>{Vec3<T>(l.position), Rgb<T>(l.color)});
         // Only the materials objects use: an unused glass must not refuse an opaque scene type.
         std::vector<std::optional<Material>> materials(d.materials.size());
+        std::size_t built = 0;
         for (const ObjectDescription& o : d.objects) {
+            check_cancel(cancel, ++built);
             std::optional<Material>& used = materials.at(o.material);
             if (!used) used.emplace(d.materials[o.material]);
             const Material& material = *used;
@@ -418,7 +428,7 @@ public:
                 },
                 compiled_shape(o.shape));
         }
-        add_sphere_sets(scene, d);
+        add_sphere_sets(scene, d, cancel);
         scene.set_time(time);
         return scene;
     }
@@ -451,7 +461,11 @@ private:
 
     /// Each sphere of a set with its own Phong properties: the set's material with ambient and
     /// diffuse scaled by the sphere's colour.
-    static void add_sphere_sets(SceneT& scene, const SceneDescription& d) {
+    static void check_cancel(const std::atomic<bool>* cancel, std::size_t built) {
+        if (cancel && built % 4096 == 1 && cancel->load(std::memory_order_relaxed)) throw SceneBuildCancelled();
+    }
+
+    static void add_sphere_sets(SceneT& scene, const SceneDescription& d, const std::atomic<bool>* cancel) {
         std::size_t count = 0;
         for (const SphereSetDescription& set : d.sphere_sets) count += set.size();
         if (count == 0) return;
@@ -469,6 +483,7 @@ private:
                 material_name = m.name;
             }
             for (std::size_t i = 0; i < set.size(); ++i) {
+                check_cancel(cancel, i + 1);
                 const LightingProperties<double>& own = phong ? *phong : set.properties[i];
                 LightingProperties<double> p = own;
                 if (!set.colours.empty()) {  // scaled in double, as a file that wrote the product would give it
