@@ -163,7 +163,10 @@ endforeach()
 
 # The installed package, met as a consumer meets it: this build installed into a scratch prefix
 # (the fixture), then separate projects configured and built against it, each in its own
-# directory (they run in parallel).
+# directory (they run in parallel). The package is the same whichever compiler built the tests:
+# a second release build (release-gcc) leaves these to the first.
+option(WHITTED_TEST_PACKAGE "Test the installed package as consumers meet it" ON)
+if(WHITTED_TEST_PACKAGE)
 set(whitted_install_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
 set(programs "")
 foreach(program IN ITEMS whitted-render whitted-viewer)
@@ -227,6 +230,7 @@ if(TARGET whitted::image_io)
 endif()
 whitted_package_test("asking for an unknown component fails, naming it" consumer
     COMPONENTS sparkles EXPECT_FAILURE "Unknown component 'sparkles'")
+endif()
 
 if(CMAKE_GENERATOR STREQUAL "Ninja" AND TARGET whitted-render)
     add_test(NAME "demo: scripts/demo.sh builds only the program it runs"
