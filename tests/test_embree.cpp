@@ -243,6 +243,9 @@ TEST_CASE("a raised cancel flag stops Embree's build, and the device builds the 
     const Embree built(scenes::make_spheres<float>(2000).scene, device, &down);
     CHECK(built.object_count() >= 2000);
     CHECK_NOTHROW(device->check("after a cancelled build"));
+    // The scene itself, built-in spheres:N, stops on the flag before Embree sees it.
+    CHECK_THROWS_AS(scenes::make_spheres<float>(2000, 1, &raised), SceneBuildCancelled);
+    CHECK(scenes::make_spheres<float>(2000, 1, &down).scene.object_count() == 2001);
 }
 
 TEST_CASE("Embree's memory is counted", "[embree]") {

@@ -20,8 +20,6 @@
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
 
-#include "scenes/lab_scenes.hpp"
-
 using namespace whitted;
 using scene_file::PlyFile;
 using scene_file::PlyType;
@@ -459,5 +457,4 @@ TEST_CASE("a raised cancel flag stops a described scene's build, objects and sph
     CHECK_THROWS_AS(Builder::build(d, 0.0, &cancel), SceneBuildCancelled);
     d.objects.clear();  // the sets' loop looks at the flag too
     CHECK_THROWS_AS(Builder::build(d, 0.0, &cancel), SceneBuildCancelled);
-    CHECK_THROWS_AS(scenes::make_spheres<float>(10000, 1, &cancel), SceneBuildCancelled);
 }
