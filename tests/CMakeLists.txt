@@ -45,6 +45,13 @@ add_executable(whitted-tests
     test_settings.cpp
     test_extend.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
+# GCC's AddressSanitizer marks the scope of every temporary; in test_packet.cpp (each lab scene
+# rendered in packets, much of it inlined into a few test functions) that made the one file
+# compile for more than 28 minutes of CPU, against about 4 without it (2-core AMD EPYC, Zen 5).
+# Use-after-scope stays checked in every other file.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set_source_files_properties(test_packet.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize-address-use-after-scope")
+endif()
 # The scene-file tests read the example scenes from disk, and replay what the fuzzer found
 # (tests/fuzz/run.sh fuzzes) through the loader, builder and tracer, in every build (the
 # sanitizer build's run is the one that matters).
