@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -217,9 +218,11 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
         scene_file::LoadedScene loaded;
         {
             const std::string text = scene_file::detail::read_text(name, o.scene_limits.file_bytes);
-            o.scene_digest = whitted::scene_digest(text);
+            // The digest on the other core while the text is parsed (0.15 s for a 150 MB file).
+            auto digest = std::async(std::launch::async, [&text] { return whitted::scene_digest(text); });
             loaded = scene_file::parse(text, name, scene_file::detail::includes_from_disk(o.scene_limits.file_bytes),
                                        scene_file::detail::data_from_disk, o.scene_limits);
+            o.scene_digest = digest.get();
         }
         if (loaded.has_settings) o.settings = loaded.settings_over(o.settings);
         o.described = std::make_shared<const SceneDescription>(std::move(loaded.scene));
