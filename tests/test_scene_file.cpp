@@ -605,12 +605,7 @@ TEST_CASE("plain spheres read while the file is parsed make the picture the same
             return image;
         });
     };
-    const auto differing = [](const Image& p, const Image& q) {
-        int n = 0;
-        for (int y = 0; y < p.height(); ++y)
-            for (int x = 0; x < p.width(); ++x) n += !(p.at(x, y).r == q.at(x, y).r && p.at(x, y).g == q.at(x, y).g && p.at(x, y).b == q.at(x, y).b);
-        return n;
-    };
+    const auto differing = [](const Image& p, const Image& q) { return difference(p, q).above; };  // pixels that differ at all
     const Image float_picture = picture(a.scene, std::type_identity<float>{});
     CHECK(differing(float_picture, picture(b.scene, std::type_identity<float>{})) == 0);
 #if !defined(WHITTED_TEST_ONE_SCALAR)
@@ -618,7 +613,7 @@ TEST_CASE("plain spheres read while the file is parsed make the picture the same
 #endif
     SceneDescription floor_only = a.scene;
     floor_only.sphere_sets.clear();
-    CHECK(differing(float_picture, picture(floor_only, std::type_identity<float>{})) > 64 * 48 / 10);  // the spheres are seen
+    CHECK(differing(float_picture, picture(floor_only, std::type_identity<float>{})) > std::size_t(64 * 48 / 10));  // the spheres are seen
 }
 
 TEST_CASE("plain spheres read during the parse are checked, counted and located as every object is", "[scene_file]") {

@@ -50,6 +50,7 @@ TEST_CASE("yaml subset: the forms generators write are read, and read as libyaml
         "url: http://example.com/a#b\n",
         "- x\n",
         "plain\n",
+        "a: [1 2]\n",  // one scalar with a space in it
     };
     for (const std::string& text : in_subset) {
         INFO(text);
@@ -90,15 +91,19 @@ TEST_CASE("yaml subset: what lies outside it is declined, and libyaml reads it",
     CHECK(YamlDocument::parse("a: &x 1\n").reader() == YamlDocument::Reader::libyaml);
 }
 
-TEST_CASE("yaml subset: what is not YAML is left to libyaml's errors", "[scene_file][yaml]") {
+TEST_CASE("yaml subset: what is not YAML, or is YAML only in an odd form, is left to libyaml", "[scene_file][yaml]") {
+    // Broken texts and edge forms (an empty entry, a flow mapping as a key): the subset's reader
+    // gives neither a tree nor an error of its own, and parse() answers as libyaml does.
     const std::vector<std::string> broken = {
         "a: 1\n b: 2\n", "a: b: c\n", "a: [1, 2\n", "a: {b: 1\n", "- a\nb: 1\n", "a: 1\n- b\n", "a: \"x\n", "a: 'x",
-        "a: ]\n", "a: }\n", "a: [1 2]\n", "a: {b}\n", "a: [b: 1]\n", "a: 1 # c\n  b: 2\n", "a: [1]x\n", "a: \"b\"c\n",
+        "a: ]\n", "a: }\n", "a: {b}\n", "a: [b: 1]\n", "a: 1 # c\n  b: 2\n", "a: [1]x\n", "a: \"b\"c\n",
         "key: -\n", "- - \n", "a:\n  - 1\n   - 2\n", "{a: 1}: 2\n",
     };
     for (const std::string& text : broken) {
         INFO(text);
-        CHECK(agrees(text));
+        CHECK_FALSE(subset_outcome(text));
+        CHECK(*whitted::fuzz::yaml_outcome([&]() -> std::optional<std::string> { return whitted::fuzz::describe(YamlDocument::parse(text)); }) ==
+              libyaml_outcome(text));
     }
     // A repeated key is the tree's own error, the same from both readers.
     const std::string repeated = "a: 1\nb: 2\na: 3\n";

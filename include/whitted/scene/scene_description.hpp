@@ -474,13 +474,13 @@ private:
             const auto column_fits = [&](const auto& column) { return column.empty() || column.size() == set.size(); };
             if (set.radii.size() != set.size() || !column_fits(set.colours) || !column_fits(set.properties) || !column_fits(set.positions))
                 throw std::invalid_argument("sphere set '" + set.name + "': its columns differ in length");
-            const LightingProperties<double>* phong = nullptr;
-            std::string material_name;
+            const LightingProperties<double>* phong = nullptr;  // the set's material, unless each sphere has its own
+            const std::string* material_name = nullptr;
             if (set.properties.empty()) {
                 const MaterialDescription& m = d.materials.at(set.material);
                 phong = std::get_if<LightingProperties<double>>(&m.model);
                 if (!phong) throw std::invalid_argument("sphere set '" + set.name + "': its material '" + m.name + "' is not Phong or glass");
-                material_name = m.name;
+                material_name = &m.name;
             }
             for (std::size_t i = 0; i < set.size(); ++i) {
                 check_cancel(cancel, i + 1);
@@ -492,7 +492,7 @@ private:
                     p.diffuse = own.diffuse * c;
                 }
                 std::string name = set.name_of(i);
-                Material material(p, phong ? material_name : name);  // a sphere's own properties go by its name
+                Material material(p, material_name ? *material_name : name);  // a sphere's own properties go by its name
                 scene.add(SetSphere{Sphere<T>(Vec3<T>(set.centres[i]), T(set.radii[i])), std::move(material), std::move(name)});
             }
         }

@@ -182,10 +182,10 @@ public:
         files_.push_back(std::move(file));
     }
 
-    /// The root file's document, its plain spheres read while it is parsed (`taken`).
-    YamlDocument parse_root(std::string_view text, SphereSetDescription& taken) { return parse_document(text, files_.front(), taken); }
-
-    LoadedScene read(const YamlDocument& doc, SphereSetDescription taken) {
+    /// The scene of the root file's text.
+    LoadedScene read(std::string_view text) {
+        SphereSetDescription taken;
+        const YamlDocument doc = parse_document(text, files_.front(), taken);
         LoadedScene out;
         including_.push_back(files_.front());
         read_into(doc, files_.front(), 0, out, std::move(taken));
@@ -214,24 +214,16 @@ private:
     /// Reads `entry` into `taken` if it is a plain sphere, with the checks and errors object()
     /// would give it; false (nothing read) for any other object.
     bool take_plain_sphere(const Value& entry, std::size_t position, SphereSetDescription& taken) {
-        if (!entry.is_map() || entry.size() != 2 || !entry.has("shape") || !entry.has("material")) return false;
-        if (position > std::numeric_limits<std::uint32_t>::max()) return false;
+        if (!entry.is_map() || entry.size() != 2 || position > std::numeric_limits<std::uint32_t>::max()) return false;
         const Value shape_value = entry["shape"], material_value = entry["material"];
-        const auto single_key_is = [](const Value& v, std::initializer_list<std::string_view> names) {
-            if (!v.is_map() || v.size() != 1 || !v.key_at(0).is_scalar()) return std::string_view();
-            const std::string_view key = v.key_text(0);
-            for (std::string_view name : names)
-                if (key == name) return name;
-            return std::string_view();
-        };
-        if (single_key_is(shape_value, {"sphere"}).empty() || shape_kinds().find("sphere")) return false;
-        const std::string_view kind = single_key_is(material_value, {"phong", "glass"});
-        if (kind.empty() || material_kinds().find(kind)) return false;
+        // Built-in kinds: a user's kind cannot take their names (registry.hpp).
+        const auto kind_of = [](const Value& v) { return v.is_map() && v.size() == 1 ? v.key_text(0) : std::string_view(); };
+        const std::string_view material_kind = kind_of(material_value);
+        if (kind_of(shape_value) != "sphere" || (material_kind != "phong" && material_kind != "glass")) return false;
         if (object_count_ + taken.size() >= limits_.objects) entry.fail("makes " + beyond_limit(limits_.objects, "objects", "objects"));
         const ShapeDescription sphere = shape(shape_value, 0);
         builds(shape_value, sphere);
-        const auto [material_kind, body] = material_value.single_key(material_kinds().names());
-        const LightingProperties<double> properties = phong(body, material_kind == "glass");
+        const LightingProperties<double> properties = phong(material_value.single_key({"phong", "glass"}).second, material_kind == "glass");
         taken.centres.push_back(sphere.centre);
         taken.radii.push_back(sphere.radius);
         taken.properties.push_back(properties);
@@ -771,10 +763,7 @@ inline LoadedScene parse(const std::string& text, const std::string& file = "<sc
                          const DataResolver& data = detail::data_from_disk, const LoadLimits& limits = {}) {
     if (text.size() > limits.file_bytes)
         throw SceneFileError(file, 0, 0, too_many_bytes(text.size(), limits.file_bytes));
-    detail::Reader reader(file, resolve, data, limits);
-    SphereSetDescription taken;
-    const YamlDocument doc = reader.parse_root(text, taken);
-    LoadedScene loaded = reader.read(doc, std::move(taken));
+    LoadedScene loaded = detail::Reader(file, resolve, data, limits).read(text);
     loaded.settings.validate();
     return loaded;
 }

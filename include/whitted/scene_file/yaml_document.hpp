@@ -2,9 +2,9 @@
 // A YAML document as a compact read-only tree. Nodes sit in one array, their scalars in one
 // string and their children in one index array, so a file of 100 000 objects costs a few
 // allocations, not millions. The plain subset of YAML that generated files use is read by
-// yaml_subset.hpp, about ten times faster than libyaml; the rest, and every error, by libyaml
-// (Debian's libyaml-dev, the reference C parser), which reads about 30 MB/s here
-// (docs/scene-format.md). Both give the same tree.
+// yaml_subset.hpp with about a fifth of libyaml's instructions; the rest, and every error, by
+// libyaml (Debian's libyaml-dev, the reference C parser; docs/scene-format.md has both readers'
+// figures). Both give the same tree.
 //
 // Anchors and aliases work as YAML gives them: an alias is the anchored node itself. What aliases
 // could make a reader do is bounded while the document is parsed, before any of it is read: the
@@ -28,10 +28,6 @@
 #include "yaml_subset.hpp"
 
 namespace whitted::scene_file {
-
-struct Mark {
-    int line = 0, column = 0;  ///< 1-based; 0: no position (the file as a whole)
-};
 
 /// A document that is not YAML, with libyaml's description (or a key given twice in one
 /// mapping, which YAML forbids) and where it was found.
@@ -127,7 +123,6 @@ private:
         void document_start(Mark mark) {
             if (++documents_ > 1) throw YamlSyntaxError("YAML syntax error: a scene file holds one YAML document, this is a second", mark);
         }
-        void document_start() { document_start({}); }
         void scalar(std::string_view value, bool plain, Mark mark, const char* anchor = nullptr) {
             const bool null_spelling = value.empty() || (value.size() <= 4 && (value == "~" || value == "null" || value == "Null" || value == "NULL"));
             if (plain && null_spelling) {
@@ -137,7 +132,6 @@ private:
                 d_.text_ += value;
             }
         }
-        void scalar(std::string_view value, bool plain, yaml_subset::Position at) { scalar(value, plain, Mark{at.line, at.column}); }
         void alias(const char* name, Mark mark) {
             const auto it = anchors_.find(name);
             if (it == anchors_.end()) throw YamlSyntaxError("YAML syntax error: an alias names no anchor defined before it", mark);
@@ -160,7 +154,6 @@ private:
             open_.push_back({add({map ? Kind::map : Kind::sequence, mark, 0, 0}, anchor), children_.size(), before,
                              anchor != nullptr, streamed, anchors_before, d_.items_.size(), d_.text_.size()});
         }
-        void open(bool map, yaml_subset::Position at) { open(map, Mark{at.line, at.column}); }
         void close(bool map) {
             const Open o = open_.back();
             open_.pop_back();

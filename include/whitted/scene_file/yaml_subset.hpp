@@ -1,9 +1,9 @@
 #pragma once
 // A reader of the plain subset of YAML that programs write when they generate a scene: block
 // mappings and sequences, flow mappings and sequences, plain scalars on one line, and quoted
-// scalars on one line with the common escapes, in printable ASCII with LF line ends. It reads
-// about ten times faster than libyaml (docs/scene-format.md), which matters for a file of a
-// million objects.
+// scalars on one line with the common escapes, in printable ASCII with LF line ends. It builds
+// a document with about a fifth of libyaml's instructions (docs/scene-format.md), which matters
+// for a file of a million objects.
 //
 // It gives the events libyaml would give, with the same marks, or declines: anything outside
 // the subset (anchors, aliases, tags, directives, block scalars, complex keys, multi-line plain
@@ -18,15 +18,18 @@
 #include <string>
 #include <string_view>
 
-namespace whitted::scene_file::yaml_subset {
+namespace whitted::scene_file {
 
-struct Position {
-    int line = 1, column = 1;  ///< 1-based, as the document's marks
+/// A place in a YAML text, as libyaml's events give it and the document keeps it.
+struct Mark {
+    int line = 0, column = 0;  ///< 1-based; 0: no position (the file as a whole)
 };
 
+namespace yaml_subset {
+
 /// Reads `text` into `sink`, which has
-///   document_start(), open(bool map, Position), close(bool map),
-///   scalar(std::string_view value, bool plain, Position);
+///   document_start(Mark), open(bool map, Mark), close(bool map),
+///   scalar(std::string_view value, bool plain, Mark);
 /// the sink may throw (a limit, a repeated key). Returns false if the text is not in the subset
 /// (the sink then holds part of a document, to be thrown away).
 template <class Sink>
@@ -39,7 +42,7 @@ public:
         try {
             skip_to_content();
             if (p_ == end_) return false;  // no document: libyaml's stream has none
-            sink_.document_start();
+            sink_.document_start(here());
             node(-1, true);
             skip_to_content();
             return p_ == end_;
@@ -81,7 +84,7 @@ private:
     struct Scalar {
         std::string_view value;
         bool plain;
-        Position at;
+        Mark at;
     };
 
     /// Collections nest at most this deep here (the reader recurses); deeper ones go to libyaml.
@@ -90,7 +93,7 @@ private:
     char peek(std::ptrdiff_t k = 0) const { return end_ - p_ > k ? p_[k] : '\0'; }
     static bool blank_or_end(char c) { return c == ' ' || c == '\n' || c == '\0'; }
     int column0() const { return int(p_ - line_start_); }
-    Position here() const { return {line_, column0() + 1}; }
+    Mark here() const { return {line_, column0() + 1}; }
     void skip_spaces() {
         while (p_ != end_ && *p_ == ' ') ++p_;
     }
@@ -139,7 +142,7 @@ private:
         }
     }
 
-    void open(bool map, Position at) {
+    void open(bool map, Mark at) {
         if (++depth_ > max_depth) decline();
         sink_.open(map, at);
     }
@@ -150,7 +153,7 @@ private:
 
     /// A scalar at p_ (which is not a flow collection's or a block entry's start).
     Scalar scalar(bool flow) {
-        const Position at = here();
+        const Mark at = here();
         const char c = *p_;
         if (c == '\'') return single_quoted(at);
         if (c == '"') return double_quoted(at);
@@ -190,7 +193,7 @@ private:
         return {std::string_view(begin, std::size_t(last - begin)), true, at};
     }
 
-    Scalar single_quoted(Position at) {
+    Scalar single_quoted(Mark at) {
         ++p_;
         scratch_.clear();
         for (;;) {
@@ -207,7 +210,7 @@ private:
         return {scratch_, false, at};
     }
 
-    Scalar double_quoted(Position at) {
+    Scalar double_quoted(Mark at) {
         ++p_;
         scratch_.clear();
         for (;;) {
@@ -219,22 +222,11 @@ private:
                 continue;
             }
             if (p_ == end_) decline();
-            switch (*p_++) {
-            case '\\': scratch_ += '\\'; break;
-            case '"': scratch_ += '"'; break;
-            case '/': scratch_ += '/'; break;
-            case ' ': scratch_ += ' '; break;
-            case '0': scratch_ += '\0'; break;
-            case 'a': scratch_ += '\a'; break;
-            case 'b': scratch_ += '\b'; break;
-            case 't': scratch_ += '\t'; break;
-            case 'n': scratch_ += '\n'; break;
-            case 'v': scratch_ += '\v'; break;
-            case 'f': scratch_ += '\f'; break;
-            case 'r': scratch_ += '\r'; break;
-            case 'e': scratch_ += '\x1b'; break;
-            default: decline();  // \x, \u, \U and the Unicode breaks: libyaml's
-            }
+            // The one-character escapes; \x, \u, \U and the Unicode breaks are left to libyaml.
+            static constexpr std::string_view escaped = "\\\"/ 0abtnvfre", meant{"\\\"/ \0\a\b\t\n\v\f\r\x1b", 13};
+            const std::size_t k = escaped.find(*p_++);
+            if (k == std::string_view::npos) decline();
+            scratch_ += meant[k];
         }
         return {scratch_, false, at};
     }
@@ -373,4 +365,5 @@ bool read(std::string_view text, Sink& sink) {
     return Reader<Sink>(text, sink).read();
 }
 
-}  // namespace whitted::scene_file::yaml_subset
+}  // namespace yaml_subset
+}  // namespace whitted::scene_file
