@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Scene files and runs from strangers: how long whitted-render takes to answer SIGTERM in each
-# phase (building Embree's BVH, tracing deep trees, encoding a big EXR), and what a bounded render
+# phase (building Embree's BVH, tracing deep trees, encoding a big EXR or TIFF), and what a bounded render
 # of the nested-glass file costs. Medians of REPEATS runs; prints one line per case.
 #   bench/hostile.sh [BUILD_DIR] [REPEATS]
 # Needs BIG_SCENES_DIR (default /tmp/whitted-big-scenes) to hold spheres-10000000-ply.yaml
@@ -67,6 +67,8 @@ case_line "tracing: nested glass at 3840x2160, 64 spp" 1.5 \
     "$render" --scene "$work/nested-glass.yaml" --width 3840 --height 2160 --spp 64 --out "$work/deep.exr"
 case_line "encoding: 16384x16384 EXR, realtime" 6 \
     "$render" --preset realtime --width 16384 --height 16384 --max-depth 0 --no-shadows --out "$work/huge.exr"
+case_line "encoding: 16384x16384 TIFF (OpenImageIO)" 30 \
+    "$render" --preset realtime --width 16384 --height 16384 --max-depth 0 --no-shadows --out "$work/huge.tif"
 if [ -f "$big" ]; then
     case_line "building: 10^7 spheres behind Embree" 3 "$render" --scene "$big" --spp 1 --out "$work/big.png"
 else

@@ -154,6 +154,12 @@ TEST_CASE("encoders stop at a raised cancel flag, and encode whole in bands when
     CHECK_THROWS_AS(encode_png(image, scratch("c.png"), nullptr, &raised), WriteCancelled);
     CHECK(encode_exr(image, scratch("c.exr"), {}, nullptr, &down) == encode_exr(image, scratch("c.exr")));
     CHECK(encode_png(image, scratch("c.png"), nullptr, &down) == encode_png(image, scratch("c.png")));
+    for (const char* name : {"c.tif", "c.jpg", "c.hdr"}) {  // through OpenImageIO, float and 8-bit
+        INFO(name);
+        const fs::path other = scratch(name);
+        CHECK_THROWS_AS(encode_image_file(image, other, {}, nullptr, openimageio_formats(), &raised), WriteCancelled);
+        CHECK(encode_image_file(image, other, {}, nullptr, openimageio_formats(), &down) == encode_image(image, other));
+    }
     const fs::path path = scratch("banded.exr");
     write_image(image, path);
     CHECK(read_image(path).pixels() == image.pixels());
@@ -265,17 +271,19 @@ TEST_CASE("a killed writer's temporary is removed by the next writer of that fil
 }
 
 TEST_CASE("every common format is written whole and reads back as the image", "[io]") {
-    // A smooth image: lossy encoders keep it close (random noise they would not).
-    Image image(13, 7);
-    for (int y = 0; y < 7; ++y)
-        for (int x = 0; x < 13; ++x) image.at(x, y) = {float(x) / 12.0f, float(y) / 6.0f, 0.5f};
+    // A smooth image: lossy encoders keep it close (random noise they would not). Taller than
+    // two bands of rows, the last one partial, so a band written twice or lost shows.
+    constexpr int height = 150;
+    Image image(13, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < 13; ++x) image.at(x, y) = {float(x) / 12.0f, float(y) / float(height - 1), 0.5f};
     for (const char* ext : {".png", ".exr", ".jpg", ".bmp", ".tif", ".tga", ".ppm", ".webp", ".hdr"}) {
         INFO(ext);
         const fs::path path = scratch(std::string("format") + ext);
         write_image(image, path);
         const Image back = read_image(path);
         REQUIRE(back.width() == 13);
-        REQUIRE(back.height() == 7);
+        REQUIRE(back.height() == height);
         // Lossy formats (JPEG, WebP) stay near on average; the others within 8-bit sRGB steps
         // (HDR: its shared exponent, 8 bits of mantissa).
         const bool lossy = std::string(ext) == ".jpg" || std::string(ext) == ".webp";
@@ -288,7 +296,7 @@ TEST_CASE("every common format is written whole and reads back as the image", "[
             }
         }
         const double mean_error = sum_error / double(3 * image.pixels().size());
-        if (lossy) CHECK(mean_error <= 0.08);  // chroma subsampling of a 13x7 image; a black or grey one is 0.3 off
+        if (lossy) CHECK(mean_error <= 0.08);  // chroma subsampling of a narrow image; a black or grey one is 0.3 off
         else CHECK(max_error <= 0.01);
     }
 }

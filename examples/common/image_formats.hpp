@@ -7,6 +7,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <mutex>
 #include <string>
@@ -54,9 +55,9 @@ inline const Module& module() {
                 continue;
             }
             using Entry = const ImageFormats* (*)();
-            const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "whitted_image_formats_v1"));
+            const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "whitted_image_formats_v2"));
             if (!entry) {
-                m.why = path.string() + " has no whitted_image_formats_v1";
+                m.why = path.string() + " has no whitted_image_formats_v2";
                 continue;
             }
             m.formats = entry();  // the module stays loaded for the process's life
@@ -74,9 +75,9 @@ inline const Module& module() {
 }
 
 inline std::vector<std::byte> encode(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
-                                     const Provenance* provenance) {
+                                     const Provenance* provenance, const std::atomic<bool>* cancel) {
     if (!module().formats) unavailable(path);
-    return module().formats->encode(image, path, window, provenance);
+    return module().formats->encode(image, path, window, provenance, cancel);
 }
 
 inline bool has_windows(const std::filesystem::path& path) {

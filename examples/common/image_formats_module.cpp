@@ -4,7 +4,10 @@
 // not pay.
 #include <whitted/io/image_io.hpp>
 
-extern "C" __attribute__((visibility("default"))) const whitted::ImageFormats* whitted_image_formats_v1() {
+// The entry's number changes with ImageFormats' layout, so that a program never calls a module
+// built for another one (v2: encode takes the cancel flag).
+
+extern "C" __attribute__((visibility("default"))) const whitted::ImageFormats* whitted_image_formats_v2() {
     static const whitted::ImageFormats formats = whitted::openimageio_formats();
     return &formats;
 }

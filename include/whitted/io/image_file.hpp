@@ -26,10 +26,11 @@ namespace whitted {
 using ImageIoError = IoError;
 
 /// How formats other than EXR and PNG are written. Both functions throw ImageIoError, naming
-/// the file, for a format they cannot write; null functions write no other format.
+/// the file, for a format they cannot write; null functions write no other format. encode()
+/// throws WriteCancelled when `cancel` (if given) is raised before the bytes are complete.
 struct ImageFormats {
     std::vector<std::byte> (*encode)(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
-                                     const Provenance* provenance) = nullptr;
+                                     const Provenance* provenance, const std::atomic<bool>* cancel) = nullptr;
     /// Whether the format records a data window inside a display window (a region).
     bool (*has_windows)(const std::filesystem::path& path) = nullptr;
 };
@@ -73,7 +74,7 @@ inline std::vector<std::byte> encode_image_file(const Image& image, const std::f
         return encode_png(image, path, provenance, cancel);
     case Format::other: break;
     }
-    return others.encode(image, path, window, provenance);
+    return others.encode(image, path, window, provenance, cancel);
 }
 
 /// An image file to be written, opened before the image exists: constructing it checks the

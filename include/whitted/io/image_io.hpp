@@ -6,6 +6,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -71,9 +72,18 @@ inline bool openimageio_has_windows(const std::filesystem::path& path) {
     return output->supports("displaywindow") && output->supports("origin");
 }
 
-/// A format other than EXR and PNG, through OpenImageIO.
+/// Rows per band: the encoding is handed to OpenImageIO a band of about 65 536 pixels at a time
+/// (64 rows at most), so that a cancel is seen within one band and an 8-bit format needs one
+/// band of 8-bit pixels, not a copy of the image. The slowest band measured, float noise to
+/// TIFF at 16384 pixels wide, took 0.15 s.
+inline int rows_per_band(int width) { return std::clamp(65536 / std::max(width, 1), 1, 64); }
+
+/// A format other than EXR and PNG, through OpenImageIO. Throws WriteCancelled when `cancel` is
+/// raised between bands. Four of OpenImageIO's writers encode the whole image in one call and
+/// see a cancel only before it: WebP and JPEG 2000 when given the last row, GIF and IFF when
+/// closed.
 inline std::vector<std::byte> openimageio_encode(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
-                                                 const Provenance* provenance) {
+                                                 const Provenance* provenance, const std::atomic<bool>* cancel) {
     if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
     auto output = writer_for(path);
 
@@ -94,29 +104,40 @@ inline std::vector<std::byte> openimageio_encode(const Image& image, const std::
     if (provenance) image_io_detail::record(spec, *provenance, output->supports("displaywindow"));
     spec.attribute("tiff:write_exif", 0);  // OpenImageIO 2.4 cannot write TIFF's Exif block to memory
 
-    const Image::Pixels& pixels = image.pixels();
-    std::vector<std::uint8_t> encoded;
-    const void* data = pixels.data();
-    if (!linear_float) {
-        encoded.resize(pixels.size() * 3);
-        for (std::size_t i = 0; i < pixels.size(); ++i) {
-            encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
-            encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
-            encoded[3 * i + 2] = linear_to_srgb8(pixels[i].b);
-        }
-        data = encoded.data();
-    }
-
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);
     if (!output->set_ioproxy(&memory)) fail(path, "the format cannot be encoded in memory");
     if (!output->open(path.string(), spec)) fail(path, output->geterror());
-    const bool written = output->write_image(type, data);
-    const bool closed = output->close();
-    if (!written || !closed || output->has_error()) {
+    const auto failure = [&] {
         const std::string why = output->geterror();
-        fail(path, why.empty() ? "encoding failed" : why);
+        return why.empty() ? std::string("encoding failed") : why;
+    };
+
+    const std::size_t width = std::size_t(image.width());
+    const Image::Pixels& pixels = image.pixels();
+    const int band_rows = rows_per_band(image.width());
+    std::vector<std::uint8_t> band;
+    if (!linear_float) band.resize(width * std::size_t(std::min(band_rows, image.height())) * 3);
+    for (int y = 0; y < image.height(); y += band_rows) {
+        if (cancel && cancel->load(std::memory_order_relaxed)) {
+            output->close();  // OpenImageIO's writer holds the memory sink; nothing of it is kept
+            atomic_file_detail::throw_if_cancelled(cancel, path);
+        }
+        const int rows = std::min(band_rows, image.height() - y);
+        const Rgb<float>* first = pixels.data() + std::size_t(y) * width;
+        const void* data = first;
+        if (!linear_float) {
+            for (std::size_t i = 0, n = width * std::size_t(rows); i < n; ++i) {
+                band[3 * i + 0] = linear_to_srgb8(first[i].r);
+                band[3 * i + 1] = linear_to_srgb8(first[i].g);
+                band[3 * i + 2] = linear_to_srgb8(first[i].b);
+            }
+            data = band.data();
+        }
+        if (!output->write_scanlines(spec.y + y, spec.y + y + rows, 0, type, data)) fail(path, failure());
     }
+    const bool closed = output->close();
+    if (!closed || output->has_error()) fail(path, failure());
     if (bytes.empty()) fail(path, "the encoder produced no data");
     const auto* first = reinterpret_cast<const std::byte*>(bytes.data());
     return std::vector<std::byte>(first, first + bytes.size());
