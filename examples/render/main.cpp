@@ -202,7 +202,7 @@ whitted::Provenance provenance_of(const Options& o, const whitted::Camera<T>& ca
     whitted::Provenance p;
     p.software = std::string("whitted ") + WHITTED_VERSION_STRING + " (" + program + ", " + (sizeof(T) == 4 ? "float" : "double") + ")";
     p.scene = o.common.scene;
-    if (o.common.described) p.scene_digest = o.common.scene_digest;
+    if (!o.common.scene_digest.empty()) p.scene_digest = o.common.scene_digest;  // a scene file's
     else if (const auto* built_in = whitted::scenes::built_in_file(o.common.scene)) p.scene_digest = whitted::scene_digest(built_in->text);
     p.settings = whitted::settings_text(o.common.settings);
     whitted::set_camera(p, camera);
@@ -220,9 +220,10 @@ void open_output(std::optional<whitted::ImageFile>& file, const std::string& pat
 }
 
 /// Renders every requested image of the scene (one, a region, or each frame of the range) and
-/// writes it; returns the exit status (128 + N after signal N).
+/// writes it; returns the exit status (128 + N after signal N). It takes the scene file's
+/// description out of `o` and frees it once the scene is built.
 template <class T>
-int render_to_files(const Options& o) {
+int render_to_files(Options& o) {
     const CancelOnSignal cancel_on_signal;
     const std::vector<int> frames = o.frames ? o.frames->frames() : std::vector<int>{};
     auto path_of = [&](int frame) { return o.frames ? whitted::cli::frame_path(o.out, frame) : o.out; };
@@ -239,6 +240,9 @@ int render_to_files(const Options& o) {
 
     const auto build_and_render = [&](auto build) {
         auto lab = build(first_time, CancelOnSignal::flag());
+        // Later frames move the built scene: its description is not needed again, and freed
+        // before Embree's build, whose peak it would add to.
+        if constexpr (requires { build.release(); }) build.release();
         const auto rig = whitted::cli::apply_camera_overrides(lab.rig, o.common);
         const auto camera = rig.camera(T(o.common.width) / T(o.common.height));
         whitted::Image image(width, height);
@@ -365,7 +369,7 @@ int render_to_files(const Options& o) {
     };
     // A signal while the scene is built stops the build (ten million spheres take 0.4 s).
     try {
-        return whitted::scenes::with_scene_builder<T>(o.common.scene, o.common.described, build_and_render);
+        return whitted::scenes::with_scene_builder<T>(o.common.scene, std::move(o.common.described), build_and_render);
     } catch (const whitted::SceneBuildCancelled&) {
         std::fprintf(stderr, "%s: interrupted by a signal; '%s' was not written\n", program, path_of(frames.empty() ? 0 : frames.front()).c_str());
         return CancelOnSignal::exit_status();

@@ -149,16 +149,32 @@ LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, doubl
     return build_lab<T, Transmissive>(translated(*d, origin), time);
 }
 
-/// f(build) with a callable build(time, cancel = nullptr) -> LabScene for a described scene: a
-/// scene type with the refraction path only if a material is transparent. A raised cancel flag
-/// stops the build (SceneBuildCancelled).
+/// build(time, cancel = nullptr) -> LabScene of a described scene. It holds the description;
+/// release() lets it go, for a program that builds once and would otherwise keep it alive
+/// beside the scene (a million spheres' description is 150 MB).
+template <class T, bool Transmissive>
+class DescribedLabBuilder {
+public:
+    explicit DescribedLabBuilder(std::shared_ptr<const SceneDescription> d) : d_(std::move(d)) {}
+
+    LabScene<DescribedScene<T, Transmissive>> operator()(double time, const std::atomic<bool>* cancel = nullptr) const {
+        if (!d_) throw std::logic_error("DescribedLabBuilder: the description was released");
+        return build_lab<T, Transmissive>(*d_, time, cancel);
+    }
+    void release() { d_.reset(); }
+
+private:
+    std::shared_ptr<const SceneDescription> d_;
+};
+
+/// f(build) with a DescribedLabBuilder: a scene type with the refraction path only if a
+/// material is transparent. A raised cancel flag stops the build (SceneBuildCancelled).
 template <class T, class F>
 decltype(auto) with_described_scene_builder(std::shared_ptr<const SceneDescription> d, F&& f) {
     if constexpr (described_scene_types_by_transparency) {
-        if (!d->transmits())
-            return f([d](double time, const std::atomic<bool>* cancel = nullptr) { return build_lab<T, false>(*d, time, cancel); });
+        if (!d->transmits()) return f(DescribedLabBuilder<T, false>(std::move(d)));
     }
-    return f([d](double time, const std::atomic<bool>* cancel = nullptr) { return build_lab<T, true>(*d, time, cancel); });
+    return f(DescribedLabBuilder<T, true>(std::move(d)));
 }
 
 // --- spheres:N: a generator ---------------------------------------------------------------------

@@ -14,8 +14,8 @@ namespace whitted::scenes {
 
 /// f(build) for the described scene if there is one, else for the built-in scene `name`.
 template <class T, class F>
-decltype(auto) with_scene_builder(std::string_view name, const std::shared_ptr<const SceneDescription>& described, F&& f) {
-    if (described) return with_described_scene_builder<T>(described, std::forward<F>(f));
+decltype(auto) with_scene_builder(std::string_view name, std::shared_ptr<const SceneDescription> described, F&& f) {
+    if (described) return with_described_scene_builder<T>(std::move(described), std::forward<F>(f));
     return with_lab_scene_builder<T>(name, std::forward<F>(f));
 }
 
