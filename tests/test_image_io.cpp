@@ -239,6 +239,40 @@ TEST_CASE("a destination that is a device, a FIFO or a socket is refused, direct
     CHECK(temporaries_in(dir).empty());
 }
 
+TEST_CASE("abandoning the files in flight removes their temporaries, names them, and lets none commit", "[io]") {
+    const fs::path dir = scratch("abandoned");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const Image old = random_image(3, 3, 8, 1.0f);
+    write_image(old, dir / "kept.png");
+    // In a child: abandoning is for a process about to end, and no later write in it commits.
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        int failures = 0;
+        ImageFile a(dir / "kept.png"), b(dir / "new.exr");
+        failures += temporaries_in(dir).size() != 2;
+        std::vector<fs::path> lost = abandon_files_in_flight();
+        std::sort(lost.begin(), lost.end());
+        failures += lost != std::vector<fs::path>{dir / "kept.png", dir / "new.exr"};
+        failures += !temporaries_in(dir).empty();
+        try {
+            a.write(random_image(3, 3, 9, 1.0f));
+            ++failures;  // it must not replace kept.png
+        } catch (const WriteCancelled&) {
+        }
+        failures += !abandon_files_in_flight().empty();  // nothing is in flight any more
+        ::_exit(failures);
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    CHECK(read_image(dir / "kept.png").pixels() == read_image_via(old, dir / "expected.png").pixels());
+    CHECK_FALSE(fs::exists(dir / "new.exr"));
+    CHECK(temporaries_in(dir).empty());
+}
+
 TEST_CASE("a killed writer's temporary is removed by the next writer of that file; a live process's is not", "[io]") {
     const fs::path dir = scratch("stale");
     fs::remove_all(dir);

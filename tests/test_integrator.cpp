@@ -346,7 +346,7 @@ TEMPLATE_TEST_CASE("the ray tree of a pixel adds up to the colour trace computes
 TEMPLATE_TEST_CASE("an explained pixel's colour is the rendered pixel's", "[render][ray_tree]", WHITTED_TEST_SCALARS) {
     using T = TestType;
     for (const auto& [name, time] : {std::pair<std::string_view, double>{"lab-glass", 0.3}, {"lab-full", 0.7}, {"csg", 0.0}}) {
-      scenes::with_lab_scene<T>(name, time, [&, name = name](const auto& lab) {
+      scenes::with_fixed_lab_scene<T>(name, time, [&, name = name](const auto& lab) {
         const int w = 48, h = 36;
         const Camera<T> cam = lab.rig.camera(T(w) / T(h));
         Settings settings;  // one sample per pixel, at its centre
@@ -564,8 +564,13 @@ TEST_CASE("the reference preset finishes: bounded ray trees, converged within ha
     REQUIRE_FALSE(ray_budget_binds(reference));
     REQUIRE_FALSE(ray_budget_binds(deeper));
     const double per_depth = 3.0 / reference.min_contribution;
-    for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::lab_scene<double, true>("lab-full", 0.3), reference, deeper)},
-                                        std::pair{"lab-glass", worst_pixel(scenes::lab_scene<double, true>("lab-glass", 0.3), reference, deeper)}}) {
+#if defined(WHITTED_TEST_ONE_SCALAR)
+    using S = float;  // the sanitizer's build instantiates float only
+#else
+    using S = double;  // the convergence, without float's rounding
+#endif
+    for (const auto& [name, result] : {std::pair{"lab-full", worst_pixel(scenes::lab_scene<S, true>("lab-full", 0.3), reference, deeper)},
+                                        std::pair{"lab-glass", worst_pixel(scenes::lab_scene<S, true>("lab-glass", 0.3), reference, deeper)}}) {
         INFO(name << ": worst pixel " << result.first << " rays, largest difference from depth 40 / 1e-8 " << result.second);
         CHECK(double(result.first) <= (1.0 + reference.max_depth * per_depth) * 2.0);  // each traced ray: one shadow ray per light (one light)
         CHECK(result.first < 1000);  // measured 80 here, 204 at 160×120; without a cut-off 1207 at depth 20

@@ -333,8 +333,8 @@ TEST_CASE("only scenes with a transmissive material type compile the transmissio
     static_assert(DescribedScene<float, true>::may_transmit);
     static_assert(!scenes::SpheresScene<float>::may_transmit);
     // A scene file with glass gets the transmissive type, one without it the opaque type.
-    CHECK(scenes::with_lab_scene<float>("lab-glass", 0, [](const auto& lab) { return lab.scene.may_transmit; }));
-    CHECK(scenes::with_lab_scene<float>("lab-demo", 0, [](const auto& lab) { return lab.scene.may_transmit; }) ==
+    CHECK(scenes::with_fixed_lab_scene<float>("lab-glass", 0, [](const auto& lab) { return lab.scene.may_transmit; }));
+    CHECK(scenes::with_fixed_lab_scene<float>("lab-demo", 0, [](const auto& lab) { return lab.scene.may_transmit; }) ==
           !described_scene_types_by_transparency);
     // Forcing the path on for the opaque lab-demo changes nothing in the image.
     const auto opaque = scenes::lab_scene<float, false>("lab-demo", 0.4);

@@ -31,7 +31,7 @@ auto opaque_lab_scene(std::string_view name, double time) {
 /// Calls f(name, lab) with each tested scene built at `time`, in its own scene type.
 template <class T, class F>
 void for_each_tested_scene(double time, F&& f) {
-    for (const std::string_view name : tested_scene_names()) scenes::with_lab_scene<T>(name, time, [&](auto lab) { f(name, lab); });
+    for (const std::string_view name : tested_scene_names()) scenes::with_fixed_lab_scene<T>(name, time, [&](auto lab) { f(name, lab); });
 }
 
 }  // namespace whitted::test

@@ -295,7 +295,7 @@ int main(int argc, char** argv) {
         accuracy_pictures(dir);
         lab_scenes_far_from_origin(dir);
         for (const std::string_view name : scenes::fixed_scene_names())
-            scenes::with_lab_scene<T>(name, 0.2, [&](const auto& lab) { shoot(lab.scene, lab.rig, dir / (std::string(name) + ".png")); });
+            scenes::with_fixed_lab_scene<T>(name, 0.2, [&](const auto& lab) { shoot(lab.scene, lab.rig, dir / (std::string(name) + ".png")); });
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "whitted-gallery: %s\n", e.what());

@@ -224,7 +224,7 @@ void open_output(std::optional<whitted::ImageFile>& file, const std::string& pat
 /// description out of `o` and frees it once the scene is built.
 template <class T>
 int render_to_files(Options& o) {
-    const CancelOnSignal cancel_on_signal;
+    const CancelOnSignal cancel_on_signal(program);
     const std::vector<int> frames = o.frames ? o.frames->frames() : std::vector<int>{};
     auto path_of = [&](int frame) { return o.frames ? whitted::cli::frame_path(o.out, frame) : o.out; };
     auto time_of = [&](int frame) { return o.frames ? double(frame) / o.fps : o.common.time; };

@@ -266,4 +266,12 @@ decltype(auto) with_lab_scene(std::string_view name, double time, F&& f) {
     return with_lab_scene_builder<T>(name, [&](auto build) { return f(build(time)); });
 }
 
+/// Builds the fixed scene `name` (a built-in scene file, never spheres:N) at `time` and calls
+/// f(lab) with it, in the scene type its description takes: f is not compiled for the
+/// generator's scene type, as it is by with_lab_scene.
+template <class T, class F>
+decltype(auto) with_fixed_lab_scene(std::string_view name, double time, F&& f) {
+    return with_described_scene_builder<T>(lab_description(name), [&](auto build) { return f(build(time)); });
+}
+
 }  // namespace whitted::scenes

@@ -77,6 +77,25 @@ if [ $status -eq 0 ]; then
 elif [ $status -ne 143 ]; then fail "SIGTERM while writing: exit $status (expected 143): $(cat err.txt)"
 elif [ "$(cat big.exr)" != "an older picture" ]; then fail "SIGTERM while writing: the previous file was changed"
 else pass "SIGTERM while writing: exit 143, the previous file intact, '$(cat err.txt)'"; fi
+# GIF is encoded by OpenImageIO in one call that no flag reaches (2048x1536 takes 8 s on a 2-core
+# EPYC): the program's watchdog answers for it, removing the temporary and ending the process
+# within a quarter of a second of the signal. The test allows 4 s, half of the encoding.
+echo "an older picture" > big.gif
+"$render" --preset realtime --width 2048 --height 1536 --out big.gif >/dev/null 2>err.txt &
+pid=$!
+sleep 3
+kill -s TERM $pid
+for _ in $(seq 40); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+if kill -0 $pid 2>/dev/null; then
+  fail "SIGTERM while encoding a GIF: still running 4 s later"
+  kill -s KILL $pid
+fi
+wait $pid
+status=$?
+if [ $status -ne 143 ]; then fail "SIGTERM while encoding a GIF: exit $status (expected 143): $(cat err.txt)"
+elif [ "$(cat big.gif)" != "an older picture" ]; then fail "SIGTERM while encoding a GIF: the previous file was changed"
+else pass "SIGTERM while encoding a GIF: exit 143, the previous file intact, '$(cat err.txt)'"; fi
+no_temporaries . "SIGTERM while encoding a GIF"
 # SIGKILL cannot be answered: its temporary stays, named for its process, and the next render of
 # the same file removes it (the process is gone) while writing its own.
 "$render" --preset reference --spp 1024 --width 1280 --height 960 --out killed-KILL.exr >/dev/null 2>&1 &

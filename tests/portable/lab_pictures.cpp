@@ -62,7 +62,7 @@ template <class F>
 void for_each_scene_frame(int w, int h, F&& f) {
     std::cout << "lanes: " << whitted::cli::lanes_description() << '\n';
     for (const std::string_view name : whitted::scenes::fixed_scene_names()) {
-        whitted::scenes::with_lab_scene<float>(name, 0.35, [&](const auto& lab) {
+        whitted::scenes::with_fixed_lab_scene<float>(name, 0.35, [&](const auto& lab) {
             whitted::Image image(w, h);
             const auto camera = lab.rig.camera(float(w) / float(h));
             f(std::string(name), image, [&] { whitted::render(lab.scene, camera, whitted::Settings{}, image); });

@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace whitted {
@@ -170,7 +171,36 @@ inline void remove_stale_temporaries(const std::filesystem::path& directory, con
     }
 }
 
+/// The temporaries of the AtomicFiles alive in this process, with their destinations; once
+/// abandoned (abandon_files_in_flight), no AtomicFile commits.
+struct InFlight {
+    std::mutex mutex;
+    std::vector<std::pair<std::string, std::string>> files;  ///< temporary, destination
+    bool abandoned = false;
+};
+inline InFlight& in_flight() {
+    static InFlight files;
+    return files;
+}
+
 }  // namespace atomic_file_detail
+
+/// Removes the temporary of every AtomicFile alive in this process and returns their
+/// destinations; no AtomicFile commits after it (commit() throws WriteCancelled). For a
+/// program's last resort before it ends without unwinding (std::_Exit after a signal that an
+/// encoder it cannot interrupt kept it from answering), so that it leaves nothing behind.
+inline std::vector<std::filesystem::path> abandon_files_in_flight() {
+    atomic_file_detail::InFlight& in_flight = atomic_file_detail::in_flight();
+    const std::lock_guard lock(in_flight.mutex);
+    in_flight.abandoned = true;
+    std::vector<std::filesystem::path> destinations;
+    for (const auto& [temporary, destination] : in_flight.files) {
+        ::unlink(temporary.c_str());
+        destinations.emplace_back(destination);
+    }
+    in_flight.files.clear();
+    return destinations;
+}
 
 /// The file at `destination`, being written. Constructing it checks that the destination can
 /// be written — its directory exists and takes a new file, the destination is not a directory —
@@ -207,6 +237,11 @@ public:
         fd_ = ::mkostemp(buffer.data(), O_CLOEXEC);
         if (fd_ < 0) fail_errno(destination, "cannot create a file in its directory", errno);
         temporary_ = buffer.data();
+        {
+            InFlight& files = in_flight();
+            const std::lock_guard lock(files.mutex);
+            files.files.emplace_back(temporary_.native(), destination.native());
+        }
         // mkstemp makes the file private (0600); give it the mode the destination has, or that
         // a new file would get (0666 less the umask).
         struct stat existing {};
@@ -246,8 +281,22 @@ public:
         fd_ = -1;
         if (::close(fd) != 0) abandon("close failed");
         check_cancel(cancel);
-        if (::rename(temporary_.c_str(), target_.c_str()) != 0) abandon("rename failed");
-        temporary_.clear();
+        {
+            // The rename and the record's removal at once: a program abandoning its files
+            // either finds this one's temporary or none, never a half-committed one.
+            InFlight& files = in_flight();
+            std::unique_lock lock(files.mutex);
+            if (files.abandoned) {
+                lock.unlock();
+                discard();
+                throw WriteCancelled("cancelled: '" + target_.string() + "' was not written");
+            }
+            if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+                lock.unlock();
+                abandon("rename failed");
+            }
+            forget_temporary(files);
+        }
         const int dir = ::open(directory_of(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
         if (dir >= 0) {
             ::fsync(dir);  // best effort: some file systems refuse fsync on directories
@@ -260,8 +309,11 @@ public:
     void discard() noexcept {
         if (fd_ >= 0) ::close(fd_);
         fd_ = -1;
-        if (!temporary_.empty()) ::unlink(temporary_.c_str());
-        temporary_.clear();
+        if (temporary_.empty()) return;
+        atomic_file_detail::InFlight& files = atomic_file_detail::in_flight();
+        const std::lock_guard lock(files.mutex);
+        ::unlink(temporary_.c_str());
+        forget_temporary(files);
     }
 
     /// The file that commit() replaces (symbolic links followed).
@@ -272,6 +324,13 @@ public:
 private:
     static std::filesystem::path directory_of(const std::filesystem::path& file) {
         return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    }
+
+    /// Drops the temporary's record (under `files`' lock) and its name.
+    void forget_temporary(atomic_file_detail::InFlight& files) noexcept {
+        const auto it = std::find_if(files.files.begin(), files.files.end(), [&](const auto& f) { return f.first == temporary_.native(); });
+        if (it != files.files.end()) files.files.erase(it);
+        temporary_.clear();
     }
 
     /// Removes the temporary and throws IoError for the failed `step`, with errno's reason.

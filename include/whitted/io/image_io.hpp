@@ -81,7 +81,7 @@ inline int rows_per_band(int width) { return std::clamp(65536 / std::max(width, 
 /// A format other than EXR and PNG, through OpenImageIO. Throws WriteCancelled when `cancel` is
 /// raised between bands. Four of OpenImageIO's writers encode the whole image in one call and
 /// see a cancel only before it: WebP and JPEG 2000 when given the last row, GIF and IFF when
-/// closed.
+/// closed (a program's last resort for them: abandon_files_in_flight).
 inline std::vector<std::byte> openimageio_encode(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
                                                  const Provenance* provenance, const std::atomic<bool>* cancel) {
     if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
