@@ -69,6 +69,9 @@ case_line "encoding: 16384x16384 EXR, realtime" 6 \
     "$render" --preset realtime --width 16384 --height 16384 --max-depth 0 --no-shadows --out "$work/huge.exr"
 case_line "encoding: 16384x16384 TIFF (OpenImageIO)" 30 \
     "$render" --preset realtime --width 16384 --height 16384 --max-depth 0 --no-shadows --out "$work/huge.tif"
+# GIF is encoded in one call that no flag reaches: the watchdog answers.
+case_line "encoding: 4096x3072 GIF (one call: the watchdog)" 3 \
+    "$render" --preset realtime --width 4096 --height 3072 --out "$work/big.gif"
 if [ -f "$big" ]; then
     case_line "building: 10^7 spheres behind Embree" 3 "$render" --scene "$big" --spp 1 --out "$work/big.png"
 else

@@ -6,7 +6,7 @@
 set -euo pipefail
 
 demo_packages=(
-  g++ clang cmake ninja-build pkg-config  # clang: the release build; g++: the sanitizer build
+  g++ clang cmake ninja-build pkg-config  # clang: the release and sanitizer builds; g++: release-gcc
   catch2 libbenchmark-dev    # the release build configures its tests and benchmarks too
   libcli11-dev               # the programs' command line
   libopenexr-dev libpng-dev  # whitted::image_files (EXR and PNG)

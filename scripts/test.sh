@@ -10,7 +10,7 @@ export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}
 export CTEST_PARALLEL_LEVEL=${CTEST_PARALLEL_LEVEL:-$jobs}
 # release: Clang -O3 for this CPU, everything (the programs, the benchmarks, both scalars);
 # release-gcc: GCC -O3 for this CPU, the test binaries (the headers must hold under both
-# compilers' optimisers); sanitize: GCC with ASan + UBSan, the test binaries for float;
+# compilers' optimisers); sanitize: Clang with ASan + UBSan, the test binaries for float;
 # libcxx: the core tests with Clang and libc++ (the portable lane backend), float;
 # aarch64: the core tests cross-compiled by GCC for AArch64 (NEON lanes), run under qemu-user,
 # float. The last two also compare the lab's pictures with the host's x86-64 build.
