@@ -3,13 +3,17 @@
 // attributes a file records (io/exr_file.hpp, io/png_file.hpp, io/image_io.hpp).
 
 #include <cctype>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "../render/image.hpp"
 #include "../render/provenance.hpp"
+#include "../render/srgb.hpp"
 
 namespace whitted::image_format {
 
@@ -24,6 +28,15 @@ inline std::string extension(const std::filesystem::path& path) {
 inline bool is_float_format(const std::filesystem::path& path) {
     const std::string ext = extension(path);
     return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff";
+}
+
+/// `count` linear pixels as 8-bit sRGB, three bytes each, into `out`: what the 8-bit formats store.
+inline void to_srgb8(const Rgb<float>* pixels, std::size_t count, std::uint8_t* out) {
+    for (std::size_t i = 0; i < count; ++i) {
+        out[3 * i + 0] = linear_to_srgb8(pixels[i].r);
+        out[3 * i + 1] = linear_to_srgb8(pixels[i].g);
+        out[3 * i + 2] = linear_to_srgb8(pixels[i].b);
+    }
 }
 
 /// A matrix as text: 16 numbers, row by row.

@@ -75,7 +75,7 @@ inline bool openimageio_has_windows(const std::filesystem::path& path) {
 /// Rows per band: the encoding is handed to OpenImageIO a band of about 65 536 pixels at a time
 /// (64 rows at most), so that a cancel is seen within one band and an 8-bit format needs one
 /// band of 8-bit pixels, not a copy of the image. The slowest band measured, float noise to
-/// TIFF at 16384 pixels wide, took 0.15 s.
+/// TIFF at 16384 pixels wide, took 0.15 s (2-core AMD EPYC, beside a build).
 inline int rows_per_band(int width) { return std::clamp(65536 / std::max(width, 1), 1, 64); }
 
 /// A format other than EXR and PNG, through OpenImageIO. Throws WriteCancelled when `cancel` is
@@ -85,6 +85,10 @@ inline int rows_per_band(int width) { return std::clamp(65536 / std::max(width, 
 inline std::vector<std::byte> openimageio_encode(const Image& image, const std::filesystem::path& path, const PictureWindow& window,
                                                  const Provenance* provenance, const std::atomic<bool>* cancel) {
     if (image.width() <= 0 || image.height() <= 0) fail(path, "the image is empty");
+    // The sink before the writer: the writer, destroyed first, closes into a live sink on every
+    // way out (an error, a cancel).
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
     auto output = writer_for(path);
 
     const bool linear_float = image_format::is_float_format(path);
@@ -104,8 +108,6 @@ inline std::vector<std::byte> openimageio_encode(const Image& image, const std::
     if (provenance) image_io_detail::record(spec, *provenance, output->supports("displaywindow"));
     spec.attribute("tiff:write_exif", 0);  // OpenImageIO 2.4 cannot write TIFF's Exif block to memory
 
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput memory(bytes);
     if (!output->set_ioproxy(&memory)) fail(path, "the format cannot be encoded in memory");
     if (!output->open(path.string(), spec)) fail(path, output->geterror());
     const auto failure = [&] {
@@ -119,19 +121,12 @@ inline std::vector<std::byte> openimageio_encode(const Image& image, const std::
     std::vector<std::uint8_t> band;
     if (!linear_float) band.resize(width * std::size_t(std::min(band_rows, image.height())) * 3);
     for (int y = 0; y < image.height(); y += band_rows) {
-        if (cancel && cancel->load(std::memory_order_relaxed)) {
-            output->close();  // OpenImageIO's writer holds the memory sink; nothing of it is kept
-            atomic_file_detail::throw_if_cancelled(cancel, path);
-        }
+        atomic_file_detail::throw_if_cancelled(cancel, path);
         const int rows = std::min(band_rows, image.height() - y);
         const Rgb<float>* first = pixels.data() + std::size_t(y) * width;
         const void* data = first;
         if (!linear_float) {
-            for (std::size_t i = 0, n = width * std::size_t(rows); i < n; ++i) {
-                band[3 * i + 0] = linear_to_srgb8(first[i].r);
-                band[3 * i + 1] = linear_to_srgb8(first[i].g);
-                band[3 * i + 2] = linear_to_srgb8(first[i].b);
-            }
+            image_format::to_srgb8(first, width * std::size_t(rows), band.data());
             data = band.data();
         }
         if (!output->write_scanlines(spec.y + y, spec.y + y + rows, 0, type, data)) fail(path, failure());

@@ -15,7 +15,6 @@
 
 #include "../render/image.hpp"
 #include "../render/provenance.hpp"
-#include "../render/srgb.hpp"
 #include "atomic_file.hpp"
 #include "image_format.hpp"
 
@@ -97,11 +96,7 @@ inline std::vector<std::byte> encode_png(const Image& image, const std::filesyst
     const Image::Pixels& pixels = image.pixels();
     for (std::size_t y = 0; y < std::size_t(image.height()); ++y) {
         if (y % png_detail::rows_per_band == 0) atomic_file_detail::throw_if_cancelled(cancel, path);
-        for (std::size_t i = y * std::size_t(image.width()), end = i + std::size_t(image.width()); i < end; ++i) {
-            encoded[3 * i + 0] = linear_to_srgb8(pixels[i].r);
-            encoded[3 * i + 1] = linear_to_srgb8(pixels[i].g);
-            encoded[3 * i + 2] = linear_to_srgb8(pixels[i].b);
-        }
+        image_format::to_srgb8(pixels.data() + y * std::size_t(image.width()), std::size_t(image.width()), encoded.data() + y * row_bytes);
     }
     std::vector<png_bytep> rows(std::size_t(image.height()));
     for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = encoded.data() + y * row_bytes;
