@@ -4,8 +4,9 @@
 # every core. For each N and reader: the whole process's wall time and peak memory, and each
 # renderer's own build (or parse) and render times, medians of REPEATS runs (docs/embree.md).
 #   bench/big_scenes.sh [BUILD_DIR] [REPEATS] [N ...]    (default N: 1000 10000 100000 1000000)
-# Files are kept in ${BIG_SCENES_DIR:-/tmp/whitted-big-scenes}; YAML above 10^6 spheres is skipped
-# (WHITTED_BIG_YAML_MAX), as is Tachyon when it is not installed.
+# Files are kept in ${BIG_SCENES_DIR:-/tmp/whitted-big-scenes}; YAML above 10^7 spheres is skipped
+# (WHITTED_BIG_YAML_MAX; 10^7 is a 1.5 GB file, read with a raised file_bytes limit), as is Tachyon
+# when it is not installed.
 set -euo pipefail
 build=${1:-build/release}
 repeats=${2:-3}
@@ -14,7 +15,7 @@ counts=("$@")
 [ ${#counts[@]} -gt 0 ] || counts=(1000 10000 100000 1000000)
 here=$(cd "$(dirname "$0")" && pwd)
 dir=${BIG_SCENES_DIR:-/tmp/whitted-big-scenes}
-yaml_max=${WHITTED_BIG_YAML_MAX:-1000000}
+yaml_max=${WHITTED_BIG_YAML_MAX:-10000000}
 render=$(cd "$build" && pwd)/examples/render/whitted-render
 mkdir -p "$dir"
 source "$here/median.sh"
@@ -51,7 +52,8 @@ for n in "${counts[@]}"; do
     done
     measure ply "$n" "$render" --scene "$base-ply.yaml" --threads "$threads" --spp 1 --out "$dir/out-ply.png"
     [ -e "$base.yaml" ] && [ "$n" -le "$yaml_max" ] &&
-        measure yaml "$n" "$render" --scene "$base.yaml" --threads "$threads" --spp 1 --out "$dir/out-yaml.png"
+        measure yaml "$n" "$render" --scene "$base.yaml" --scene-limit file_bytes=4000000000 --threads "$threads" --spp 1 \
+            --out "$dir/out-yaml.png"
     command -v tachyon >/dev/null &&
         measure tachyon "$n" tachyon "$base.dat" -numthreads "$threads" -o "$dir/out-tachyon.tga"
 done

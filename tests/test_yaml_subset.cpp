@@ -3,12 +3,15 @@
 // files programs generate are in the subset.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <whitted/scene_file/yaml_document.hpp>
@@ -217,4 +220,107 @@ TEST_CASE("yaml document: items read while it is parsed leave a placeholder, and
     many += "b: [*a, *a]\n";
     CHECK_NOTHROW(YamlDocument::parse(many, {128, 20}, &count));
     CHECK_THROWS_AS(YamlDocument::parse(many, {128, 19}, &count), whitted::scene_file::YamlSyntaxError);
+}
+
+namespace {
+/// A root mapping whose `objects` holds `count` items, enough for several of the item
+/// pipeline's batches: maps `{id: i, v: [...]}`, a scalar item now and then, a map to keep
+/// (`keep: yes`) every 997th; `edit` may rewrite item i's text.
+template <class Edit>
+std::string many_items(int count, Edit&& edit) {
+    std::string text = "head: {a: 1}\nobjects:\n";
+    for (int i = 0; i < count; ++i) {
+        std::string item = i % 1500 == 7 ? "plain " + std::to_string(i)
+                                          : "{id: " + std::to_string(i) + ", v: [" + std::to_string(i % 13) + ", x]" +
+                                                (i % 997 == 3 ? ", keep: yes" : "") + "}";
+        edit(i, item);
+        text += "  - " + item + "\n";
+    }
+    return text + "tail: [1, {b: 2}]\n";
+}
+std::string many_items(int count) {
+    return many_items(count, [](int, std::string&) {});
+}
+std::string describe_key(const YamlDocument& d, std::string_view key) {
+    std::string out;
+    whitted::fuzz::describe(d, d.find(d.root(), key), out);
+    return out;
+}
+}  // namespace
+
+TEST_CASE("yaml document: items offered beside the parse come once, in order, and the declined stay whole", "[scene_file][yaml]") {
+    // The subset's reader builds the items in batches that a second thread offers; libyaml's
+    // path offers each as it ends, on the parsing thread. Both must give the same offers and
+    // the same tree. An anchor at the end sends the second text to libyaml.
+    const std::string text = many_items(7000);
+    const std::thread::id parser = std::this_thread::get_id();
+    std::vector<std::size_t> positions;
+    std::size_t offered_elsewhere = 0;
+    const YamlDocument::ItemReader items{"objects",
+                                         [&](const YamlDocument& d, YamlDocument::Index item, std::size_t position) {
+                                             positions.push_back(position);  // no Catch2 macros here: they are not thread-safe
+                                             if (std::this_thread::get_id() != parser) ++offered_elsewhere;
+                                             return d.find(item, "keep") == YamlDocument::none;
+                                         },
+                                         [&] { positions.clear(); }};
+    const YamlDocument pipelined = YamlDocument::parse(text, {}, &items);
+    const std::vector<std::size_t> pipelined_positions = positions;
+    positions.clear();
+    const YamlDocument in_order = YamlDocument::parse(text + "z: &z 1\n", {}, &items);
+    REQUIRE(pipelined.reader() == YamlDocument::Reader::subset);
+    REQUIRE(in_order.reader() == YamlDocument::Reader::libyaml);
+    CHECK(offered_elsewhere > 4000);  // the pipeline was at work
+    CHECK(pipelined_positions.size() == 7000 - 5);  // every map once, no scalar
+    CHECK(pipelined_positions == positions);
+    CHECK(std::is_sorted(pipelined_positions.begin(), pipelined_positions.end()));
+    CHECK(describe_key(pipelined, "objects") == describe_key(in_order, "objects"));
+    CHECK(describe_key(pipelined, "tail") == describe_key(in_order, "tail"));
+    // What was kept is the item as written: item 3 (a map) and item 7 (a scalar).
+    const YamlDocument::Index objects = pipelined.find(pipelined.root(), "objects");
+    const YamlDocument::Index kept = pipelined.item(objects, 3);
+    REQUIRE(pipelined.node(kept).kind == YamlDocument::Kind::map);
+    CHECK(pipelined.scalar(pipelined.find(kept, "id")) == "3");
+    CHECK(pipelined.scalar(pipelined.item(pipelined.find(kept, "v"), 1)) == "x");
+    CHECK(pipelined.node(kept).mark.line == 6);
+    CHECK(pipelined.scalar(pipelined.item(objects, 7)) == "plain 7");
+    CHECK(pipelined.node(pipelined.item(objects, 8)).kind == YamlDocument::Kind::taken);
+    // Declining everything leaves the tree a reader without an item reader builds.
+    const YamlDocument::ItemReader none{"objects", [](const YamlDocument&, YamlDocument::Index, std::size_t) { return false; }, {}};
+    CHECK(whitted::fuzz::describe(YamlDocument::parse(text, {}, &none)) == whitted::fuzz::describe(YamlDocument::parse(text)));
+}
+
+TEST_CASE("yaml document: an item's error is thrown before any error later in the text, wherever the item was offered", "[scene_file][yaml]") {
+    struct ItemError : std::runtime_error {
+        using std::runtime_error::runtime_error;
+    };
+    // Item `bad` is refused by the item reader; item `repeated` repeats a key (a syntax error
+    // the parser finds). Whichever comes first in the text is the error.
+    const auto outcome = [](int bad, int repeated) -> std::string {
+        const std::string text = many_items(7000, [&](int i, std::string& item) {
+            if (i == repeated) item = "{id: " + std::to_string(i) + ", id: 0}";
+        });
+        const YamlDocument::ItemReader items{"objects",
+                                             [&](const YamlDocument& d, YamlDocument::Index item, std::size_t) {
+                                                 const YamlDocument::Index id = d.find(item, "id");
+                                                 if (id != YamlDocument::none && d.scalar(id) == std::to_string(bad))
+                                                     throw ItemError("item " + std::to_string(bad));
+                                                 return true;
+                                             },
+                                             {}};
+        try {
+            YamlDocument::parse(text, {}, &items);
+            return "read";
+        } catch (const ItemError& e) {
+            return e.what();
+        } catch (const whitted::scene_file::YamlSyntaxError& e) {
+            return "syntax error at line " + std::to_string(e.mark.line);
+        }
+    };
+    CHECK(outcome(100, 5000) == "item 100");    // offered by the worker while the parse went on
+    CHECK(outcome(3000, 3001) == "item 3000");  // in the batch being filled when the parse failed
+    CHECK(outcome(6999, -1) == "item 6999");    // in the last batch, offered once the text was read
+    CHECK(outcome(5, -1) == "item 5");
+    CHECK(outcome(4000, 10) == "syntax error at line 13");  // the repeated key comes first
+    CHECK(outcome(3001, 3001) == "syntax error at line 3004");  // an item that did not parse is not offered
+    CHECK(outcome(-1, -1) == "read");
 }

@@ -217,9 +217,10 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
     try {
         scene_file::LoadedScene loaded;
         {
-            const std::string text = scene_file::detail::read_text(name, o.scene_limits.file_bytes);
+            const scene_file::MappedFile file = scene_file::detail::map_text(name, o.scene_limits.file_bytes);
+            const std::string_view text = scene_file::detail::as_text(file);
             // The digest on the other core while the text is parsed (0.15 s for a 150 MB file).
-            auto digest = std::async(std::launch::async, [&text] { return whitted::scene_digest(text); });
+            auto digest = std::async(std::launch::async, [text] { return whitted::scene_digest(text); });
             loaded = scene_file::parse(text, name, scene_file::detail::includes_from_disk(o.scene_limits.file_bytes),
                                        scene_file::detail::data_from_disk, o.scene_limits);
             o.scene_digest = digest.get();

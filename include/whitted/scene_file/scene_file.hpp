@@ -152,6 +152,24 @@ inline std::string read_text(const std::filesystem::path& path, std::uint64_t ma
     return text;
 }
 
+/// A scene file's text where it lies (mapped, not copied: a generated file of a million spheres
+/// is 150 MB), with read_text's checks and messages.
+inline MappedFile map_text(const std::filesystem::path& path, std::uint64_t max_bytes = LoadLimits{}.file_bytes) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw SceneFileError(path.string(), 0, 0, "no such scene file");
+    if (std::filesystem::is_directory(path, ec)) throw SceneFileError(path.string(), 0, 0, "is a directory, not a scene file");
+    try {
+        MappedFile file(path);
+        if (file.bytes().size() > max_bytes) throw SceneFileError(path.string(), 0, 0, too_many_bytes(file.bytes().size(), max_bytes));
+        return file;
+    } catch (const FileAccessError& e) {
+        throw SceneFileError(path.string(), 0, 0, e.what());
+    }
+}
+inline std::string_view as_text(const MappedFile& file) {
+    return {reinterpret_cast<const char*>(file.bytes().data()), file.bytes().size()};
+}
+
 /// Files on disk, a name relative to the directory of the file that includes it, each at most
 /// `max_bytes` long.
 inline IncludeResolver includes_from_disk(std::uint64_t max_bytes) {
@@ -758,7 +776,7 @@ private:
 /// Reads a scene from YAML text; `file` names it in messages, `resolve` finds the files it
 /// includes and `data` the data files it names (by default on disk, relative to `file`'s
 /// directory).
-inline LoadedScene parse(const std::string& text, const std::string& file = "<scene>",
+inline LoadedScene parse(std::string_view text, const std::string& file = "<scene>",
                          const IncludeResolver& resolve = detail::include_from_disk,
                          const DataResolver& data = detail::data_from_disk, const LoadLimits& limits = {}) {
     if (text.size() > limits.file_bytes)
@@ -770,8 +788,8 @@ inline LoadedScene parse(const std::string& text, const std::string& file = "<sc
 
 /// Reads a scene file, and the files it includes, within `limits`.
 inline LoadedScene load(const std::filesystem::path& path, const LoadLimits& limits = {}) {
-    return parse(detail::read_text(path, limits.file_bytes), path.string(), detail::includes_from_disk(limits.file_bytes),
-                 detail::data_from_disk, limits);
+    const MappedFile text = detail::map_text(path, limits.file_bytes);
+    return parse(detail::as_text(text), path.string(), detail::includes_from_disk(limits.file_bytes), detail::data_from_disk, limits);
 }
 
 /// Whether a --scene argument names a file rather than a built-in scene.

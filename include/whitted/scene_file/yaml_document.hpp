@@ -16,13 +16,19 @@
 #include <yaml.h>
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "yaml_subset.hpp"
@@ -56,11 +62,18 @@ public:
     };
 
     /// Reads the items of one sequence, the root mapping's value under `key`, while the document
-    /// is parsed: a file of a million objects then never holds their tree. `take` is called as
-    /// each item that is a collection ends, with no anchor in it (a later alias could name what
-    /// it holds); if it returns true, the document keeps only a node of kind `taken` with the
-    /// item's mark in its place. `restart` is called if the parse starts over (the subset's
-    /// reader declined the text): what was taken is to be forgotten.
+    /// is parsed: a file of a million objects then never holds their tree. `take` is offered each
+    /// item that is a collection with no anchor in it (a later alias could name what it holds),
+    /// once, in document order, and before `parse` returns; if it returns true, the document
+    /// keeps only a node of kind `taken` with the item's mark in its place. `restart` is called
+    /// if the parse starts over (the subset's reader declined the text): what was taken is to
+    /// be forgotten.
+    ///
+    /// Where the subset's reader parses, the items are built in batches of documents of their
+    /// own and offered on a second thread while the parse goes on (ItemPipeline: the reading and
+    /// the taking each need about half of the time). `take` is then called from one thread at
+    /// a time, but not always the parsing one, and what it throws is thrown by `parse` as if it
+    /// had been called as the item ended: before any error found later in the text.
     struct ItemReader {
         std::string_view key;
         std::function<bool(const YamlDocument&, Index item, std::size_t position)> take;
@@ -116,14 +129,19 @@ public:
 
 private:
     /// Turns a reader's events into the tree, bounding what aliases and nesting may cost.
+    class ItemPipeline;
+
     class Builder {
     public:
-        Builder(YamlDocument& d, const YamlLimits& limits, const ItemReader* items) : d_(d), limits_(limits), items_(items) {}
+        Builder(YamlDocument& d, const YamlLimits& limits, const ItemReader* items, ItemPipeline* pipeline = nullptr,
+                int depth_offset = 0)
+            : d_(d), limits_(limits), items_(items), pipeline_(pipeline), depth_offset_(depth_offset) {}
 
         void document_start(Mark mark) {
             if (++documents_ > 1) throw YamlSyntaxError("YAML syntax error: a scene file holds one YAML document, this is a second", mark);
         }
         void scalar(std::string_view value, bool plain, Mark mark, const char* anchor = nullptr) {
+            if (item_) return item_->scalar(value, plain, mark, anchor);
             const bool null_spelling = value.empty() || (value.size() <= 4 && (value == "~" || value == "null" || value == "Null" || value == "NULL"));
             if (plain && null_spelling) {
                 add({Kind::null, mark, 0, 0}, anchor);
@@ -133,6 +151,7 @@ private:
             }
         }
         void alias(const char* name, Mark mark) {
+            if (item_) return item_->alias(name, mark);  // not from the subset's reader, which alone pipelines
             const auto it = anchors_.find(name);
             if (it == anchors_.end()) throw YamlSyntaxError("YAML syntax error: an alias names no anchor defined before it", mark);
             if (it->second.expanded == 0)
@@ -145,8 +164,20 @@ private:
             else children_.push_back(it->second.node);
         }
         void open(bool map, Mark mark, const char* anchor = nullptr) {
-            if (int(open_.size()) >= limits_.depth)
+            if (item_) {
+                ++item_depth_;
+                return item_->open(map, mark, anchor);
+            }
+            if (int(open_.size()) + depth_offset_ >= limits_.depth)
                 throw YamlSyntaxError("nests collections more than " + std::to_string(limits_.depth) + " deep (the scene-file limit 'depth')", mark);
+            if (pipeline_ && !anchor && !open_.empty() && open_.back().streamed) {
+                // An item of the streamed sequence: a placeholder here, its tree in the pipeline's batch.
+                const std::size_t position = children_.size() - open_.back().children_start;
+                const Index placeholder = add({Kind::taken, mark, 0, 0}, nullptr);
+                item_ = &pipeline_->begin_item(placeholder, position, int(open_.size()));
+                item_depth_ = 1;
+                return item_->open(map, mark, anchor);
+            }
             const std::uint64_t before = expanded_;
             const bool streamed = !map && streams_under_key();
             const std::size_t anchors_before = anchors_defined_;
@@ -155,6 +186,14 @@ private:
                              anchor != nullptr, streamed, anchors_before, d_.items_.size(), d_.text_.size()});
         }
         void close(bool map) {
+            if (item_) {
+                item_->close(map);
+                if (--item_depth_ == 0) {
+                    item_ = nullptr;
+                    pipeline_->end_item();
+                }
+                return;
+            }
             const Open o = open_.back();
             open_.pop_back();
             if (o.anchored) {  // unless a later node took the name over
@@ -168,7 +207,7 @@ private:
             d_.nodes_[o.node].count = std::uint32_t(children_.size() - o.children_start);
             d_.items_.insert(d_.items_.end(), children_.begin() + std::ptrdiff_t(o.children_start), children_.end());
             children_.resize(o.children_start);
-            if (!open_.empty() && open_.back().streamed && anchors_defined_ == o.anchors_before) {
+            if (!pipeline_ && !open_.empty() && open_.back().streamed && anchors_defined_ == o.anchors_before) {
                 const std::size_t position = children_.size() - open_.back().children_start - 1;
                 if (items_->take(d_, o.node, position)) {  // keep only a placeholder
                     forgotten_ += d_.nodes_.size() - (o.node + 1);
@@ -223,6 +262,10 @@ private:
         YamlDocument& d_;
         const YamlLimits& limits_;
         const ItemReader* items_;
+        ItemPipeline* pipeline_;
+        int depth_offset_;          ///< collections around this document's root (a pipelined item's)
+        Builder* item_ = nullptr;   ///< the builder of the pipelined item being read, if any
+        int item_depth_ = 0;        ///< its collections open
         std::size_t anchors_defined_ = 0;
         std::uint64_t forgotten_ = 0;  ///< nodes of taken items, gone from nodes_
         std::vector<Open> open_;
@@ -233,9 +276,219 @@ private:
         int documents_ = 0;
     };
 
+    /// The items of the streamed sequence, built by the parsing thread in batches (a document
+    /// holding a few thousand items' trees, each its own root) and offered to the ItemReader by
+    /// a worker thread, started once there is more than one batch. Each batch is reused once
+    /// offered; an item declined is copied out first, and grafted into the document in its
+    /// placeholder's place once the parse is done. Errors keep document order: the worker's come
+    /// from items before everything the parser has read since, so they win over the parser's.
+    class ItemPipeline {
+    public:
+        ItemPipeline(YamlDocument& d, const YamlLimits& limits, const ItemReader& items) : d_(d), limits_(limits), items_(items) {}
+        ItemPipeline(const ItemPipeline&) = delete;
+        ItemPipeline& operator=(const ItemPipeline&) = delete;
+        ~ItemPipeline() { stop(); }
+
+        /// The builder of a new item's tree, `depth` collections deep in the document.
+        Builder& begin_item(Index placeholder, std::size_t position, int depth) {
+            if (!filling_) filling_ = fresh_batch();
+            if (!filling_->builder || filling_->depth != depth) {
+                filling_->builder.emplace(*filling_->doc, limits_, nullptr, nullptr, depth);
+                filling_->depth = depth;
+            }
+            filling_->items.push_back({Index(0), placeholder, position});
+            item_open_ = true;
+            return *filling_->builder;
+        }
+        void end_item() {
+            item_open_ = false;
+            filling_->items.back().root = filling_->doc->root_;
+            if (filling_->items.size() == batch_items) submit();
+        }
+
+        /// After a parse that read the whole text: every item offered, the declined ones grafted.
+        void finish() {
+            drain();
+            for (const Declined& k : declined_) d_.graft(k.placeholder, *declined_doc_, k.root);
+        }
+        /// After a parse that threw: the items read before the error are offered first, and an
+        /// error of theirs is thrown in its place.
+        [[noreturn]] void fail(std::exception_ptr parse_error) {
+            drain();  // throws an item's error: it lies earlier in the text
+            std::rethrow_exception(parse_error);
+        }
+        /// Stops the worker; what was offered is forgotten by the caller (ItemReader::restart).
+        void stop() {
+            {
+                std::lock_guard lock(mutex_);
+                stopping_ = true;
+            }
+            wake_.notify_all();
+            if (worker_.joinable()) worker_.join();
+        }
+
+    private:
+        struct Item {
+            Index root, placeholder;
+            std::size_t position;
+        };
+        struct Batch {
+            std::unique_ptr<YamlDocument> doc = std::make_unique<YamlDocument>();  // a pointer: YamlDocument is not complete here
+            std::optional<Builder> builder;
+            int depth = 0;
+            std::vector<Item> items;
+        };
+        struct Declined {
+            Index placeholder, root;  ///< root: in declined_doc_
+        };
+        static constexpr std::size_t batch_items = 2048, batches_in_flight = 4;
+
+        std::unique_ptr<Batch> fresh_batch() {
+            std::unique_lock lock(mutex_);
+            if (spare_.empty()) return std::make_unique<Batch>();
+            std::unique_ptr<Batch> b = std::move(spare_.back());
+            spare_.pop_back();
+            return b;
+        }
+
+        /// Hands the filled batch over: to the worker (started with the first one), inline
+        /// when there is none (a document with one batch of items).
+        void submit() {
+            std::unique_lock lock(mutex_);
+            if (!worker_.joinable()) worker_ = std::thread([this] { run(); });
+            room_.wait(lock, [&] { return queue_.size() < batches_in_flight || error_; });
+            if (error_) {  // an earlier item's error: the parse goes no further
+                const std::exception_ptr e = error_;
+                lock.unlock();
+                std::rethrow_exception(e);  // through fail(), which joins the worker
+            }
+            queue_.push_back(std::move(filling_));
+            lock.unlock();
+            wake_.notify_one();
+        }
+
+        /// Offers every item read so far (not one the parse threw inside), and throws the first
+        /// item error.
+        void drain() {
+            if (item_open_) {
+                filling_->items.pop_back();
+                item_open_ = false;
+            }
+            const bool pending = filling_ && !filling_->items.empty();
+            if (worker_.joinable()) {
+                {
+                    std::unique_lock lock(mutex_);
+                    if (pending) {
+                        room_.wait(lock, [&] { return queue_.size() < batches_in_flight || error_; });
+                        if (!error_) queue_.push_back(std::move(filling_));
+                    }
+                    draining_ = true;
+                }
+                wake_.notify_all();
+                worker_.join();
+            } else if (pending && !error_) {
+                offer(*filling_);
+                recycle(std::move(filling_));
+            }
+            if (error_) std::rethrow_exception(error_);
+        }
+
+        void run() {
+            for (;;) {
+                std::unique_ptr<Batch> b;
+                {
+                    std::unique_lock lock(mutex_);
+                    wake_.wait(lock, [&] { return stopping_ || draining_ || !queue_.empty(); });
+                    if (stopping_ || queue_.empty()) return;
+                    b = std::move(queue_.front());
+                    queue_.pop_front();
+                }
+                room_.notify_one();
+                try {
+                    offer(*b);
+                } catch (...) {
+                    std::lock_guard lock(mutex_);
+                    error_ = std::current_exception();
+                    room_.notify_all();
+                    return;
+                }
+                recycle(std::move(b));
+            }
+        }
+
+        /// Offers a batch's items in order; the declined are copied out, to be grafted.
+        void offer(const Batch& b) {
+            for (const Item& item : b.items) {
+                if (items_.take(*b.doc, item.root, item.position)) continue;
+                const auto root = Index(declined_doc_->nodes_.size());
+                declined_doc_->nodes_.emplace_back();
+                declined_doc_->graft(root, *b.doc, item.root);
+                declined_.push_back({item.placeholder, root});
+            }
+        }
+        /// An offered batch, cleared for reuse.
+        void recycle(std::unique_ptr<Batch> b) {
+            std::lock_guard lock(mutex_);
+            b->doc->nodes_.clear();
+            b->doc->items_.clear();
+            b->doc->text_.clear();
+            b->items.clear();
+            b->builder.reset();
+            spare_.push_back(std::move(b));
+        }
+
+        YamlDocument& d_;
+        const YamlLimits& limits_;
+        const ItemReader& items_;
+        std::unique_ptr<Batch> filling_;  ///< the parser's
+        // The worker's until it is joined:
+        std::vector<Declined> declined_;
+        std::unique_ptr<YamlDocument> declined_doc_ = std::make_unique<YamlDocument>();
+        std::mutex mutex_;
+        std::condition_variable wake_, room_;
+        std::deque<std::unique_ptr<Batch>> queue_;
+        std::vector<std::unique_ptr<Batch>> spare_;
+        std::exception_ptr error_;
+        bool stopping_ = false, draining_ = false;
+        bool item_open_ = false;  ///< the last item of `filling_` is still being read
+        std::thread worker_;
+    };
+
     bool read_subset(std::string_view text, const YamlLimits& limits, const ItemReader* items = nullptr) {
-        Builder builder(*this, limits, items);
-        return yaml_subset::read(text, builder);
+        if (!items) {
+            Builder builder(*this, limits, nullptr);
+            return yaml_subset::read(text, builder);
+        }
+        ItemPipeline pipeline(*this, limits, *items);
+        Builder builder(*this, limits, items, &pipeline);
+        bool read = false;
+        try {
+            read = yaml_subset::read(text, builder);
+        } catch (...) {
+            pipeline.fail(std::current_exception());
+        }
+        if (!read) return false;  // the pipeline stops as it goes; the caller restarts
+        pipeline.finish();
+        return true;
+    }
+
+    /// Copies `node` of `from` (a pipelined item's tree) into node `at` of this document.
+    void graft(Index at, const YamlDocument& from, Index node) {
+        const Node& n = from.nodes_[node];
+        if (n.kind == Kind::scalar) {
+            nodes_[at] = {Kind::scalar, n.mark, std::uint32_t(text_.size()), n.count};
+            text_ += from.scalar(node);
+            return;
+        }
+        if (n.kind != Kind::map && n.kind != Kind::sequence) {
+            nodes_[at] = n;
+            return;
+        }
+        const auto first_child = Index(nodes_.size());
+        nodes_.resize(nodes_.size() + n.count);
+        nodes_[at] = {n.kind, n.mark, std::uint32_t(items_.size()), n.count};
+        for (std::uint32_t i = 0; i < n.count; ++i) items_.push_back(first_child + i);
+        for (std::uint32_t i = 0; i < n.count; ++i) graft(first_child + i, from, from.item(node, i));
     }
 
     void read_libyaml(std::string_view text, const YamlLimits& limits, const ItemReader* items = nullptr) {
