@@ -5,8 +5,9 @@
 # renderer's own build (or parse) and render times, medians of REPEATS runs (docs/embree.md).
 #   bench/big_scenes.sh [BUILD_DIR] [REPEATS] [N ...]    (default N: 1000 10000 100000 1000000)
 # Files are kept in ${BIG_SCENES_DIR:-/tmp/whitted-big-scenes}; YAML above 10^7 spheres is skipped
-# (WHITTED_BIG_YAML_MAX; 10^7 is a 1.5 GB file, read with a raised file_bytes limit), as is Tachyon
-# when it is not installed.
+# (WHITTED_BIG_YAML_MAX; 10^7 is a 1.5 GB file, read with a raised file_bytes limit), Tachyon above
+# 10^6 (WHITTED_BIG_TACHYON_MAX: it needs about 19 GB at 10^7 on this layout) or when it is not
+# installed.
 set -euo pipefail
 build=${1:-build/release}
 repeats=${2:-3}
@@ -16,6 +17,7 @@ counts=("$@")
 here=$(cd "$(dirname "$0")" && pwd)
 dir=${BIG_SCENES_DIR:-/tmp/whitted-big-scenes}
 yaml_max=${WHITTED_BIG_YAML_MAX:-10000000}
+tachyon_max=${WHITTED_BIG_TACHYON_MAX:-1000000}
 render=$(cd "$build" && pwd)/examples/render/whitted-render
 mkdir -p "$dir"
 source "$here/median.sh"
@@ -45,7 +47,7 @@ for n in "${counts[@]}"; do
     base=$dir/spheres-$n
     formats=ply
     [ "$n" -le "$yaml_max" ] && formats+=,yaml
-    command -v tachyon >/dev/null && formats+=,dat
+    command -v tachyon >/dev/null && [ "$n" -le "$tachyon_max" ] && formats+=,dat
     for f in ${formats//,/ }; do
         want=$base.$f
         [ -e "$want" ] || python3 "$here/spheres_scene.py" "$n" "$dir" --formats "$f"
@@ -54,6 +56,6 @@ for n in "${counts[@]}"; do
     [ -e "$base.yaml" ] && [ "$n" -le "$yaml_max" ] &&
         measure yaml "$n" "$render" --scene "$base.yaml" --scene-limit file_bytes=4000000000 --threads "$threads" --spp 1 \
             --out "$dir/out-yaml.png"
-    command -v tachyon >/dev/null &&
+    command -v tachyon >/dev/null && [ "$n" -le "$tachyon_max" ] &&
         measure tachyon "$n" tachyon "$base.dat" -numthreads "$threads" -o "$dir/out-tachyon.tga"
 done
