@@ -1,5 +1,6 @@
 // Scene vs EmbreeScene on spheres:N: build time, frame time (primary and shadow rays, 640x480,
-// all cores), rays per second, and memory per sphere (objects + index tables + Embree's BVH).
+// all cores), rays per second, and memory per sphere (objects + index tables + Embree's BVH);
+// the same for a triangle mesh (an icosphere of 20·4^L triangles on a floor).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <whitted/embree/embree_scene.hpp>
 #include <whitted/whitted.hpp>
 
+#include "../tests/mesh_shapes.hpp"
 #include "scenes/lab_scenes.hpp"
 
 namespace {
@@ -109,6 +111,31 @@ void BM_SpheresEmbreePrecision(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, float)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_SpheresEmbreePrecision, double)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// An icosphere of 20·4^levels triangles on a floor, behind Embree: its build, a frame of
+/// primary and shadow rays, and bytes per triangle (the mesh's arrays and Embree's BVH).
+using MeshObject = Object<TriangleMesh<T>, SimpleMaterial<T>>;
+using FloorObject = Object<Plane<T>, SimpleMaterial<T>>;
+using MeshScene = Scene<T, MeshObject, FloorObject>;
+void BM_MeshEmbree(benchmark::State& state) {
+    const int levels = int(state.range(0));
+    const test::MeshArrays arrays = test::icosphere(levels, 1.0, {0, 0, 1});
+    MeshScene scene;
+    LightingProperties<T> grey;
+    grey.diffuse = Rgb<T>(T(0.6));
+    scene.add(MeshObject{TriangleMesh<T>(arrays.vertices, arrays.triangles), SimpleMaterial<T>(grey), "ball"});
+    scene.add(FloorObject{Plane<T>({0, 0, 1}, {0, 0, 0}), SimpleMaterial<T>(grey), "floor"});
+    scene.add(PointLight<T>{{T(3), T(-4), T(6)}, Rgb<T>(T(1))});
+    const auto start = std::chrono::steady_clock::now();
+    const EmbreeScene<T, MeshObject, FloorObject> embree(scene);
+    const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const OrbitRig<T> rig{{0, 0, 1}, -1.2f, 0.35f, 4.0f, 0.8f};
+    frame(state, embree, rig);
+    state.counters["triangles"] = double(arrays.triangles.size());
+    state.counters["build_ms"] = build * 1e3;
+    state.counters["bytes/triangle"] = double(embree.memory_bytes()) / double(arrays.triangles.size());
+}
+BENCHMARK(BM_MeshEmbree)->Arg(2)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK(BM_SpheresBruteFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SpheresEmbreeFrame)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -43,7 +43,8 @@ add_executable(whitted-tests
     test_ply.cpp
     test_yaml_subset.cpp
     test_settings.cpp
-    test_extend.cpp)
+    test_extend.cpp
+    test_triangle_mesh.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
 # GCC's AddressSanitizer marks the scope of every temporary; in test_packet.cpp (each lab scene
 # rendered in packets, much of it inlined into a few test functions) that made the one file
@@ -115,7 +116,7 @@ if(TARGET whitted::image_io)
 endif()
 
 if(TARGET whitted::embree)
-    add_executable(whitted-embree-tests test_embree.cpp test_embree_exactness.cpp embree_sweep.hpp)
+    add_executable(whitted-embree-tests test_embree.cpp test_embree_exactness.cpp test_embree_mesh.cpp embree_sweep.hpp embree_checks.hpp)
     target_link_libraries(whitted-embree-tests PRIVATE whitted::embree whitted_scenes ${whitted_catch_main} whitted_project_options)
     target_include_directories(whitted-embree-tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/extend)
     target_compile_definitions(whitted-embree-tests PRIVATE WHITTED_EXTEND_DIR="${PROJECT_SOURCE_DIR}/examples/extend")

@@ -10,6 +10,7 @@
 
 #include "checkerboard.hpp"
 #include "cylinder.hpp"
+#include "embree_checks.hpp"
 #include "scenes/lab_scenes.hpp"
 #include "test_main_helpers.hpp"
 #include "tested_scenes.hpp"
@@ -35,92 +36,6 @@ int differing_pixels(Lab lab, int width = 64, int height = 48) {
     render(accelerated, cam, Settings{}, embree_packets, packets);
     return int(difference(brute_one, embree_one).above + difference(brute_packets, embree_packets).above);
 }
-
-template <class SceneT, class EmbreeT>
-void check_hits_agree(const SceneT& scene, const EmbreeT& embree, const Vec3<typename SceneT::Scalar>& centre, double spread,
-                      unsigned seed) {
-    using T = typename SceneT::Scalar;
-    test::Rng rng(seed);
-    for (int i = 0; i < 3000; ++i) {
-        const Ray<T> ray{centre + rng.in_box<T>(spread), rng.unit_vector<T>()};
-        const SceneHit<T> a = scene.intersect(ray), b = embree.intersect(ray);
-        REQUIRE(a.hit() == b.hit());
-        if (a.hit()) {
-            CHECK(a.t == b.t);
-            CHECK(a.type_index == b.type_index);
-            CHECK(a.object_index == b.object_index);
-            CHECK(a.surface == b.surface);
-            // A shadow ray from the hit towards a random point.
-            const Vec3<T> p = ray.at(a.t) + rng.unit_vector<T>() * T(1e-3);
-            const Ray<T> shadow{p, rng.in_box<T>(spread) + centre - p};
-            CHECK(scene.occluded(shadow, T(1)) == embree.occluded(shadow, T(1)));
-            const Rgb<T> ta = scene.transmittance(shadow, T(1), MaterialOptions{});
-            const Rgb<T> tb = embree.transmittance(shadow, T(1), MaterialOptions{});
-            CHECK(ta == tb);
-        }
-    }
-}
-
-
-/// Packets of random rays — some lanes inactive, some with a zero direction (invalid rays) —
-/// asked of `embree` through its packet queries: every active lane's answer must be the answer
-/// to its own ray, bit for bit (nearest hit, occlusion and transmittance up to t = 1); an
-/// inactive lane meets nothing, is not blocked and lets no light through.
-template <class EmbreeT>
-void check_packet_queries_per_lane(const EmbreeT& embree, const Vec3<typename EmbreeT::Scalar>& centre, double spread,
-                                   unsigned seed, int min_tinted) {
-    using T = typename EmbreeT::Scalar;
-    using P = Packet<T>;
-    constexpr int W = Lanes<P>::size;
-    test::Rng rng(seed);
-    int hits = 0, blocked = 0, tinted = 0;
-    for (int n = 0; n < 400; ++n) {
-        std::array<Ray<T>, W> rays;
-        MaskOf<P> active(false);
-        const Vec3<T> origin = centre + rng.in_box<T>(spread);
-        for (int i = 0; i < W; ++i) {
-            // Packets from one origin (as shadow and camera rays are) and scattered ones.
-            const Vec3<T> o = n % 2 == 0 ? origin : centre + rng.in_box<T>(spread);
-            const Vec3<T> d = rng.uniform() < 0.05 ? Vec3<T>{} : rng.unit_vector<T>() * T(rng.uniform(0.5, 2 * spread));
-            rays[std::size_t(i)] = Ray<T>{o, d};
-            active[i] = rng.uniform() < 0.9;
-        }
-        const Ray<P> packet = gather_ray<P>([&](int i) { return rays[std::size_t(i)]; });
-        const LaneHits<P> nearest = embree.template intersect_lanes<P>(packet, active);
-        const MaskOf<P> occluded = embree.template occluded_lanes<P>(packet, active);
-        const Rgb<P> through = embree.template transmittance_lanes<P>(packet, active, MaterialOptions{});
-        for (int i = 0; i < W; ++i) {
-            INFO("packet " << n << ", lane " << i);
-            if (!active[i]) {
-                CHECK(!(nearest.t[i] < infinity<T>()));
-                CHECK(!occluded[i]);
-                CHECK(lane(through, i) == Rgb<T>{T(0)});
-                continue;
-            }
-            const Ray<T>& ray = rays[std::size_t(i)];
-            const SceneHit<T> expected = embree.intersect(ray);
-            const SceneHit<T> got = nearest.template scene_hit<T>(i);
-            REQUIRE(got.hit() == expected.hit());
-            if (expected.hit()) {
-                ++hits;
-                CHECK(got.t == expected.t);
-                CHECK(got.type_index == expected.type_index);
-                CHECK(got.object_index == expected.object_index);
-                CHECK(got.surface == expected.surface);
-            }
-            const bool expected_blocked = embree.occluded(ray, T(1));
-            CHECK(occluded[i] == expected_blocked);
-            blocked += expected_blocked;
-            const Rgb<T> expected_through = embree.transmittance(ray, T(1), MaterialOptions{});
-            CHECK(lane(through, i) == expected_through);
-            tinted += expected_through.r > T(0) && expected_through.r < T(1);
-        }
-    }
-    // The rays met something, were blocked and passed glass often enough to test each query.
-    CHECK(hits > 400);
-    CHECK(blocked > 200);
-    CHECK(tinted >= min_tinted);
-}
 }  // namespace
 
 TEMPLATE_TEST_CASE("EmbreeScene renders every lab scene exactly as Scene does", "[embree]", WHITTED_TEST_SCALARS) {
@@ -138,7 +53,7 @@ TEMPLATE_TEST_CASE("EmbreeScene renders a user's shape and material (examples/ex
     for (const double time : {0.0, 1.0}) {
         auto lab = scenes::build_lab<T, true>(d, time);
         const Vec3<T> centre = lab.rig.target;
-        check_hits_agree(lab.scene, EmbreeScene(scenes::build_lab<T, true>(d, time).scene), centre, 3.0, 23);
+        test::check_hits_agree(lab.scene, EmbreeScene(scenes::build_lab<T, true>(d, time).scene), centre, 3.0, 23);
         CHECK(differing_pixels(std::move(lab)) == 0);
     }
 }
@@ -182,7 +97,7 @@ TEMPLATE_TEST_CASE("EmbreeScene renders a sphere set exactly as Scene does", "[e
     d.sphere_sets.push_back(std::move(set));
     auto lab = scenes::build_lab<T, true>(d, 0.0);
     REQUIRE(lab.scene.object_count() == 3001);
-    check_hits_agree(lab.scene, EmbreeScene(scenes::build_lab<T, true>(d, 0.0).scene), Vec3<T>{0, 0, 1}, 15.0, 53);
+    test::check_hits_agree(lab.scene, EmbreeScene(scenes::build_lab<T, true>(d, 0.0).scene), Vec3<T>{0, 0, 1}, 15.0, 53);
     CHECK(differing_pixels(std::move(lab)) == 0);
 }
 
@@ -194,13 +109,13 @@ TEMPLATE_TEST_CASE("random, inside-origin and shadow rays agree hit for hit", "[
         const EmbreeScene embree(std::move(lab.scene));
         CHECK(embree.unbounded_count() == 1);  // the floor
         // Origins from inside the balls and the cone to far outside.
-        check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 4.0, 51);
+        test::check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 4.0, 51);
     }
     {
         auto lab = scenes::make_spheres<T>(2000);
         const auto copy = lab.scene;
         const EmbreeScene embree(std::move(lab.scene));
-        check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 40.0, 52);
+        test::check_hits_agree(copy, embree, Vec3<T>{0, 0, 1}, 40.0, 52);
     }
 }
 
@@ -262,7 +177,7 @@ TEMPLATE_TEST_CASE("Embree's packet queries answer each lane as one ray, unbound
     if constexpr (embree_packet_width<P>) {
         SECTION("lab-full: the floor unbounded, a glass ball") {
             const EmbreeScene embree(scenes::lab_scene<T, true>("lab-full", 0.3).scene);
-            check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 61, 5);
+            test::check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 61, 5);
         }
         SECTION("two glass planes and an opaque one, all unbounded, among glass balls") {
             // Lanes are stopped by the opaque plane, tinted by the glass ones, in the unbounded
@@ -282,7 +197,7 @@ TEMPLATE_TEST_CASE("Embree's packet queries answer each lane as one ray, unbound
             for (int k = 0; k < 40; ++k) scene.add(Ball{Sphere<T>(place.in_box<T>(4.0), T(place.uniform(0.2, 0.8))), GlassMaterial<T>(glass), "ball"});
             const EmbreeScene embree(std::move(scene));
             CHECK(embree.unbounded_count() == 3);
-            check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 63, 200);
+            test::check_packet_queries_per_lane(embree, Vec3<T>{0, 0, 1}, 4.0, 63, 200);
         }
     }
 }

@@ -30,6 +30,15 @@
 // The hit rules are HitCollector's (scene/hit_collector.hpp), as in Scene: the callbacks only
 // offer each primitive's hit to the query's collector. The Embree 3/4 differences live in
 // embree_api.hpp, the float conversions in float_ray.hpp.
+//
+// A triangle mesh (shape/triangle_mesh.hpp) is one user geometry whose primitives are its
+// triangles, read from the mesh's own arrays (no copy), each tested by the mesh's watertight
+// test in T, so that a mesh too answers as Scene's loop does. Embree's own triangle geometry
+// was measured and not used: with RTC_SCENE_FLAG_ROBUST, 182 of 19 200 rays aimed at the shared
+// edges and vertices of a closed icosphere passed through it (1 974 without the flag; Embree
+// 3.13.5, docs/meshes.md). A transmit query counts a mesh once, where the ray first meets it:
+// the callbacks note each transparent mesh's nearest crossing, and the collector is offered
+// them after the traversal.
 
 #include <array>
 #include <atomic>
@@ -43,6 +52,7 @@
 #include "../scene/hit_collector.hpp"
 #include "../scene/lane_queries.hpp"
 #include "../scene/scene.hpp"
+#include "../shape/triangle_mesh.hpp"
 #include "device.hpp"
 #include "embree_api.hpp"
 #include "float_ray.hpp"
@@ -113,7 +123,7 @@ public:
         [&]<std::size_t... I>(std::index_sequence<I...>) {
             ((bytes += objects_.template objects<I>().capacity() * sizeof(ObjectType<I>) +
                        std::get<I>(types_).primitive_to_object.capacity() * sizeof(std::uint32_t) +
-                       std::get<I>(types_).shapes.capacity() * sizeof(typename ObjectType<I>::ShapeType)),
+                       std::get<I>(types_).shapes.capacity() * sizeof(typename ObjectType<I>::ShapeType) + mesh_bytes<I>()),
              ...);
         }(std::index_sequence_for<Objects...>{});
         return bytes + unbounded_.capacity() * sizeof(Unbounded);
@@ -213,6 +223,15 @@ private:
         HitCollector<T> hits;
         T shift = 0;        ///< where along the query ray Embree's float ray starts
         float slack = 0;    ///< the time Embree's ray takes to cross the box padding
+        /// transmit: the nearest crossing of each transparent mesh met, offered after the
+        /// traversal (more meshes than this: every transparent mesh is tested directly).
+        struct Crossing {
+            std::uint32_t type, object;
+            ShapeHit<T> hit;
+        };
+        std::array<Crossing, 8> crossings;
+        std::uint8_t crossing_count = 0;
+        bool crossings_overflow = false;
 
         Query(const QueryRay<T>& ray, QueryMode mode, T caller_tmax, const MaterialOptions* options = nullptr)
             : hits(mode, ray, caller_tmax, options) {}
@@ -279,9 +298,15 @@ private:
     /// shapes are kept again side by side, in primitive order: a callback then reads a few bytes
     /// per primitive, not the whole object (measured: 1M spheres, docs/performance.md). (Sorting
     /// the primitives in Morton order was measured too and not kept: docs/embree.md.)
+    /// What a mesh's triangle geometry calls back with: its object.
+    struct MeshGeometry {
+        const EmbreeScene* self;
+        std::uint32_t object;
+    };
     template <class O>
     struct TypeData {
         const EmbreeScene* self = nullptr;
+        std::vector<MeshGeometry> meshes;  ///< mesh types: one per object, in order
         std::uint32_t primitive_count = 0;
         std::vector<std::uint32_t> primitive_to_object;  ///< empty: identity
         std::vector<typename O::ShapeType> shapes;       ///< of the primitives
@@ -311,10 +336,135 @@ private:
         padding_ = size * T(0x1p-19);
         entry_box_ = widened(box, T(2) * padding_);
         far_limit_ = size * (std::is_same_v<T, float> ? T(0x1p10) : T(0x1p28));
+        near_limit_ = size * T(4);
+    }
+
+    template <std::size_t I>
+    static constexpr bool is_mesh_type = is_triangle_mesh<typename ObjectType<I>::ShapeType>;
+
+    template <std::size_t I>
+    std::size_t mesh_bytes() const {
+        std::size_t bytes = 0;
+        if constexpr (is_mesh_type<I>)
+            for (const auto& object : objects_.template objects<I>())
+                bytes += (object.shape.data().vertex_count() + 1) * sizeof(Vec3<float>) +
+                         object.shape.data().triangle_count() * sizeof(TriangleMeshData::Triangle);
+        return bytes;
+    }
+
+    /// Each mesh object of type I as an Embree user geometry of its triangles (primitive i:
+    /// triangle i), with the boxes of the other user geometries (padded by g) and callbacks that
+    /// test the triangle with the mesh's own watertight test.
+    template <std::size_t I>
+    void add_meshes() {
+        auto& data = std::get<I>(types_);
+        data.self = this;
+        const auto& list = objects_.template objects<I>();
+        data.meshes.reserve(list.size());  // the geometries point into it
+        for (std::uint32_t k = 0; k < list.size(); ++k) {
+            data.meshes.push_back({this, k});
+            RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
+            rtcSetGeometryUserPrimitiveCount(geometry, unsigned(list[k].shape.triangle_count()));
+            rtcSetGeometryUserData(geometry, &data.meshes.back());
+            rtcSetGeometryBoundsFunction(geometry, &triangle_bounds<I>, &data.meshes.back());
+            rtcSetGeometryIntersectFunction(geometry, &triangle_intersect<I>);
+            rtcSetGeometryOccludedFunction(geometry, &triangle_occluded<I>);
+            rtcCommitGeometry(geometry);
+            rtcAttachGeometry(rtc_scene_, geometry);
+            rtcReleaseGeometry(geometry);
+            device_->check("building a mesh's user geometry");
+        }
+    }
+
+    template <std::size_t I>
+    static void triangle_bounds(const RTCBoundsFunctionArguments* args) {
+        const auto& mesh = *static_cast<const MeshGeometry*>(args->geometryUserPtr);
+        const auto [a, b, c] = mesh.self->objects_.template objects<I>()[mesh.object].shape.triangle(args->primID);
+        *args->bounds_o = embree_detail::float_bounds(widened(Bounds3<T>::of({a, b, c}), mesh.self->padding_));
+    }
+
+    template <std::size_t I>
+    static void triangle_intersect(const RTCIntersectFunctionNArguments* args) {
+        const auto& mesh = *static_cast<const MeshGeometry*>(args->geometryUserPtr);
+        const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
+        const unsigned n = args->N;
+        RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, n);
+        RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, n);
+        for (unsigned k = 0; k < n; ++k) {
+            if (!args->valid[k]) continue;
+            const unsigned lane = RTCRayN_id(rays, n, k);
+            Query& q = c.lanes[lane];
+            if (mesh.self->template offer_triangle<I>(mesh.object, args->primID, q)) {
+                RTCRayN_tfar(rays, n, k) = q.prune_distance();
+                RTCHitN_geomID(hits, n, k) = args->geomID;
+                RTCHitN_primID(hits, n, k) = args->primID;
+            }
+            if (c.limits) c.limits[lane] = q.hits.limit();
+        }
+    }
+
+    template <std::size_t I>
+    static void triangle_occluded(const RTCOccludedFunctionNArguments* args) {
+        const auto& mesh = *static_cast<const MeshGeometry*>(args->geometryUserPtr);
+        const QueryContext& c = *reinterpret_cast<const QueryContext*>(args->context);
+        for (unsigned k = 0; k < args->N; ++k) {
+            if (!args->valid[k]) continue;
+            Query& q = c.lanes[RTCRayN_id(args->ray, args->N, k)];
+            if (mesh.self->template offer_triangle<I>(mesh.object, args->primID, q) && q.hits.blocked())
+                RTCRayN_tfar(args->ray, args->N, k) = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+        }
+    }
+
+    /// Triangle `primitive` of mesh object `object_index` tested against q and its hit offered
+    /// (noted instead, for a transmit query and a transparent mesh). Returns whether it changed
+    /// the answer.
+    template <std::size_t I>
+    bool offer_triangle(std::uint32_t object_index, unsigned primitive, Query& q) const {
+        const auto& object = objects_.template objects<I>()[object_index];
+        const ShapeHit<T> h = object.shape.intersect_triangle(SurfaceId(primitive), q.hits.ray(), q.hits.limit());
+        if (!h.hit()) return false;
+        if constexpr (material_may_transmit<typename ObjectType<I>::MaterialType>()) {
+            if (q.hits.mode() == QueryMode::transmit) {
+                note_crossing(q, std::uint32_t(I), object_index, h);
+                return false;  // on through the mesh: its other crossings are noted too
+            }
+        }
+        return any(offer<I>(object_index, {h.t, T(h.surface)}, q));
+    }
+
+    static void note_crossing(Query& q, std::uint32_t type, std::uint32_t object, const ShapeHit<T>& h) {
+        for (std::uint8_t i = 0; i < q.crossing_count; ++i) {
+            auto& c = q.crossings[i];
+            if (c.type == type && c.object == object) {
+                if (h.t < c.hit.t) c.hit = h;
+                return;
+            }
+        }
+        if (q.crossing_count == q.crossings.size()) q.crossings_overflow = true;
+        else q.crossings[q.crossing_count++] = {type, object, h};
+    }
+
+    /// transmit: each transparent mesh met, offered once at its nearest crossing.
+    void offer_crossings(Query& q) const {
+        if (q.crossings_overflow) {
+            Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
+                if constexpr (is_mesh_type<I> && material_may_transmit<typename ObjectType<I>::MaterialType>())
+                    for (std::uint32_t k = 0; k < objects_.template objects<I>().size() && q.hits.open(); ++k) test_object<I>(k, q);
+            });
+            return;
+        }
+        for (std::uint8_t i = 0; i < q.crossing_count && q.hits.open(); ++i) {
+            const auto& c = q.crossings[i];
+            with_type(c.type, [&]<std::size_t I>() { (void)offer<I>(c.object, {c.hit.t, T(c.hit.surface)}, q); });
+        }
     }
 
     template <std::size_t I>
     void add_type() {
+        if constexpr (is_mesh_type<I>) {
+            add_meshes<I>();
+            return;
+        }
         auto& data = std::get<I>(types_);
         data.self = this;
         const auto& list = objects_.template objects<I>();
@@ -482,8 +632,12 @@ private:
     /// Every bounded object tested in turn, as Scene does: for rays from too far away.
     void test_all_bounded(Query& q) const {
         Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
-            const auto& data = std::get<I>(types_);
-            for (std::uint32_t p = 0; p < data.primitive_count && q.hits.open(); ++p) test_object<I>(data.object(p), q);
+            if constexpr (is_mesh_type<I>) {
+                for (std::uint32_t k = 0; k < objects_.template objects<I>().size() && q.hits.open(); ++k) test_object<I>(k, q);
+            } else {
+                const auto& data = std::get<I>(types_);
+                for (std::uint32_t p = 0; p < data.primitive_count && q.hits.open(); ++p) test_object<I>(data.object(p), q);
+            }
         });
     }
 
@@ -496,14 +650,27 @@ private:
             test_all_bounded(q);
             return false;
         }
+        Vec3<T> start = r.origin;
         if constexpr (!std::is_same_v<T, float>) {
             // Start Embree's float ray where the query ray enters the scene, so that rounding it
             // to float moves it by the scene's magnitude times 2⁻²⁴, not the origin's.
             const auto [enter, exit] = embree_detail::clip(r, entry_box_);
             if (!(enter <= exit) || exit < T(0) || enter > q.hits.limit()) return false;  // no box can be met
             if (enter > T(0)) q.shift = enter;
+            if (q.shift > T(0)) start = r.at(q.shift);
+        } else if (!(max_abs(r.origin) <= near_limit_)) {
+            // A float ray from farther than 4·S: Embree's box tests subtract its origin from the
+            // boxes, which rounds by |o|·2⁻²⁴, more than the padding g where |o| nears 2¹⁰·S, so
+            // it too starts where it enters the scene. That point is found in double, at a
+            // float parameter at or before it (so that t − shift is exact), and rounded once.
+            const Ray<double> wide{Vec3<double>(r.origin), Vec3<double>(r.direction)};
+            const auto [enter, exit] = embree_detail::clip(wide, Bounds3<double>{Vec3<double>(entry_box_.lower), Vec3<double>(entry_box_.upper)});
+            if (!(enter <= exit) || exit < 0.0 || enter > double(q.hits.limit())) return false;  // no box can be met
+            if (enter > 0.0) {
+                q.shift = embree_detail::round_down(enter);
+                start = Vec3<T>(wide.origin + wide.direction * double(q.shift));
+            }
         }
-        const Vec3<T> start = q.shift > T(0) ? r.at(q.shift) : r.origin;
         out = {{float(start.x), float(start.y), float(start.z)},
                {float(r.direction.x), float(r.direction.y), float(r.direction.z)},
                0.0f};
@@ -532,6 +699,7 @@ private:
         QueryContext c(&q);
         if (q.hits.mode() == QueryMode::nearest) embree_detail::intersect1(rtc_scene_, c.context, rayhit);
         else embree_detail::occluded1(rtc_scene_, c.context, ray);
+        if (q.hits.mode() == QueryMode::transmit) offer_crossings(q);
     }
 
     /// The unbounded objects tested directly (in order, until the answer is settled), then
@@ -584,6 +752,9 @@ private:
         c.limits = query.limits.data();
         if (query.lanes[0].hits.mode() == QueryMode::nearest) Queries::intersect(valid, rtc_scene_, c.context, rayhit);
         else Queries::occluded(valid, rtc_scene_, c.context, rayhit.ray);
+        if (query.lanes[0].hits.mode() == QueryMode::transmit)
+            for (int i = 0; i < W; ++i)
+                if (valid[i]) offer_crossings(query.lanes[std::size_t(i)]);
     }
 
     Objects_ objects_;
@@ -594,6 +765,7 @@ private:
     T padding_ = 0;
     Bounds3<T> entry_box_{};  ///< empty: no bounded object
     T far_limit_ = 0;
+    T near_limit_ = 0;  ///< float: rays from farther away start where they enter the scene
 };
 
 template <class T, class... Objects>

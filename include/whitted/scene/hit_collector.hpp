@@ -4,9 +4,9 @@
 // — and offers each to a HitCollector, which alone decides what the query answers:
 //
 // - nearest: the closest hit with 0 < t <= tmax; of hits at the same distance the object last in
-//   the scene's order (type, then index), whatever order they are offered in. (Last, not first:
-//   where two touching media share a face, the one the ray enters is usually the one added after
-//   the one it leaves.)
+//   the scene's order (type, then index; within one object, the higher surface), whatever order
+//   they are offered in. (Last, not first: where two touching media share a face, the one the
+//   ray enters is usually the one added after the one it leaves.)
 // - any: whether anything lies on the ray (shadow rays); the first candidate settles it.
 // - transmit: the light let through, the product of the transparencies of the objects on the
 //   ray, each evaluated where the ray first meets it (shadows are not refracted) and each
@@ -162,7 +162,11 @@ public:
             } else {
                 const V type_lanes = V(T(type)), index_lanes = V(T(index));
                 const V best_type = index_as_real(best_type_), best_index = index_as_real(best_index_);
-                const Mask later = !found_ || best_type < type_lanes || (best_type == type_lanes && best_index < index_lanes);
+                // Within one object, the higher surface (a mesh's later triangle, as the mesh's
+                // own loop keeps it).
+                const Mask same_object = best_type == type_lanes && best_index == index_lanes;
+                const Mask later = !found_ || best_type < type_lanes || (best_type == type_lanes && best_index < index_lanes) ||
+                                   (same_object && best_surface_ < h.surface);
                 closer = h.t < infinity<T>() && (h.t < best_t_ || (h.t == best_t_ && later));
             }
             if (ray_->rescaled()) closer = closer && in_caller_range(h.t);

@@ -1,5 +1,6 @@
 #pragma once
-// A shape with a material and a name (the name is what the viewer reports for a clicked ray).
+// A surface (a shape, or a triangle mesh) with a material and a name (the name is what the
+// viewer reports for a clicked ray).
 
 #include <string>
 
@@ -8,7 +9,7 @@
 
 namespace whitted {
 
-template <Shape S, Material M>
+template <Surface S, Material M>
 struct Object {
     static_assert(std::is_same_v<typename S::Scalar, typename M::Scalar>,
                   "an object's shape and material must share a scalar type");

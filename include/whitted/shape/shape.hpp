@@ -11,6 +11,10 @@
 //
 // A shape is a value type satisfying this concept, not a subclass: dispatch is resolved at
 // compile time.
+//
+// An object needs less: a Surface answers the ray test and the geometry at a hit (intersect,
+// normal, refine, local_point, bounds) without being a solid that CSG could combine. A triangle
+// mesh is a surface (shape/triangle_mesh.hpp); every shape is one.
 
 #include <concepts>
 #include <cstddef>
@@ -25,20 +29,23 @@
 namespace whitted {
 
 template <class S>
-concept Shape = requires(const S& shape, const Ray<typename S::Scalar>& ray,
-                         typename S::Scalar tmax, const Vec3<typename S::Scalar>& p,
-                         SurfaceId surface) {
+concept Surface = requires(const S& shape, const Ray<typename S::Scalar>& ray, typename S::Scalar tmax,
+                           const Vec3<typename S::Scalar>& p, SurfaceId surface) {
     typename S::Scalar;
     { S::type_name() } -> std::convertible_to<std::string>;
-    { S::max_spans } -> std::convertible_to<std::size_t>;
-    { S::surface_count } -> std::convertible_to<std::size_t>;
-    { shape.spans(ray) };
     { shape.intersect(ray, tmax) } -> std::same_as<ShapeHit<typename S::Scalar>>;
     { shape.normal(p, surface) } -> std::same_as<Vec3<typename S::Scalar>>;
-    { shape.contains(p) } -> std::same_as<bool>;
     { shape.refine(p, surface) } -> std::same_as<SurfacePosition<typename S::Scalar>>;
     { shape.local_point(p) } -> std::same_as<Vec3<typename S::Scalar>>;
     { shape.bounds() } -> std::same_as<std::optional<Bounds3<typename S::Scalar>>>;
+};
+
+template <class S>
+concept Shape = Surface<S> && requires(const S& shape, const Ray<typename S::Scalar>& ray, const Vec3<typename S::Scalar>& p) {
+    { S::max_spans } -> std::convertible_to<std::size_t>;
+    { S::surface_count } -> std::convertible_to<std::size_t>;
+    { shape.spans(ray) };
+    { shape.contains(p) } -> std::same_as<bool>;
 };
 
 /// A shape whose geometry at a point can also be asked for a packet of points (U): the packet

@@ -16,12 +16,13 @@
 
 namespace whitted {
 
-/// Index of one surface of a (possibly composite) shape; CSG numbers the surfaces of its
-/// first operand first.
-using SurfaceId = std::uint16_t;
+/// Index of one surface of a (possibly composite) shape: CSG numbers the surfaces of its first
+/// operand first; a triangle mesh's surfaces are its triangles.
+using SurfaceId = std::uint32_t;
 
-/// The boundary at ±∞ of an unbounded span lies on no surface.
-inline constexpr SurfaceId no_surface = std::numeric_limits<SurfaceId>::max();
+/// The boundary at ±∞ of an unbounded span lies on no surface. Packets hold surfaces as exact
+/// reals, so every id, this one included, stays below 2^24 (float's exact integers).
+inline constexpr SurfaceId no_surface = (SurfaceId(1) << 24) - 1;
 
 template <class T>
 struct Boundary {

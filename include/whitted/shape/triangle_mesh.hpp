@@ -1,0 +1,267 @@
+#pragma once
+// A triangle mesh: flat triangles that share their vertices, as one surface (its surfaces, in the
+// SurfaceId sense, are its triangles). It is a Surface, not a Shape: an object can be made of it,
+// CSG cannot combine it.
+//
+// Vertices are floats, as files and Embree hold them (EmbreeScene hands the very arrays to
+// Embree's own triangle geometry); every computation is done in T on their exact values.
+// Triangles wind counter-clockwise seen from outside, as OBJ and PLY files do: the outward
+// normal is (p1 − p0) × (p2 − p0).
+//
+// - The ray test is the watertight one of Woop, Benthin and Wald (JCGT 2013) as pbrt-v4 writes
+//   it: the vertices are moved into the ray's frame (sheared so that the ray runs along +z), and
+//   the edge functions of two triangles sharing an edge are the same products of the same
+//   numbers subtracted in opposite orders, exact negatives of each other, so a ray that enters
+//   the solid through the edge or a shared vertex meets at least one of them (an edge function
+//   of 0 counts as inside, for both). pbrt-v4 tests a triangle again in double where an edge
+//   function rounds to 0 in float; that is left out here: the neighbour across another edge of
+//   the same vertex is not tested again, and the two precisions' decisions can leave a hole
+//   there (measured: rays aimed at an icosphere's vertices passed through it). A hit nearer than the bound
+//   on the error of t is refused (no hit on the triangle a ray leaves).
+// - `refine` reprojects a point through its barycentric coordinates, p = Σ bᵢ·pᵢ; its distance to
+//   the triangle's plane is within γ(10)·max_c Σ|bᵢ·pᵢ,c| (pbrt-v4 gives γ(7) for the
+//   interpolation; 3 more for barycentrics that sum to 1 only within rounding).
+// - The brute-force `intersect` tests every triangle: a reference, and what Scene does; scenes
+//   with meshes of more than a few triangles belong behind Embree (EmbreeScene).
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../math/bounds.hpp"
+#include "../math/lanes.hpp"
+#include "../math/ray.hpp"
+#include "span.hpp"
+#include "surface_position.hpp"
+
+namespace whitted {
+
+/// The vertices and triangles of a mesh, checked once and shared by every copy of its surface.
+struct TriangleMeshData {
+    using Triangle = std::array<std::uint32_t, 3>;
+
+    /// Throws std::invalid_argument for no triangles, an index past the vertices, a vertex that
+    /// is not finite, or more triangles than a SurfaceId can name.
+    TriangleMeshData(std::vector<Vec3<float>> vertices, std::vector<Triangle> triangles)
+        : vertices_(std::move(vertices)), triangles_(std::move(triangles)) {
+        if (triangles_.empty()) throw std::invalid_argument("whitted::TriangleMesh: no triangles");
+        if (triangles_.size() >= no_surface)
+            throw std::invalid_argument("whitted::TriangleMesh: " + std::to_string(triangles_.size()) + " triangles, more than " +
+                                        std::to_string(no_surface - 1) + " (the most a SurfaceId names exactly in float)");
+        for (std::size_t i = 0; i < vertices_.size(); ++i)
+            if (!is_finite(vertices_[i])) throw std::invalid_argument("whitted::TriangleMesh: vertex " + std::to_string(i) + " is not finite");
+        for (std::size_t i = 0; i < triangles_.size(); ++i)
+            for (const std::uint32_t v : triangles_[i])
+                if (v >= vertices_.size())
+                    throw std::invalid_argument("whitted::TriangleMesh: triangle " + std::to_string(i) + " names vertex " + std::to_string(v) +
+                                                " of " + std::to_string(vertices_.size()));
+        for (const Vec3<float>& v : vertices_) box_.extend(v);
+        // Embree reads a vertex buffer 16 bytes at a time: one more vertex past the last.
+        vertices_.push_back(Vec3<float>(0.0f));
+    }
+
+    std::size_t vertex_count() const { return vertices_.size() - 1; }
+    std::size_t triangle_count() const { return triangles_.size(); }
+    /// The vertices; one more, zero, lies past the last (for Embree's reads).
+    std::span<const Vec3<float>> vertices() const { return {vertices_.data(), vertex_count()}; }
+    const std::vector<Triangle>& triangles() const { return triangles_; }
+    const Bounds3<float>& box() const { return box_; }
+
+private:
+    std::vector<Vec3<float>> vertices_;
+    std::vector<Triangle> triangles_;
+    Bounds3<float> box_;
+};
+
+namespace triangle_detail {
+
+/// The edge functions of the triangle in the ray's sheared frame, and the vertices' z there
+/// (nullopt: the ray's direction is zero).
+template <class U>
+struct Edges {
+    std::array<U, 3> e;
+    std::array<Vec3<U>, 3> p;  ///< the vertices in the ray's frame, z scaled
+    U sz;
+};
+template <class U>
+std::optional<Edges<U>> edge_functions(const Vec3<U>& a, const Vec3<U>& b, const Vec3<U>& c, const Ray<U>& ray) {
+    using std::fabs;
+    const Vec3<U>& d = ray.direction;
+    // The ray's largest direction component becomes z; x and y follow it cyclically, so the
+    // handedness (and the sign of the edge functions) is kept.
+    const int kz = fabs(d.x) > fabs(d.y) ? (fabs(d.x) > fabs(d.z) ? 0 : 2) : (fabs(d.y) > fabs(d.z) ? 1 : 2);
+    const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    const auto at = [](const Vec3<U>& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); };
+    const U dz = at(d, kz);
+    if (dz == U(0)) return std::nullopt;
+    const U sx = -at(d, kx) / dz, sy = -at(d, ky) / dz, sz = U(1) / dz;
+    Edges<U> out{};
+    out.sz = sz;
+    const std::array<const Vec3<U>*, 3> vertex{&a, &b, &c};
+    for (int i = 0; i < 3; ++i) {
+        const Vec3<U> q = *vertex[std::size_t(i)] - ray.origin;
+        const U qz = at(q, kz);
+        out.p[std::size_t(i)] = {at(q, kx) + sx * qz, at(q, ky) + sy * qz, qz};
+    }
+    const auto& p = out.p;
+    // Plain products, not a compensated difference: the edge function of the other triangle on
+    // the same edge is then the same two products subtracted the other way, exactly its
+    // negative, which is what makes the test watertight.
+    out.e = {p[1].x * p[2].y - p[1].y * p[2].x, p[2].x * p[0].y - p[2].y * p[0].x, p[0].x * p[1].y - p[0].y * p[1].x};
+    return out;
+}
+
+template <class U>
+ShapeHit<U> hit_from_edges(const std::optional<Edges<U>>& edges, U tmax, SurfaceId i) {
+    using std::fabs;
+    if (!edges) return {};
+    const auto& [e0, e1, e2] = edges->e;
+    if ((e0 < U(0) || e1 < U(0) || e2 < U(0)) && (e0 > U(0) || e1 > U(0) || e2 > U(0))) return {};
+    const U det = e0 + e1 + e2;
+    if (det == U(0)) return {};
+    const auto& p = edges->p;
+    const U z0 = p[0].z * edges->sz, z1 = p[1].z * edges->sz, z2 = p[2].z * edges->sz;
+    const U scaled = e0 * z0 + e1 * z1 + e2 * z2;
+    if (det < U(0) && (scaled >= U(0) || scaled < tmax * det)) return {};
+    if (det > U(0) && (scaled <= U(0) || scaled > tmax * det)) return {};
+    const U inverse = U(1) / det;
+    const U t = scaled * inverse;
+    // pbrt-v4's bound on the error of t: a hit closer than it may be the triangle the ray
+    // starts on.
+    const U max_z = std::fmax(std::fmax(fabs(z0), fabs(z1)), fabs(z2));
+    const U max_x = std::fmax(std::fmax(fabs(p[0].x), fabs(p[1].x)), fabs(p[2].x));
+    const U max_y = std::fmax(std::fmax(fabs(p[0].y), fabs(p[1].y)), fabs(p[2].y));
+    const U delta_x = gamma<U>(5) * (max_x + max_z), delta_y = gamma<U>(5) * (max_y + max_z), delta_z = gamma<U>(3) * max_z;
+    const U delta_e = U(2) * (gamma<U>(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
+    const U max_e = std::fmax(std::fmax(fabs(e0), fabs(e1)), fabs(e2));
+    const U delta_t = U(3) * (gamma<U>(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * fabs(inverse);
+    if (!(t > delta_t) || !(t <= tmax)) return {};
+    return {t, i};
+}
+
+}  // namespace triangle_detail
+
+template <class T>
+class TriangleMesh {
+public:
+    using Scalar = T;
+    static std::string type_name() { return "triangle mesh"; }
+
+    explicit TriangleMesh(std::shared_ptr<const TriangleMeshData> data) : data_(std::move(data)) {
+        if (!data_) throw std::invalid_argument("whitted::TriangleMesh: no data");
+    }
+    TriangleMesh(std::vector<Vec3<float>> vertices, std::vector<TriangleMeshData::Triangle> triangles)
+        : TriangleMesh(std::make_shared<const TriangleMeshData>(std::move(vertices), std::move(triangles))) {}
+
+    const TriangleMeshData& data() const { return *data_; }
+    std::size_t triangle_count() const { return data_->triangle_count(); }
+
+    /// Triangle i's vertices, in T.
+    std::array<Vec3<T>, 3> triangle(std::size_t i) const {
+        const auto& t = data_->triangles()[i];
+        const auto& v = data_->vertices();
+        return {Vec3<T>(v[t[0]]), Vec3<T>(v[t[1]]), Vec3<T>(v[t[2]])};
+    }
+
+    /// The nearest triangle with 0 < t <= tmax, every triangle tested.
+    ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
+        const MovedRay moved = move_near(ray);
+        ShapeHit<T> best;
+        for (std::size_t i = 0; i < triangle_count(); ++i) {
+            const ShapeHit<T> h = moved.test(*this, SurfaceId(i), tmax);
+            if (h.hit()) {
+                best = h;
+                tmax = h.t;
+            }
+        }
+        return best;
+    }
+
+    /// Triangle `i` alone: the watertight test (see the top of this file), from the same moved
+    /// origin as `intersect` (so a mesh tested triangle by triangle, as Embree's callbacks test
+    /// it, answers as the loop does, and stays watertight).
+    ShapeHit<T> intersect_triangle(SurfaceId i, const Ray<T>& ray, T tmax) const { return move_near(ray).test(*this, i, tmax); }
+
+    /// The outward normal of triangle `surface` (by its winding).
+    Vec3<T> normal(const Vec3<T>&, SurfaceId surface) const {
+        const auto [p0, p1, p2] = triangle(surface);
+        return normalize(cross(p1 - p0, p2 - p0));
+    }
+
+    /// p reprojected onto triangle `surface` through its barycentric coordinates.
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
+        const auto [p0, p1, p2] = triangle(surface);
+        const Vec3<T> u = p1 - p0, v = p2 - p0, w = p - p0;
+        const T uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
+        const T det = uu * vv - uv * uv;
+        if (!(det > T(0))) return {p, T(0)};  // degenerate: never hit
+        const T b1 = (vv * wu - uv * wv) / det, b2 = (uu * wv - uv * wu) / det, b0 = T(1) - b1 - b2;
+        const Vec3<T> point = p0 * b0 + p1 * b1 + p2 * b2;
+        const Vec3<T> sum = abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2);
+        return {point, gamma<T>(10) * max_component(sum)};
+    }
+
+    Vec3<T> local_point(const Vec3<T>& p) const { return p; }
+
+    std::optional<Bounds3<T>> bounds() const {
+        const Bounds3<float>& b = data_->box();
+        return Bounds3<T>{Vec3<T>(b.lower), Vec3<T>(b.upper)};
+    }
+
+private:
+    /// The ray from a point of its line near the mesh: o' = o + s·d, one rounding per component
+    /// (fma), s where the line enters the mesh's box grown by 1/256 of its size (0 if it starts
+    /// inside, or misses). The edge functions subtract o' from the vertices: from o itself, a
+    /// ray starting 2^10 mesh sizes away would round them by more than the boxes Embree culls
+    /// with are padded, and could be refused by every triangle whose box it meets. Every
+    /// triangle of one query is tested from the same o', which watertightness needs.
+    struct MovedRay {
+        Ray<T> ray;
+        T s;
+        ShapeHit<T> test(const TriangleMesh& mesh, SurfaceId i, T tmax) const {
+            const auto [p0, p1, p2] = mesh.triangle(i);
+            const ShapeHit<T> h = triangle_detail::hit_from_edges<T>(triangle_detail::edge_functions<T>(p0, p1, p2, ray), tmax - s, i);
+            if (!h.hit()) return h;
+            const T t = h.t + s;
+            return t <= tmax ? ShapeHit<T>{t, i} : ShapeHit<T>{};
+        }
+    };
+    MovedRay move_near(const Ray<T>& ray) const {
+        using std::fmax, std::fmin;
+        const Bounds3<float>& b = data_->box();
+        const Vec3<T> lower(b.lower), upper(b.upper);
+        const T grow = max_abs(upper - lower) * T(0x1p-8);
+        T enter = T(0), exit = infinity<T>();
+        const auto slab = [&](T o, T d, T lo, T hi) {
+            const T inverse = T(1) / d;
+            const T t0 = (lo - grow - o) * inverse, t1 = (hi + grow - o) * inverse;
+            enter = fmax(enter, fmin(t0, t1));  // fmax/fmin skip the NaN of 0·∞ (d = 0 on the slab's face)
+            exit = fmin(exit, fmax(t0, t1));
+        };
+        slab(ray.origin.x, ray.direction.x, lower.x, upper.x);
+        slab(ray.origin.y, ray.direction.y, lower.y, upper.y);
+        slab(ray.origin.z, ray.direction.z, lower.z, upper.z);
+        if (!(enter > T(0) && enter <= exit && enter < infinity<T>())) return {ray, T(0)};
+        const Vec3<T> o{exact_fma(enter, ray.direction.x, ray.origin.x), exact_fma(enter, ray.direction.y, ray.origin.y),
+                        exact_fma(enter, ray.direction.z, ray.origin.z)};
+        return {{o, ray.direction}, enter};
+    }
+
+    std::shared_ptr<const TriangleMeshData> data_;
+};
+
+/// Whether a surface type is a triangle mesh (EmbreeScene hands those to Embree's triangles).
+template <class S>
+inline constexpr bool is_triangle_mesh = false;
+template <class T>
+inline constexpr bool is_triangle_mesh<TriangleMesh<T>> = true;
+
+}  // namespace whitted
