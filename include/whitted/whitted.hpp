@@ -22,6 +22,7 @@
 #include "shape/span.hpp"
 #include "shape/sphere.hpp"
 #include "shape/transformed.hpp"
+#include "shape/triangle_mesh.hpp"
 
 #include "material/lighting_properties.hpp"
 #include "material/material_map.hpp"

@@ -174,6 +174,7 @@ public:
     /// The nearest triangle with 0 < t <= tmax, every triangle tested.
     ShapeHit<T> intersect(const Ray<T>& ray, T tmax) const {
         const MovedRay moved = move_near(ray);
+        if (moved.misses) return {};
         ShapeHit<T> best;
         for (std::size_t i = 0; i < triangle_count(); ++i) {
             const ShapeHit<T> h = moved.test(*this, SurfaceId(i), tmax);
@@ -219,14 +220,16 @@ public:
 private:
     /// The ray from a point of its line near the mesh: o' = o + s·d, one rounding per component
     /// (fma), s where the line enters the mesh's box grown by 1/256 of its size (0 if it starts
-    /// inside, or misses). The edge functions subtract o' from the vertices: from o itself, a
+    /// inside); a line that misses that box meets no triangle. The edge functions subtract o' from the vertices: from o itself, a
     /// ray starting 2^10 mesh sizes away would round them by more than the boxes Embree culls
     /// with are padded, and could be refused by every triangle whose box it meets. Every
     /// triangle of one query is tested from the same o', which watertightness needs.
     struct MovedRay {
         Ray<T> ray;
         T s;
+        bool misses;  ///< the line misses the grown box: no triangle can be met
         ShapeHit<T> test(const TriangleMesh& mesh, SurfaceId i, T tmax) const {
+            if (misses) return {};
             const auto [p0, p1, p2] = mesh.triangle(i);
             const ShapeHit<T> h = triangle_detail::hit_from_edges<T>(triangle_detail::edge_functions<T>(p0, p1, p2, ray), tmax - s, i);
             if (!h.hit()) return h;
@@ -249,10 +252,12 @@ private:
         slab(ray.origin.x, ray.direction.x, lower.x, upper.x);
         slab(ray.origin.y, ray.direction.y, lower.y, upper.y);
         slab(ray.origin.z, ray.direction.z, lower.z, upper.z);
-        if (!(enter > T(0) && enter <= exit && enter < infinity<T>())) return {ray, T(0)};
+        // The growth is far beyond the slab test's rounding: a line it calls a miss misses.
+        if (enter > exit) return {ray, T(0), true};
+        if (!(enter > T(0) && enter < infinity<T>())) return {ray, T(0), false};
         const Vec3<T> o{exact_fma(enter, ray.direction.x, ray.origin.x), exact_fma(enter, ray.direction.y, ray.origin.y),
                         exact_fma(enter, ray.direction.z, ray.origin.z)};
-        return {{o, ray.direction}, enter};
+        return {{o, ray.direction}, enter, false};
     }
 
     std::shared_ptr<const TriangleMeshData> data_;
