@@ -347,7 +347,7 @@ private:
         std::size_t bytes = 0;
         if constexpr (is_mesh_type<I>)
             for (const auto& object : objects_.template objects<I>())
-                bytes += (object.shape.data().vertex_count() + 1) * sizeof(Vec3<float>) +
+                bytes += object.shape.data().vertex_count() * sizeof(Vec3<float>) +
                          object.shape.data().triangle_count() * sizeof(TriangleMeshData::Triangle);
         return bytes;
     }
@@ -363,17 +363,24 @@ private:
         data.meshes.reserve(list.size());  // the geometries point into it
         for (std::uint32_t k = 0; k < list.size(); ++k) {
             data.meshes.push_back({this, k});
-            RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
-            rtcSetGeometryUserPrimitiveCount(geometry, unsigned(list[k].shape.triangle_count()));
-            rtcSetGeometryUserData(geometry, &data.meshes.back());
-            rtcSetGeometryBoundsFunction(geometry, &triangle_bounds<I>, &data.meshes.back());
-            rtcSetGeometryIntersectFunction(geometry, &triangle_intersect<I>);
-            rtcSetGeometryOccludedFunction(geometry, &triangle_occluded<I>);
-            rtcCommitGeometry(geometry);
-            rtcAttachGeometry(rtc_scene_, geometry);
-            rtcReleaseGeometry(geometry);
-            device_->check("building a mesh's user geometry");
+            attach_user_geometry(unsigned(list[k].shape.triangle_count()), &data.meshes.back(), &triangle_bounds<I>,
+                                 &triangle_intersect<I>, &triangle_occluded<I>);
         }
+    }
+
+    /// One user geometry of `count` primitives with its callbacks (`user`: what they are given).
+    void attach_user_geometry(unsigned count, void* user, RTCBoundsFunction bounds_fn, RTCIntersectFunctionN intersect_fn,
+                              RTCOccludedFunctionN occluded_fn) {
+        RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geometry, count);
+        rtcSetGeometryUserData(geometry, user);
+        rtcSetGeometryBoundsFunction(geometry, bounds_fn, user);
+        rtcSetGeometryIntersectFunction(geometry, intersect_fn);
+        rtcSetGeometryOccludedFunction(geometry, occluded_fn);
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(rtc_scene_, geometry);
+        rtcReleaseGeometry(geometry);
+        device_->check("building a user geometry");
     }
 
     template <std::size_t I>
@@ -479,16 +486,7 @@ private:
         data.shapes.reserve(bounded.size());
         for (const std::uint32_t k : bounded) data.shapes.push_back(list[k].shape);
         if (bounded.size() < list.size()) data.primitive_to_object = std::move(bounded);
-        RTCGeometry geometry = rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(geometry, data.primitive_count);
-        rtcSetGeometryUserData(geometry, &data);
-        rtcSetGeometryBoundsFunction(geometry, &bounds_callback<I>, &data);
-        rtcSetGeometryIntersectFunction(geometry, &intersect_callback<I>);
-        rtcSetGeometryOccludedFunction(geometry, &occluded_callback<I>);
-        rtcCommitGeometry(geometry);
-        rtcAttachGeometry(rtc_scene_, geometry);
-        rtcReleaseGeometry(geometry);
-        device_->check("building a user geometry");
+        attach_user_geometry(data.primitive_count, &data, &bounds_callback<I>, &intersect_callback<I>, &occluded_callback<I>);
     }
 
     template <std::size_t I>

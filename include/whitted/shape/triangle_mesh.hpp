@@ -3,8 +3,8 @@
 // SurfaceId sense, are its triangles). It is a Surface, not a Shape: an object can be made of it,
 // CSG cannot combine it.
 //
-// Vertices are floats, as files and Embree hold them (EmbreeScene hands the very arrays to
-// Embree's own triangle geometry); every computation is done in T on their exact values.
+// Vertices are floats, as files hold them (EmbreeScene's callbacks read these very arrays);
+// every computation is done in T on their exact values.
 // Triangles wind counter-clockwise seen from outside, as OBJ and PLY files do: the outward
 // normal is (p1 − p0) × (p2 − p0).
 //
@@ -16,8 +16,8 @@
 //   of 0 counts as inside, for both). pbrt-v4 tests a triangle again in double where an edge
 //   function rounds to 0 in float; that is left out here: the neighbour across another edge of
 //   the same vertex is not tested again, and the two precisions' decisions can leave a hole
-//   there (measured: rays aimed at an icosphere's vertices passed through it). A hit nearer than the bound
-//   on the error of t is refused (no hit on the triangle a ray leaves).
+//   there (measured: rays aimed at an icosphere's vertices passed through it). A hit nearer
+//   than the bound on the error of t is refused (no hit on the triangle a ray leaves).
 // - `refine` reprojects a point through its barycentric coordinates, p = Σ bᵢ·pᵢ; its distance to
 //   the triangle's plane is within γ(10)·max_c Σ|bᵢ·pᵢ,c| (pbrt-v4 gives γ(7) for the
 //   interpolation; 3 more for barycentrics that sum to 1 only within rounding).
@@ -64,14 +64,11 @@ struct TriangleMeshData {
                     throw std::invalid_argument("whitted::TriangleMesh: triangle " + std::to_string(i) + " names vertex " + std::to_string(v) +
                                                 " of " + std::to_string(vertices_.size()));
         for (const Vec3<float>& v : vertices_) box_.extend(v);
-        // Embree reads a vertex buffer 16 bytes at a time: one more vertex past the last.
-        vertices_.push_back(Vec3<float>(0.0f));
     }
 
-    std::size_t vertex_count() const { return vertices_.size() - 1; }
+    std::size_t vertex_count() const { return vertices_.size(); }
     std::size_t triangle_count() const { return triangles_.size(); }
-    /// The vertices; one more, zero, lies past the last (for Embree's reads).
-    std::span<const Vec3<float>> vertices() const { return {vertices_.data(), vertex_count()}; }
+    std::span<const Vec3<float>> vertices() const { return vertices_; }
     const std::vector<Triangle>& triangles() const { return triangles_; }
     const Bounds3<float>& box() const { return box_; }
 
@@ -263,7 +260,7 @@ private:
     std::shared_ptr<const TriangleMeshData> data_;
 };
 
-/// Whether a surface type is a triangle mesh (EmbreeScene hands those to Embree's triangles).
+/// Whether a surface type is a triangle mesh (EmbreeScene makes each one a geometry of its triangles).
 template <class S>
 inline constexpr bool is_triangle_mesh = false;
 template <class T>
