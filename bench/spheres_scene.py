@@ -105,7 +105,7 @@ def write_tachyon(n, path, width=640, height=480):
     up = (right[1] * look[2] - right[2] * look[1], right[2] * look[0] - right[0] * look[2], right[0] * look[1] - right[1] * look[0])
     norm = math.sqrt(sum(c * c for c in up))
     up = tuple(c / norm for c in up)
-    zoom = 0.5 / (math.tan(fov / 2) * width / height)  # the image plane spans ±0.5/zoom horizontally
+    zoom = 0.5 / math.tan(fov / 2)  # the image plane spans ±0.5/zoom vertically (checked against whitted's frame)
     lx, ly, lz = v["light"]
     with open(path, "w") as f:
         f.write("BEGIN_SCENE\nRESOLUTION %d %d\n" % (width, height))

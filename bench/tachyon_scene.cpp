@@ -92,9 +92,9 @@ int write_scene(int argc, char** argv) {
     const Vec3<T> eye = mirrored(lab.rig.position());
     const Vec3<T> view = normalize(mirrored(lab.rig.target) - eye);
     const Vec3<T> up = normalize(cross(cross(view, Vec3<T>{0, 0, 1}), view));
-    // Tachyon's image plane spans ±0.5/zoom horizontally at unit distance.
-    const double aspect = double(width) / double(height);
-    const double zoom = 0.5 / (std::tan(double(lab.rig.vertical_fov) / 2) * aspect);
+    // Tachyon's image plane spans ±0.5/zoom vertically at unit distance (with ASPECTRATIO 1, the
+    // width follows the resolution's): seen side by side with whitted's picture, the same frame.
+    const double zoom = 0.5 / std::tan(double(lab.rig.vertical_fov) / 2);
     std::fprintf(f, "BEGIN_SCENE\nRESOLUTION %d %d\n", width, height);
     std::fprintf(f, "CAMERA\n  ZOOM %.6f\n  ASPECTRATIO 1.0\n  ANTIALIASING 0\n  RAYDEPTH 5\n", zoom);
     std::fprintf(f, "  CENTER %.6f %.6f %.6f\n  VIEWDIR %.6f %.6f %.6f\n  UPDIR %.6f %.6f %.6f\nEND_CAMERA\n", eye.x, eye.y, eye.z,

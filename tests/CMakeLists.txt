@@ -44,7 +44,8 @@ add_executable(whitted-tests
     test_yaml_subset.cpp
     test_settings.cpp
     test_extend.cpp
-    test_triangle_mesh.cpp)
+    test_triangle_mesh.cpp
+    test_mesh_file.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
 # GCC's AddressSanitizer marks the scope of every temporary; in test_packet.cpp (each lab scene
 # rendered in packets, much of it inlined into a few test functions) that made the one file

@@ -192,7 +192,7 @@ TEST_CASE("a bad scene file is refused with file:line:column, the key path and w
     CHECK_THAT(error_of("objects: [\n  - {sphere: 1\n"), Catch::StartsWith("bad.yaml:") && Catch::Contains("YAML syntax error"));
     // An unknown key, with the closest known one.
     CHECK(error_of("objects:\n  - name: ball\n    shape: {sphere: {radius: 1}}\n    materail: x\n") ==
-          "bad.yaml:4:5: objects[0].materail is not a known key (did you mean 'material'? known: name, shape, material, motion, spheres)");
+          "bad.yaml:4:5: objects[0].materail is not a known key (did you mean 'material'? known: name, shape, material, motion, spheres, mesh)");
     CHECK_THAT(error_of(good_object + "camra: {yaw: 1}\n"), Catch::Contains("camra is not a known key (did you mean 'camera'?"));
     // A wrong type.
     CHECK_THAT(error_of("objects:\n  - shape: {sphere: {radius: [1, 2]}}\n    material: {phong: {}}\n"),

@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <string>
 #include <string_view>
@@ -200,7 +201,8 @@ inline std::string scene_list() {
 
 /// When the command line's (last) --scene names a scene file: reads it, and makes its settings
 /// the ones the flags then adjust, wherever --scene stands among them. A bad file is a usage
-/// error naming file, line and column.
+/// error naming file, line and column; what the file holds and the scene does not draw is
+/// said on stderr.
 inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
     std::string name;
     for (int i = 1; i < argc; ++i) {
@@ -225,6 +227,8 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
                                        scene_file::detail::data_from_disk, o.scene_limits);
             o.scene_digest = digest.get();
         }
+        const std::string who = std::filesystem::path(argv[0]).filename().string();
+        for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "%s: warning: %s\n", who.c_str(), warning.c_str());
         if (loaded.has_settings) o.settings = loaded.settings_over(o.settings);
         o.described = std::make_shared<const SceneDescription>(std::move(loaded.scene));
     } catch (const scene_file::SceneFileError& e) {

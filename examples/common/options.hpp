@@ -71,11 +71,12 @@ inline constexpr bool embree_available = true;
 inline constexpr bool embree_available = false;
 #endif
 
-/// Whether to trace a scene of `object_count` objects with Embree.
-inline bool use_embree(const CommonOptions& o, std::size_t object_count) {
+/// Whether to trace a scene of `object_count` objects, `mesh_count` of them triangle meshes,
+/// with Embree: by default when it has many objects or any mesh.
+inline bool use_embree(const CommonOptions& o, std::size_t object_count, std::size_t mesh_count = 0) {
     if (o.accel == Accel::embree && !embree_available)
         throw UsageError("--accel embree: this program was built without Embree (install libembree-dev)");
-    if (o.accel == Accel::automatic) return embree_available && object_count >= embree_crossover_objects;
+    if (o.accel == Accel::automatic) return embree_available && (object_count >= embree_crossover_objects || mesh_count > 0);
     return o.accel == Accel::embree;
 }
 

@@ -185,7 +185,7 @@ int explain_pixel(const Options& o) {
                 std::printf("%s", whitted::format_text(explained, o.common.settings, context).c_str());
             return 0;
         };
-        if (whitted::cli::use_embree(o.common, lab.scene.object_count())) {
+        if (whitted::cli::use_embree(o.common, lab.scene.object_count(), lab.scene.mesh_count())) {
 #if defined(WHITTED_HAVE_EMBREE)
             const typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type embree(std::move(lab.scene));
             return print(embree);
@@ -345,7 +345,7 @@ int render_to_files(Options& o) {
             return 0;
         };
 
-        if (whitted::cli::use_embree(o.common, lab.scene.object_count())) {
+        if (whitted::cli::use_embree(o.common, lab.scene.object_count(), lab.scene.mesh_count())) {
 #if defined(WHITTED_HAVE_EMBREE)
             using Embree = typename whitted::EmbreeSceneFor<decltype(lab.scene)>::type;
             return render_all([&](whitted::ImageFile& file, const std::string& label) {

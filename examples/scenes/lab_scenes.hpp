@@ -130,11 +130,11 @@ inline std::shared_ptr<const SceneDescription> lab_room() { return built_in_desc
 /// A described scene built at `time`, with its rig, animated when something in it moves.
 /// Transmissive chooses the scene type (true compiles the refraction path even for an opaque
 /// description; false refuses a transparent one).
-template <class T, bool Transmissive>
-LabScene<DescribedScene<T, Transmissive>> build_lab(const SceneDescription& d, double time, const std::atomic<bool>* cancel = nullptr) {
-    using SceneT = DescribedScene<T, Transmissive>;
+template <class T, bool Transmissive, bool Meshes = false>
+LabScene<DescribedScene<T, Transmissive, Meshes>> build_lab(const SceneDescription& d, double time, const std::atomic<bool>* cancel = nullptr) {
+    using SceneT = DescribedScene<T, Transmissive, Meshes>;
     LabScene<SceneT> lab;
-    lab.scene = DescribedSceneBuilder<T, Transmissive>::build(d, time, cancel);
+    lab.scene = DescribedSceneBuilder<T, Transmissive, Meshes>::build(d, time, cancel);
     lab.rig = rig_cast<T>(d.camera);
     if (lab.scene.animated()) lab.animate = [](SceneT& s, double t) { s.set_time(t); };
     return lab;
@@ -152,14 +152,14 @@ LabScene<DescribedScene<T, Transmissive>> lab_scene(std::string_view name, doubl
 /// build(time, cancel = nullptr) -> LabScene of a described scene. It holds the description;
 /// release() lets it go, for a program that builds once and would otherwise keep it alive
 /// beside the scene (a million spheres' description is 150 MB).
-template <class T, bool Transmissive>
+template <class T, bool Transmissive, bool Meshes = false>
 class DescribedLabBuilder {
 public:
     explicit DescribedLabBuilder(std::shared_ptr<const SceneDescription> d) : d_(std::move(d)) {}
 
-    LabScene<DescribedScene<T, Transmissive>> operator()(double time, const std::atomic<bool>* cancel = nullptr) const {
+    LabScene<DescribedScene<T, Transmissive, Meshes>> operator()(double time, const std::atomic<bool>* cancel = nullptr) const {
         if (!d_) throw std::logic_error("DescribedLabBuilder: the description was released");
-        return build_lab<T, Transmissive>(*d_, time, cancel);
+        return build_lab<T, Transmissive, Meshes>(*d_, time, cancel);
     }
     void release() { d_.reset(); }
 
@@ -167,14 +167,15 @@ private:
     std::shared_ptr<const SceneDescription> d_;
 };
 
-/// f(build) with a DescribedLabBuilder: a scene type with the refraction path only if a
-/// material is transparent. A raised cancel flag stops the build (SceneBuildCancelled).
+/// f(build) with a DescribedLabBuilder of the scene type with_described_scene_type chooses (the
+/// refraction path only if a material is transparent, mesh objects only if it has a mesh). A
+/// raised cancel flag stops the build (SceneBuildCancelled).
 template <class T, class F>
 decltype(auto) with_described_scene_builder(std::shared_ptr<const SceneDescription> d, F&& f) {
-    if constexpr (described_scene_types_by_transparency) {
-        if (!d->transmits()) return f(DescribedLabBuilder<T, false>(std::move(d)));
-    }
-    return f(DescribedLabBuilder<T, true>(std::move(d)));
+    const SceneDescription& described = *d;
+    return with_described_scene_type(described, [&](auto transmissive, auto meshes) -> decltype(auto) {
+        return f(DescribedLabBuilder<T, decltype(transmissive)::value, decltype(meshes)::value>(std::move(d)));
+    });
 }
 
 // --- spheres:N: a generator ---------------------------------------------------------------------

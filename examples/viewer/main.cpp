@@ -176,7 +176,7 @@ Next run_scene(viewer::Window& window, Session& session, Build build) {
 
     // The scene as traced: the objects themselves, or Embree's BVH over them (which then owns them).
     const std::size_t object_count = lab.scene.object_count();
-    const bool embree = cli::use_embree(session.options.common, object_count);
+    const bool embree = cli::use_embree(session.options.common, object_count, lab.scene.mesh_count());
 #if defined(WHITTED_HAVE_EMBREE)
     using Accelerated = typename EmbreeSceneFor<decltype(lab.scene)>::type;
     std::unique_ptr<Accelerated> accelerated;

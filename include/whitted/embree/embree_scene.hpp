@@ -232,6 +232,18 @@ private:
         std::array<Crossing, 8> crossings;
         std::uint8_t crossing_count = 0;
         bool crossings_overflow = false;
+        /// The query's ray moved near the mesh last met (TriangleMesh::move_near), kept while
+        /// Embree offers that mesh's triangles one after another.
+        const TriangleMeshData* moved_near = nullptr;
+        typename TriangleMesh<T>::MovedRay moved{};
+
+        const typename TriangleMesh<T>::MovedRay& ray_near(const TriangleMesh<T>& mesh) {
+            if (moved_near != &mesh.data()) {
+                moved = mesh.move_near(hits.ray());
+                moved_near = &mesh.data();
+            }
+            return moved;
+        }
 
         Query(const QueryRay<T>& ray, QueryMode mode, T caller_tmax, const MaterialOptions* options = nullptr)
             : hits(mode, ray, caller_tmax, options) {}
@@ -428,7 +440,7 @@ private:
     template <std::size_t I>
     bool offer_triangle(std::uint32_t object_index, unsigned primitive, Query& q) const {
         const auto& object = objects_.template objects<I>()[object_index];
-        const ShapeHit<T> h = object.shape.intersect_triangle(SurfaceId(primitive), q.hits.ray(), q.hits.limit());
+        const ShapeHit<T> h = object.shape.intersect_triangle(SurfaceId(primitive), q.ray_near(object.shape), q.hits.limit());
         if (!h.hit()) return false;
         if constexpr (material_may_transmit<typename ObjectType<I>::MaterialType>()) {
             if (q.hits.mode() == QueryMode::transmit) {

@@ -73,6 +73,15 @@ public:
     O& object(std::size_t i) { return std::get<std::vector<O>>(objects_).at(i); }
     const std::vector<PointLight<T>>& lights() const { return lights_; }
     std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
+    /// The objects made of many primitives (a triangle mesh, which says how many with
+    /// triangle_count()): only a BVH such as Embree's traverses one well.
+    std::size_t mesh_count() const {
+        std::size_t n = 0;
+        for_each_type([&]<std::size_t I>() {
+            if constexpr (requires(const typename ObjectType<I>::ShapeType& s) { s.triangle_count(); }) n += std::get<I>(objects_).size();
+        });
+        return n;
+    }
 
     // Every query goes through a HitCollector (hit_collector.hpp): the caller's ray checked and
     // rescaled by QueryRay, and the rules for nearest, any and transmitted light, shared with

@@ -8,7 +8,8 @@
 // planes, placed spheres and placed finite cones are objects of their own types (and run in
 // packets as the built-in scenes do); every other shape becomes a run-time CSG tree. A
 // description without a transparent material gets a scene type that cannot transmit, so the
-// refraction path is not compiled into it.
+// refraction path is not compiled into it, and one without a triangle mesh a scene type with no
+// mesh objects.
 
 #include <atomic>
 #include <cstddef>
@@ -33,6 +34,7 @@
 #include "../shape/plane.hpp"
 #include "../shape/sphere.hpp"
 #include "../shape/transformed.hpp"
+#include "../shape/triangle_mesh.hpp"
 #include "scene.hpp"
 
 namespace whitted {
@@ -161,6 +163,17 @@ struct SphereSetDescription {
     }
 };
 
+/// A triangle mesh read from a file and placed in the world.
+struct MeshDescription {
+    std::string name;
+    std::size_t material = 0;  ///< index into SceneDescription::materials
+    /// In the world: the file's vertices placed by `frame`, each rounded to float once.
+    std::shared_ptr<const TriangleMeshData> mesh;
+    /// The file's coordinates to the world: materials are evaluated in the file's coordinates,
+    /// so that a marble follows the model wherever it is placed.
+    TransformDescription frame;
+};
+
 struct SceneDescription {
     Rgb<double> background{0};
     Rgb<double> ambient_light{1};
@@ -169,17 +182,21 @@ struct SceneDescription {
     std::vector<MaterialDescription> materials;
     std::vector<ObjectDescription> objects;
     std::vector<SphereSetDescription> sphere_sets;
+    std::vector<MeshDescription> meshes;
 
     bool transmits() const {
         for (const ObjectDescription& o : objects)
             if (materials.at(o.material).transmits()) return true;
         for (const SphereSetDescription& set : sphere_sets)
             if (set.transmits(materials)) return true;
+        for (const MeshDescription& m : meshes)
+            if (materials.at(m.material).transmits()) return true;
         return false;
     }
-    /// Every object and every sphere of the sphere sets.
+    bool has_meshes() const { return !meshes.empty(); }
+    /// Every object, every sphere of the sphere sets, and every mesh (one object each).
     std::size_t object_count() const {
-        std::size_t n = objects.size();
+        std::size_t n = objects.size() + meshes.size();
         for (const SphereSetDescription& set : sphere_sets) n += set.size();
         return n;
     }
@@ -228,6 +245,13 @@ inline SceneDescription translated(SceneDescription d, const Vec3<double>& by) {
     for (ObjectDescription& o : d.objects) o.shape = translated(std::move(o.shape), by);
     for (SphereSetDescription& set : d.sphere_sets)
         for (Vec3<double>& c : set.centres) c += by;
+    for (MeshDescription& m : d.meshes) {
+        std::vector<Vec3<float>> vertices(m.mesh->vertices().begin(), m.mesh->vertices().end());
+        for (Vec3<float>& v : vertices) v = Vec3<float>(Vec3<double>(v) + by);
+        std::vector<TriangleMeshData::Triangle> triangles = m.mesh->triangles();
+        m.mesh = std::make_shared<const TriangleMeshData>(std::move(vertices), std::move(triangles));
+        m.frame.translate += by;
+    }
     for (PointLight<double>& l : d.lights) l.position += by;
     d.camera.target += by;
     return d;
@@ -352,18 +376,22 @@ private:
     Model model_;
 };
 
-template <class T, bool Transmissive>
-using DescribedSceneBase = Scene<T, Object<Sphere<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Plane<T>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<Sphere<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<Transformed<FiniteCone<T>>, DescribedMaterial<T, Transmissive>>,
-                                 Object<CsgTree<T>, DescribedMaterial<T, Transmissive>>>;
+/// The object types of a described scene: five kinds of shape, and triangle meshes when Meshes.
+template <class T, bool Transmissive, bool Meshes, class M = DescribedMaterial<T, Transmissive>>
+using DescribedSceneBase =
+    std::conditional_t<Meshes,
+                       Scene<T, Object<Sphere<T>, M>, Object<Plane<T>, M>, Object<Transformed<Sphere<T>>, M>,
+                             Object<Transformed<FiniteCone<T>>, M>, Object<CsgTree<T>, M>, Object<TriangleMesh<T>, M>>,
+                       Scene<T, Object<Sphere<T>, M>, Object<Plane<T>, M>, Object<Transformed<Sphere<T>>, M>,
+                             Object<Transformed<FiniteCone<T>>, M>, Object<CsgTree<T>, M>>>;
 
 /// The scene a description compiles to, with what it needs to move its objects in time.
-template <class T, bool Transmissive>
-class DescribedScene : public DescribedSceneBase<T, Transmissive> {
+/// Meshes: whether it has an object type for triangle meshes (a scene without meshes compiles no
+/// mesh code).
+template <class T, bool Transmissive, bool Meshes = false>
+class DescribedScene : public DescribedSceneBase<T, Transmissive, Meshes> {
 public:
-    using Base = DescribedSceneBase<T, Transmissive>;
+    using Base = DescribedSceneBase<T, Transmissive, Meshes>;
 
     /// Moves every object with a motion to `time`, in place (nothing is allocated).
     void set_time(double time) {
@@ -375,14 +403,14 @@ public:
                 using S = std::remove_cvref_t<decltype(shape)>;
                 const Vec3<T> by = m.motion.template offset<T>(time);
                 if constexpr (std::is_same_v<S, CsgTree<T>>) shape.place_translated(std::get<S>(m.rest), by);
-                else shape = whitted::translated(std::get<S>(m.rest), by);
+                else if constexpr (!is_triangle_mesh<S>) shape = whitted::translated(std::get<S>(m.rest), by);  // meshes do not move
             });
         }
     }
     bool animated() const { return !moving_.empty(); }
 
 private:
-    template <class, bool>
+    template <class, bool, bool>
     friend class DescribedSceneBuilder;
 
     using Shape = std::variant<Sphere<T>, Plane<T>, Transformed<Sphere<T>>, Transformed<FiniteCone<T>>, CsgTree<T>>;
@@ -396,10 +424,10 @@ private:
 };
 
 /// Builds the compiled scene of a description (DescribedScene's friend).
-template <class T, bool Transmissive>
+template <class T, bool Transmissive, bool Meshes = false>
 class DescribedSceneBuilder {
 public:
-    using SceneT = DescribedScene<T, Transmissive>;
+    using SceneT = DescribedScene<T, Transmissive, Meshes>;
     using Material = DescribedMaterial<T, Transmissive>;
 
     /// The scene at `time`. A raised `cancel` stops the build within a few thousand objects
@@ -429,6 +457,17 @@ public:
                 compiled_shape(o.shape));
         }
         add_sphere_sets(scene, d, cancel);
+        if (d.has_meshes()) {
+            if constexpr (Meshes) {
+                for (const MeshDescription& m : d.meshes) {
+                    std::optional<Material>& used = materials.at(m.material);
+                    if (!used) used.emplace(d.materials[m.material]);
+                    scene.add(Object<TriangleMesh<T>, Material>{TriangleMesh<T>(m.mesh, m.frame.template to_world<T>()), *used, m.name});
+                }
+            } else {
+                throw std::invalid_argument("the description has triangle meshes but its scene type has none (DescribedScene<T, Transmissive, true> has)");
+            }
+        }
         scene.set_time(time);
         return scene;
     }
@@ -556,23 +595,40 @@ private:
 };
 
 /// Whether a described scene's type has the refraction path only when one of its materials is
-/// transparent (the default), or always (WHITTED_ONE_DESCRIBED_SCENE_TYPE: one scene type per
-/// scalar for every description, so that a build which must instantiate little, the sanitizer's
-/// test build, compiles the tracer once per scalar).
+/// transparent and mesh objects only when it has a mesh (the default), or always
+/// (WHITTED_ONE_DESCRIBED_SCENE_TYPE: one scene type per scalar for every description, so that a
+/// build which must instantiate little, the sanitizer's test build, compiles the tracer once per
+/// scalar).
 #if defined(WHITTED_ONE_DESCRIBED_SCENE_TYPE)
 inline constexpr bool described_scene_types_by_transparency = false;
 #else
 inline constexpr bool described_scene_types_by_transparency = true;
 #endif
 
-/// Builds the scene a description compiles to at `time` and calls f(scene) with it: a scene
-/// type with the refraction path only when a material is transparent.
+/// Calls f(std::integral_constant<bool, Transmissive>, std::integral_constant<bool, Meshes>) for
+/// the scene type a description takes: refraction only when a material is transparent, mesh
+/// objects only when it has a mesh. A scene with meshes always has the refraction path: one
+/// scene type more per scalar, not two.
+template <class F>
+decltype(auto) with_described_scene_type(const SceneDescription& d, F&& f) {
+    using Yes = std::true_type;
+    using No = std::false_type;
+    if constexpr (described_scene_types_by_transparency) {
+        if (!d.has_meshes()) {
+            if (!d.transmits()) return f(No{}, No{});
+            return f(Yes{}, No{});
+        }
+    }
+    return f(Yes{}, Yes{});
+}
+
+/// Builds the scene a description compiles to at `time` and calls f(scene) with it, in the
+/// scene type with_described_scene_type chooses.
 template <class T, class F>
 decltype(auto) with_described_scene(const SceneDescription& d, double time, F&& f) {
-    if constexpr (described_scene_types_by_transparency) {
-        if (!d.transmits()) return f(DescribedSceneBuilder<T, false>::build(d, time));
-    }
-    return f(DescribedSceneBuilder<T, true>::build(d, time));
+    return with_described_scene_type(d, [&](auto transmissive, auto meshes) -> decltype(auto) {
+        return f(DescribedSceneBuilder<T, decltype(transmissive)::value, decltype(meshes)::value>::build(d, time));
+    });
 }
 
 }  // namespace whitted

@@ -116,6 +116,38 @@ public:
         else read_binary(e, columns, values, row);
     }
 
+    /// Calls row(i, items) for every item i of `e`, where items are the values of its list
+    /// property `list` (a face's vertex indices), each a double: exact for every PLY type.
+    template <class F>
+    void read_list(const Element& e, int list, F&& row) const {
+        if (!e.properties.at(std::size_t(list)).is_list) fail_header(e.header_line, "property '" + e.properties[std::size_t(list)].name + "' is not a list");
+        std::vector<double> items;
+        if (format_ == Format::ascii) {
+            std::vector<double> unused;
+            read_ascii(e, {}, unused, [](std::uint64_t, const double*) {}, [&](std::uint64_t i, std::size_t p, std::span<const double> values) {
+                if (int(p) == list) row(i, values);
+            });
+            return;
+        }
+        std::size_t at = e.data_begin;
+        for (std::uint64_t i = 0; i < e.count; ++i)
+            for (std::size_t p = 0; p < e.properties.size(); ++p) {
+                const Property& prop = e.properties[p];
+                if (!prop.is_list) {
+                    at += ply_size(prop.type);
+                    continue;
+                }
+                const std::size_t n = std::size_t(load(at, prop.count_type));
+                at += ply_size(prop.count_type);
+                if (int(p) == list) {
+                    items.resize(n);
+                    for (std::size_t k = 0; k < n; ++k) items[k] = load(at + k * ply_size(prop.type), prop.type);
+                    row(i, std::span<const double>(items));
+                }
+                at += n * ply_size(prop.type);
+            }
+    }
+
 private:
     PlyFile(std::span<const std::byte> bytes, std::string file) : bytes_(bytes), file_(std::move(file)) {}
 
@@ -363,12 +395,15 @@ private:
         }
     }
 
-    template <class F>
-    void read_ascii(const Element& e, std::span<const int> columns, std::vector<double>& values, F& row) const {
+    /// Every item of `e` on its line: row(i, values) with the columns' values, and
+    /// list_row(i, property, items) with each list's items.
+    template <class F, class L = void (*)(std::uint64_t, std::size_t, std::span<const double>)>
+    void read_ascii(const Element& e, std::span<const int> columns, std::vector<double>& values, F&& row,
+                    L&& list_row = [](std::uint64_t, std::size_t, std::span<const double>) {}) const {
         std::size_t at = header_end_;
         std::string_view line;
         for (std::size_t skip = 0; skip < e.data_begin; ++skip) next_line(at, line);
-        std::vector<double> item_values(e.properties.size());
+        std::vector<double> item_values(e.properties.size()), list_items;
         for (std::uint64_t i = 0; i < e.count; ++i) {
             next_line(at, line);
             const int number = int(header_lines_ + e.data_begin + i + 1);
@@ -395,7 +430,9 @@ private:
                 }
                 const double n = take(prop.count_type, "list '" + prop.name + "' count");
                 if (n < 0 || n > double(w.size())) fail("list '" + prop.name + "' count " + std::to_string(n) + " is more than the line holds");
-                for (std::size_t k = 0; k < std::size_t(n); ++k) take(prop.type, "list '" + prop.name + "' item");
+                list_items.resize(std::size_t(n));
+                for (std::size_t k = 0; k < std::size_t(n); ++k) list_items[k] = take(prop.type, "list '" + prop.name + "' item");
+                list_row(i, p, std::span<const double>(list_items));
             }
             if (next != w.size()) fail("has " + std::to_string(w.size() - next) + " values more than its properties");
             for (std::size_t k = 0; k < columns.size(); ++k) values[k] = item_values[std::size_t(columns[k])];

@@ -32,6 +32,7 @@
 #include "../render/settings.hpp"
 #include "../scene/scene_description.hpp"
 #include "mapped_file.hpp"
+#include "mesh_file.hpp"
 #include "ply.hpp"
 #include "registry.hpp"
 #include "value.hpp"
@@ -51,6 +52,9 @@ struct LoadedScene {
     bool has_settings = false;  ///< the file had a `settings` key
     std::string settings_preset;  ///< the block's `preset`, or empty
     std::vector<std::pair<const SettingRow*, double>> setting_values;  ///< the knobs it names, in the table's order
+    /// What the files hold and the scene does not use (a mesh file's lines or points), each
+    /// "file:line:column: message", for the program to tell its user.
+    std::vector<std::string> warnings;
 
     /// `base`, replaced by the block's preset if it names one, with the knobs it names set.
     Settings settings_over(Settings base) const {
@@ -88,6 +92,7 @@ struct LoadLimits {
     std::uint64_t objects = 50'000'000;                 ///< objects, each sphere of a sphere set one
     std::uint64_t lights = 1'000;
     std::uint64_t knots = 1'024;                        ///< of one marble's map
+    std::uint64_t triangles = 100'000'000;              ///< of all the meshes together
 
     struct Entry {
         std::string_view name;
@@ -101,6 +106,7 @@ struct LoadLimits {
         {"objects", &LoadLimits::objects, "objects, each sphere of a sphere set one"},
         {"lights", &LoadLimits::lights, "lights"},
         {"knots", &LoadLimits::knots, "knots of a marble's map"},
+        {"triangles", &LoadLimits::triangles, "triangles of the meshes together"},
     };
     /// Sets the limit called `name`; false if there is none of that name.
     bool set(std::string_view name, std::uint64_t value) {
@@ -309,6 +315,9 @@ private:
                 const Value entry = objects.at(i);
                 if (object_count_ >= limits_.objects) entry.fail("makes " + beyond_limit(limits_.objects, "objects", "objects"));
                 if (entry.kind() == YamlDocument::Kind::taken) {  // a plain sphere, in `taken`
+                    ++object_count_;
+                } else if (entry.has("mesh")) {
+                    s.meshes.push_back(mesh(entry, s.materials, file, out.warnings));
                     ++object_count_;
                 } else if (entry.has("spheres")) {
                     s.sphere_sets.push_back(sphere_set(entry, s.materials, file));
@@ -525,7 +534,7 @@ private:
     }
 
     ObjectDescription object(const Value& v, std::vector<MaterialDescription>& materials) {
-        v.expect_keys({"name", "shape", "material", "motion", "spheres"});
+        v.expect_keys({"name", "shape", "material", "motion", "spheres", "mesh"});
         ObjectDescription o;
         o.name = v.has("name") ? v["name"].string() : "object " + v.path().substr(v.path().find('['));
         o.shape = shape(v.required("shape"), 0);
@@ -548,25 +557,23 @@ private:
         return materials.size() - 1;
     }
 
-    /// `{spheres: {file: atoms.ply, material: m, radius: r, name: n}}`: a particle set, the
-    /// centres (and radii and colours where the file has them) of a PLY file's vertices.
-    SphereSetDescription sphere_set(const Value& entry, std::vector<MaterialDescription>& materials, const std::string& from) {
-        entry.expect_keys({"spheres", "name", "material"});
-        const Value v = entry["spheres"];
-        v.expect_keys({"file", "material", "radius", "name"});
-        SphereSetDescription set;
-        if (entry.has("name") && v.has("name")) v["name"].fail("is given twice (beside 'spheres' too)");
-        set.name = entry.has("name") ? entry["name"].string()
-                   : v.has("name")   ? v["name"].string()
-                                     : "spheres " + entry.path().substr(entry.path().find('['));
+    /// The name of an entry whose body `v` lies under `kind` (spheres, mesh): the entry's or
+    /// the body's `name`, else "kind [i]".
+    static std::string name_of(const Value& entry, const Value& v, std::string_view kind) {
+        if (entry.has("name") && v.has("name")) v["name"].fail("is given twice (beside '" + std::string(kind) + "' too)");
+        return entry.has("name") ? entry["name"].string()
+               : v.has("name")   ? v["name"].string()
+                                 : std::string(kind) + " " + entry.path().substr(entry.path().find('['));
+    }
+    /// The material of such an entry, given inside its body or beside it (not both).
+    Value material_value(const Value& entry, const Value& v, std::string_view kind) {
         if (entry.has("material") == v.has("material"))
-            v.fail(entry.has("material") ? "has its material twice (inside 'spheres' and beside it)" : "needs the key 'material'");
-        const Value m = v.has("material") ? v["material"] : entry["material"];
-        set.material = material_of(m, set.name, materials);
-        if (!std::holds_alternative<LightingProperties<double>>(materials[set.material].model))
-            m.fail("must be a phong or glass material (a sphere's colour in the file scales its ambient and diffuse colours)");
-
-        const Value file = v.required("file");
+            v.fail(entry.has("material") ? "has its material twice (inside '" + std::string(kind) + "' and beside it)" : "needs the key 'material'");
+        return v.has("material") ? v["material"] : entry["material"];
+    }
+    /// The data file `file` names, read by `read`; its errors become errors at `file`.
+    template <class Read>
+    void read_data(const Value& file, const std::string& from, Read&& read) {
         const std::string name = file.string();
         DataFile data;
         try {
@@ -575,11 +582,55 @@ private:
             file.fail("'" + name + "': " + e.what());
         }
         try {
-            read_particles(PlyFile::parse(data.bytes.bytes(), data.file), v, set);
+            read(data);
         } catch (const SceneFileError& e) {
             file.fail("'" + name + "': " + e.what());
         }
+    }
+
+    /// `{spheres: {file: atoms.ply, material: m, radius: r, name: n}}`: a particle set, the
+    /// centres (and radii and colours where the file has them) of a PLY file's vertices.
+    SphereSetDescription sphere_set(const Value& entry, std::vector<MaterialDescription>& materials, const std::string& from) {
+        entry.expect_keys({"spheres", "name", "material"});
+        const Value v = entry["spheres"];
+        v.expect_keys({"file", "material", "radius", "name"});
+        SphereSetDescription set;
+        set.name = name_of(entry, v, "spheres");
+        const Value m = material_value(entry, v, "spheres");
+        set.material = material_of(m, set.name, materials);
+        if (!std::holds_alternative<LightingProperties<double>>(materials[set.material].model))
+            m.fail("must be a phong or glass material (a sphere's colour in the file scales its ambient and diffuse colours)");
+        read_data(v.required("file"), from, [&](const DataFile& data) { read_particles(PlyFile::parse(data.bytes.bytes(), data.file), v, set); });
         return set;
+    }
+
+    /// `{mesh: {file: model.obj, material: m, transform: {translate, rotate, scale}, name: n}}`:
+    /// a triangle mesh, an OBJ or PLY file's faces placed by the transform.
+    MeshDescription mesh(const Value& entry, std::vector<MaterialDescription>& materials, const std::string& from,
+                         std::vector<std::string>& warnings) {
+        entry.expect_keys({"mesh", "name", "material"});
+        const Value v = entry["mesh"];
+        v.expect_keys({"file", "material", "transform", "name"});
+        MeshDescription m;
+        m.name = name_of(entry, v, "mesh");
+        const Value material = material_value(entry, v, "mesh");
+        m.material = material_of(material, m.name, materials);
+        if (v.has("transform")) {
+            const Value t = v["transform"];
+            t.expect_keys({"translate", "rotate", "scale"});
+            m.frame = transform(t);
+        }
+        const Value file = v.required("file");
+        read_data(file, from, [&](const DataFile& data) {
+            const MeshArrays arrays = read_mesh_file(data.bytes.bytes(), data.file, warnings, limits_.triangles - triangle_count_);
+            m.mesh = placed(arrays, m.frame.to_world<double>(), data.file);
+        });
+        triangle_count_ += m.mesh->triangle_count();
+        if (materials[m.material].transmits())
+            if (const std::string edge = open_edge(m.mesh->triangles()); !edge.empty())
+                file.fail("'" + file.string() + "': is not a closed surface, and a mesh that lets light through must be one (its triangles say inside from outside): the edge between vertices " +
+                          edge + ", counted from 0");
+        return m;
     }
 
     /// The vertices of `ply` into `set`: x, y, z, and radius and red, green, blue if present.
@@ -696,23 +747,7 @@ private:
         } else if (kind == "transform") {
             body.expect_keys({"translate", "rotate", "scale", "shape"});
             s.kind = K::transform;
-            if (body.has("translate")) s.transform.translate = body["translate"].vec3(-coordinate_limit, coordinate_limit);
-            if (body.has("rotate")) {
-                const Value r = body["rotate"];
-                r.expect_keys({"axis", "degrees", "radians"});
-                s.transform.rotation_axis = r.required("axis").vec3(-1e6, 1e6);
-                if (!(length(s.transform.rotation_axis) > 0)) r["axis"].fail("must not be zero");
-                if (r.has("degrees") == r.has("radians")) r.fail("needs exactly one of 'degrees' and 'radians'");
-                s.transform.rotation_angle = r.has("degrees") ? r["degrees"].number(-36000, 36000) * (std::numbers::pi / 180)
-                                                              : r["radians"].number(-1000, 1000);
-            }
-            if (body.has("scale")) {
-                const Value sc = body["scale"];
-                s.transform.scale = sc.is_scalar() ? Vec3<double>(sc.number_above(0, 1e12)) : sc.vec3(-1e12, 1e12);
-                const Vec3<double>& k = s.transform.scale;
-                if (std::fabs(k.x) < 1e-12 || std::fabs(k.y) < 1e-12 || std::fabs(k.z) < 1e-12)
-                    sc.fail("must not be zero in any direction (the transform must be invertible)");
-            }
+            s.transform = transform(body);
             s.children.push_back(shape(body.required("shape"), depth + 1));
         } else {
             s.kind = kind == "union" ? K::unite : kind == "intersection" ? K::intersect : K::subtract;
@@ -721,6 +756,28 @@ private:
             for (std::size_t i = 0; i < body.size(); ++i) s.children.push_back(shape(body.at(i), depth + 1));
         }
         return s;
+    }
+
+    /// A transform's translate, rotate and scale (their keys checked by the caller).
+    static TransformDescription transform(const Value& body) {
+        TransformDescription t;
+        if (body.has("translate")) t.translate = body["translate"].vec3(-coordinate_limit, coordinate_limit);
+        if (body.has("rotate")) {
+            const Value r = body["rotate"];
+            r.expect_keys({"axis", "degrees", "radians"});
+            t.rotation_axis = r.required("axis").vec3(-1e6, 1e6);
+            if (!(length(t.rotation_axis) > 0)) r["axis"].fail("must not be zero");
+            if (r.has("degrees") == r.has("radians")) r.fail("needs exactly one of 'degrees' and 'radians'");
+            t.rotation_angle = r.has("degrees") ? r["degrees"].number(-36000, 36000) * (std::numbers::pi / 180) : r["radians"].number(-1000, 1000);
+        }
+        if (body.has("scale")) {
+            const Value sc = body["scale"];
+            t.scale = sc.is_scalar() ? Vec3<double>(sc.number_above(0, 1e12)) : sc.vec3(-1e12, 1e12);
+            const Vec3<double>& k = t.scale;
+            if (std::fabs(k.x) < 1e-12 || std::fabs(k.y) < 1e-12 || std::fabs(k.z) < 1e-12)
+                sc.fail("must not be zero in any direction (the transform must be invertible)");
+        }
+        return t;
     }
 
     /// The `settings` mapping: a preset, then the knobs of setting_table.hpp by their names.
@@ -767,6 +824,7 @@ private:
     std::vector<std::string> including_;  ///< the chain of includes being read
     std::map<std::string, std::size_t> names_;
     std::uint64_t object_count_ = 0;
+    std::uint64_t triangle_count_ = 0;
     std::vector<Value> pending_;
     std::set<std::size_t> resolving_;
 };

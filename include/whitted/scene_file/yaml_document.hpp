@@ -467,7 +467,9 @@ private:
         } catch (...) {
             pipeline.fail(std::current_exception());
         }
-        if (!read) return false;  // the pipeline stops as it goes; the caller restarts
+        // Declined by the subset: the pipeline's destructor stops its worker before the caller
+        // restarts the reader and reads the text again through libyaml.
+        if (!read) return false;
         pipeline.finish();
         return true;
     }

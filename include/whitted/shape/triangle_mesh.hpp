@@ -39,6 +39,7 @@
 #include "../math/bounds.hpp"
 #include "../math/lanes.hpp"
 #include "../math/ray.hpp"
+#include "../math/transform.hpp"
 #include "span.hpp"
 #include "surface_position.hpp"
 
@@ -152,7 +153,10 @@ public:
     using Scalar = T;
     static std::string type_name() { return "triangle mesh"; }
 
-    explicit TriangleMesh(std::shared_ptr<const TriangleMeshData> data) : data_(std::move(data)) {
+    /// `data` in the world; `frame` takes the mesh's own coordinates (its file's) to the world,
+    /// where materials are evaluated: the vertices are not moved by it.
+    explicit TriangleMesh(std::shared_ptr<const TriangleMeshData> data, const Transform<T>& frame = {})
+        : data_(std::move(data)), frame_(frame) {
         if (!data_) throw std::invalid_argument("whitted::TriangleMesh: no data");
     }
     TriangleMesh(std::vector<Vec3<float>> vertices, std::vector<TriangleMeshData::Triangle> triangles)
@@ -183,44 +187,14 @@ public:
         return best;
     }
 
-    /// Triangle `i` alone: the watertight test (see the top of this file), from the same moved
-    /// origin as `intersect` (so a mesh tested triangle by triangle, as Embree's callbacks test
-    /// it, answers as the loop does, and stays watertight).
-    ShapeHit<T> intersect_triangle(SurfaceId i, const Ray<T>& ray, T tmax) const { return move_near(ray).test(*this, i, tmax); }
-
-    /// The outward normal of triangle `surface` (by its winding).
-    Vec3<T> normal(const Vec3<T>&, SurfaceId surface) const {
-        const auto [p0, p1, p2] = triangle(surface);
-        return normalize(cross(p1 - p0, p2 - p0));
-    }
-
-    /// p reprojected onto triangle `surface` through its barycentric coordinates.
-    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
-        const auto [p0, p1, p2] = triangle(surface);
-        const Vec3<T> u = p1 - p0, v = p2 - p0, w = p - p0;
-        const T uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
-        const T det = uu * vv - uv * uv;
-        if (!(det > T(0))) return {p, T(0)};  // degenerate: never hit
-        const T b1 = (vv * wu - uv * wv) / det, b2 = (uu * wv - uv * wu) / det, b0 = T(1) - b1 - b2;
-        const Vec3<T> point = p0 * b0 + p1 * b1 + p2 * b2;
-        const Vec3<T> sum = abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2);
-        return {point, gamma<T>(10) * max_component(sum)};
-    }
-
-    Vec3<T> local_point(const Vec3<T>& p) const { return p; }
-
-    std::optional<Bounds3<T>> bounds() const {
-        const Bounds3<float>& b = data_->box();
-        return Bounds3<T>{Vec3<T>(b.lower), Vec3<T>(b.upper)};
-    }
-
-private:
     /// The ray from a point of its line near the mesh: o' = o + s·d, one rounding per component
     /// (fma), s where the line enters the mesh's box grown by 1/256 of its size (0 if it starts
-    /// inside); a line that misses that box meets no triangle. The edge functions subtract o' from the vertices: from o itself, a
-    /// ray starting 2^10 mesh sizes away would round them by more than the boxes Embree culls
-    /// with are padded, and could be refused by every triangle whose box it meets. Every
-    /// triangle of one query is tested from the same o', which watertightness needs.
+    /// inside); a line that misses that box meets no triangle. The edge functions subtract o'
+    /// from the vertices: from o itself, a ray starting 2^10 mesh sizes away would round them
+    /// by more than the boxes Embree culls with are padded, and could be refused by every
+    /// triangle whose box it meets. Every triangle of one query is tested from the same o',
+    /// which watertightness needs: a caller that tests triangles one by one (Embree's
+    /// callbacks) moves the ray once per query and mesh.
     struct MovedRay {
         Ray<T> ray;
         T s;
@@ -234,6 +208,7 @@ private:
             return t <= tmax ? ShapeHit<T>{t, i} : ShapeHit<T>{};
         }
     };
+
     MovedRay move_near(const Ray<T>& ray) const {
         using std::fmax, std::fmin;
         const Bounds3<float>& b = data_->box();
@@ -257,7 +232,43 @@ private:
         return {{o, ray.direction}, enter, false};
     }
 
+    /// Triangle `i` alone: the watertight test (see the top of this file), from the same moved
+    /// origin as `intersect` (so a mesh tested triangle by triangle, as Embree's callbacks test
+    /// it, answers as the loop does, and stays watertight).
+    ShapeHit<T> intersect_triangle(SurfaceId i, const MovedRay& moved, T tmax) const { return moved.test(*this, i, tmax); }
+    ShapeHit<T> intersect_triangle(SurfaceId i, const Ray<T>& ray, T tmax) const { return move_near(ray).test(*this, i, tmax); }
+
+    /// The outward normal of triangle `surface` (by its winding).
+    Vec3<T> normal(const Vec3<T>&, SurfaceId surface) const {
+        const auto [p0, p1, p2] = triangle(surface);
+        return normalize(cross(p1 - p0, p2 - p0));
+    }
+
+    /// p reprojected onto triangle `surface` through its barycentric coordinates.
+    SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
+        const auto [p0, p1, p2] = triangle(surface);
+        const Vec3<T> u = p1 - p0, v = p2 - p0, w = p - p0;
+        const T uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
+        const T det = uu * vv - uv * uv;
+        if (!(det > T(0))) return {p, T(0)};  // degenerate: never hit
+        const T b1 = (vv * wu - uv * wv) / det, b2 = (uu * wv - uv * wu) / det, b0 = T(1) - b1 - b2;
+        const Vec3<T> point = p0 * b0 + p1 * b1 + p2 * b2;
+        const Vec3<T> sum = abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2);
+        return {point, gamma<T>(10) * max_component(sum)};
+    }
+
+    /// p in the mesh's own coordinates (its frame's), where materials are evaluated.
+    Vec3<T> local_point(const Vec3<T>& p) const { return frame_.point_to_local(p); }
+    const Transform<T>& frame() const { return frame_; }
+
+    std::optional<Bounds3<T>> bounds() const {
+        const Bounds3<float>& b = data_->box();
+        return Bounds3<T>{Vec3<T>(b.lower), Vec3<T>(b.upper)};
+    }
+
+private:
     std::shared_ptr<const TriangleMeshData> data_;
+    Transform<T> frame_;
 };
 
 /// Whether a surface type is a triangle mesh (EmbreeScene makes each one a geometry of its triangles).
