@@ -81,52 +81,51 @@ private:
 
 namespace triangle_detail {
 
-/// The edge functions of the triangle in the ray's sheared frame, and the vertices' z there
-/// (nullopt: the ray's direction is zero).
+/// The ray's frame of the watertight test, computed once per ray: its largest direction
+/// component becomes z, x and y follow it cyclically (so the handedness, and the sign of the edge
+/// functions, is kept), and the shear (sx, sy) makes the ray run along +z; sz scales z.
 template <class U>
-struct Edges {
-    std::array<U, 3> e;
-    std::array<Vec3<U>, 3> p;  ///< the vertices in the ray's frame, z scaled
-    U sz;
-};
-template <class U>
-std::optional<Edges<U>> edge_functions(const Vec3<U>& a, const Vec3<U>& b, const Vec3<U>& c, const Ray<U>& ray) {
-    using std::fabs;
-    const Vec3<U>& d = ray.direction;
-    // The ray's largest direction component becomes z; x and y follow it cyclically, so the
-    // handedness (and the sign of the edge functions) is kept.
-    const int kz = fabs(d.x) > fabs(d.y) ? (fabs(d.x) > fabs(d.z) ? 0 : 2) : (fabs(d.y) > fabs(d.z) ? 1 : 2);
-    const int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-    const auto at = [](const Vec3<U>& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); };
-    const U dz = at(d, kz);
-    if (dz == U(0)) return std::nullopt;
-    const U sx = -at(d, kx) / dz, sy = -at(d, ky) / dz, sz = U(1) / dz;
-    Edges<U> out{};
-    out.sz = sz;
-    const std::array<const Vec3<U>*, 3> vertex{&a, &b, &c};
-    for (int i = 0; i < 3; ++i) {
-        const Vec3<U> q = *vertex[std::size_t(i)] - ray.origin;
-        const U qz = at(q, kz);
-        out.p[std::size_t(i)] = {at(q, kx) + sx * qz, at(q, ky) + sy * qz, qz};
+struct Shear {
+    int kx = 0, ky = 1, kz = 2;
+    U sx{}, sy{}, sz{};
+    bool valid = false;  ///< false: the direction is zero
+
+    Shear() = default;
+    explicit Shear(const Vec3<U>& d) {
+        using std::fabs;
+        kz = fabs(d.x) > fabs(d.y) ? (fabs(d.x) > fabs(d.z) ? 0 : 2) : (fabs(d.y) > fabs(d.z) ? 1 : 2);
+        kx = (kz + 1) % 3;
+        ky = (kx + 1) % 3;
+        const U dz = d[kz];
+        if (dz == U(0)) return;
+        sx = -d[kx] / dz;
+        sy = -d[ky] / dz;
+        sz = U(1) / dz;
+        valid = true;
     }
-    const auto& p = out.p;
+};
+
+/// The watertight test of the triangle (a, b, c) against the ray from `origin` in the frame
+/// `shear`: the hit with 0 < t <= tmax, or none.
+template <class U>
+ShapeHit<U> intersect(const Vec3<U>& a, const Vec3<U>& b, const Vec3<U>& c, const Vec3<U>& origin, const Shear<U>& shear, U tmax,
+                      SurfaceId i) {
+    using std::fabs;
+    if (!shear.valid) return {};
+    const auto in_frame = [&](const Vec3<U>& v) {
+        const Vec3<U> q = v - origin;
+        const U qz = q[shear.kz];
+        return Vec3<U>{q[shear.kx] + shear.sx * qz, q[shear.ky] + shear.sy * qz, qz};
+    };
+    const Vec3<U> p0 = in_frame(a), p1 = in_frame(b), p2 = in_frame(c);
     // Plain products, not a compensated difference: the edge function of the other triangle on
     // the same edge is then the same two products subtracted the other way, exactly its
     // negative, which is what makes the test watertight.
-    out.e = {p[1].x * p[2].y - p[1].y * p[2].x, p[2].x * p[0].y - p[2].y * p[0].x, p[0].x * p[1].y - p[0].y * p[1].x};
-    return out;
-}
-
-template <class U>
-ShapeHit<U> hit_from_edges(const std::optional<Edges<U>>& edges, U tmax, SurfaceId i) {
-    using std::fabs;
-    if (!edges) return {};
-    const auto& [e0, e1, e2] = edges->e;
+    const U e0 = p1.x * p2.y - p1.y * p2.x, e1 = p2.x * p0.y - p2.y * p0.x, e2 = p0.x * p1.y - p0.y * p1.x;
     if ((e0 < U(0) || e1 < U(0) || e2 < U(0)) && (e0 > U(0) || e1 > U(0) || e2 > U(0))) return {};
     const U det = e0 + e1 + e2;
     if (det == U(0)) return {};
-    const auto& p = edges->p;
-    const U z0 = p[0].z * edges->sz, z1 = p[1].z * edges->sz, z2 = p[2].z * edges->sz;
+    const U z0 = p0.z * shear.sz, z1 = p1.z * shear.sz, z2 = p2.z * shear.sz;
     const U scaled = e0 * z0 + e1 * z1 + e2 * z2;
     if (det < U(0) && (scaled >= U(0) || scaled < tmax * det)) return {};
     if (det > U(0) && (scaled <= U(0) || scaled > tmax * det)) return {};
@@ -135,8 +134,8 @@ ShapeHit<U> hit_from_edges(const std::optional<Edges<U>>& edges, U tmax, Surface
     // pbrt-v4's bound on the error of t: a hit closer than it may be the triangle the ray
     // starts on.
     const U max_z = std::fmax(std::fmax(fabs(z0), fabs(z1)), fabs(z2));
-    const U max_x = std::fmax(std::fmax(fabs(p[0].x), fabs(p[1].x)), fabs(p[2].x));
-    const U max_y = std::fmax(std::fmax(fabs(p[0].y), fabs(p[1].y)), fabs(p[2].y));
+    const U max_x = std::fmax(std::fmax(fabs(p0.x), fabs(p1.x)), fabs(p2.x));
+    const U max_y = std::fmax(std::fmax(fabs(p0.y), fabs(p1.y)), fabs(p2.y));
     const U delta_x = gamma<U>(5) * (max_x + max_z), delta_y = gamma<U>(5) * (max_y + max_z), delta_z = gamma<U>(3) * max_z;
     const U delta_e = U(2) * (gamma<U>(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
     const U max_e = std::fmax(std::fmax(fabs(e0), fabs(e1)), fabs(e2));
@@ -196,13 +195,14 @@ public:
     /// which watertightness needs: a caller that tests triangles one by one (Embree's
     /// callbacks) moves the ray once per query and mesh.
     struct MovedRay {
-        Ray<T> ray;
+        Vec3<T> origin;
+        triangle_detail::Shear<T> shear;
         T s;
         bool misses;  ///< the line misses the grown box: no triangle can be met
         ShapeHit<T> test(const TriangleMesh& mesh, SurfaceId i, T tmax) const {
             if (misses) return {};
             const auto [p0, p1, p2] = mesh.triangle(i);
-            const ShapeHit<T> h = triangle_detail::hit_from_edges<T>(triangle_detail::edge_functions<T>(p0, p1, p2, ray), tmax - s, i);
+            const ShapeHit<T> h = triangle_detail::intersect<T>(p0, p1, p2, origin, shear, tmax - s, i);
             if (!h.hit()) return h;
             const T t = h.t + s;
             return t <= tmax ? ShapeHit<T>{t, i} : ShapeHit<T>{};
@@ -225,11 +225,12 @@ public:
         slab(ray.origin.y, ray.direction.y, lower.y, upper.y);
         slab(ray.origin.z, ray.direction.z, lower.z, upper.z);
         // The growth is far beyond the slab test's rounding: a line it calls a miss misses.
-        if (enter > exit) return {ray, T(0), true};
-        if (!(enter > T(0) && enter < infinity<T>())) return {ray, T(0), false};
+        const triangle_detail::Shear<T> shear(ray.direction);
+        if (enter > exit) return {ray.origin, shear, T(0), true};
+        if (!(enter > T(0) && enter < infinity<T>())) return {ray.origin, shear, T(0), false};
         const Vec3<T> o{exact_fma(enter, ray.direction.x, ray.origin.x), exact_fma(enter, ray.direction.y, ray.origin.y),
                         exact_fma(enter, ray.direction.z, ray.origin.z)};
-        return {{o, ray.direction}, enter, false};
+        return {o, shear, enter, false};
     }
 
     /// Triangle `i` alone: the watertight test (see the top of this file), from the same moved
