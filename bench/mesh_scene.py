@@ -7,7 +7,10 @@ a floor, one light, as files for each renderer compared in bench/mesh_scenes.sh:
     torus-N.pov                  POV-Ray 3.7, the mesh as a mesh2
     torus-N.dat                  Tachyon, the mesh as TRI triangles
 
-    bench/mesh_scene.py N OUT_DIR [--formats obj,ply,pov,dat]
+    bench/mesh_scene.py N OUT_DIR [--formats obj,ply,pov,dat] [--keep]
+
+It prints the files' common prefix (OUT_DIR/torus-N, N the grid's triangle count); --keep leaves
+files that exist as they are.
 
 Every file holds the same vertices, printed with 7 significant digits (a float's), and the same
 triangles, wound counter-clockwise seen from outside.
@@ -160,6 +163,7 @@ def main():
     parser.add_argument("triangles", type=int)
     parser.add_argument("out_dir")
     parser.add_argument("--formats", default="obj,ply,pov,dat")
+    parser.add_argument("--keep", action="store_true", help="leave files that exist")
     args = parser.parse_args()
     if args.triangles < 18:
         sys.exit("mesh_scene.py: N must be at least 18 (a 3 x 3 grid)")
@@ -168,15 +172,16 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     base = os.path.join(args.out_dir, "torus-%d" % n)
     formats = set(args.formats.split(","))
-    if "obj" in formats:
-        write_obj(nu, nv, base + ".obj")
-        write_yaml(n, os.path.basename(base) + ".obj", base + "-obj.yaml")
-    if "ply" in formats:
-        write_ply(nu, nv, base + ".ply")
-        write_yaml(n, os.path.basename(base) + ".ply", base + "-ply.yaml")
-    if "pov" in formats:
+    wanted = lambda path: not (args.keep and os.path.exists(path))
+    for kind in ("obj", "ply"):
+        if kind in formats:
+            if wanted(base + "." + kind):
+                (write_obj if kind == "obj" else write_ply)(nu, nv, base + "." + kind)
+            if wanted(base + "-" + kind + ".yaml"):
+                write_yaml(n, os.path.basename(base) + "." + kind, base + "-" + kind + ".yaml")
+    if "pov" in formats and wanted(base + ".pov"):
         write_pov(nu, nv, base + ".pov")
-    if "dat" in formats:
+    if "dat" in formats and wanted(base + ".dat"):
         write_tachyon(nu, nv, base + ".dat")
     print(base)
 

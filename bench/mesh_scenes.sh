@@ -55,7 +55,7 @@ run() {  # renderer: one run, printing "whole peak load build render"
     echo "$whole $peak ${load:-0} ${build:-0} ${frame:-0}"
 }
 for n in "${counts[@]}"; do
-    base=$(python3 "$here/mesh_scene.py" "$n" "$dir" --formats obj,ply,pov,dat)
+    base=$(python3 "$here/mesh_scene.py" "$n" "$dir" --formats obj,ply,pov,dat --keep)
     triangles=${base##*-}
     renderers=(obj ply)
     command -v tachyon >/dev/null && renderers+=(tachyon)
