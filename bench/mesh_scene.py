@@ -7,10 +7,11 @@ a floor, one light, as files for each renderer compared in bench/mesh_scenes.sh:
     torus-N.pov                  POV-Ray 3.7, the mesh as a mesh2
     torus-N.dat                  Tachyon, the mesh as TRI triangles
 
-    bench/mesh_scene.py N OUT_DIR [--formats obj,ply,pov,dat] [--keep]
+    bench/mesh_scene.py N OUT_DIR [--formats obj,ply,pov,dat] [--keep] [--normals]
 
 It prints the files' common prefix (OUT_DIR/torus-N, N the grid's triangle count); --keep leaves
-files that exist as they are.
+files that exist as they are; --normals gives the OBJ and PLY files the torus's vertex normals
+(OUT_DIR/torus-N-smooth).
 
 Every file holds the same vertices, printed with 7 significant digits (a float's), and the same
 triangles, wound counter-clockwise seen from outside.
@@ -45,6 +46,15 @@ def vertices(nu, nv):
             yield float("%.7g" % (ring * math.cos(u))), float("%.7g" % (ring * math.sin(u))), float("%.7g" % (MINOR * math.sin(v) + LIFT))
 
 
+def normals(nu, nv):
+    """The torus's own normal at each vertex (for --normals)."""
+    for i in range(nu):
+        u = 2 * math.pi * i / nu
+        for j in range(nv):
+            v = 2 * math.pi * j / nv
+            yield float("%.7g" % (math.cos(v) * math.cos(u))), float("%.7g" % (math.cos(v) * math.sin(u))), float("%.7g" % math.sin(v))
+
+
 def triangles(nu, nv):
     """Zero-based, outward: ∂p/∂u × ∂p/∂v points away from the tube's axis."""
     for i in range(nu):
@@ -56,22 +66,31 @@ def triangles(nu, nv):
             yield a, c, d
 
 
-def write_obj(nu, nv, path):
+def write_obj(nu, nv, path, smooth=False):
     with open(path, "w") as f:
         f.write("# torus of %d triangles (bench/mesh_scene.py)\no torus\n" % (2 * nu * nv))
         f.writelines("v %.7g %.7g %.7g\n" % p for p in vertices(nu, nv))
-        f.writelines("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in triangles(nu, nv))
+        if smooth:
+            f.writelines("vn %.7g %.7g %.7g\n" % n for n in normals(nu, nv))
+            f.writelines("f %d//%d %d//%d %d//%d\n" % (a + 1, a + 1, b + 1, b + 1, c + 1, c + 1) for a, b, c in triangles(nu, nv))
+        else:
+            f.writelines("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in triangles(nu, nv))
 
 
-def write_ply(nu, nv, path):
+def write_ply(nu, nv, path, smooth=False):
     vs, ts = list(vertices(nu, nv)), list(triangles(nu, nv))
     head = ("ply\nformat binary_little_endian 1.0\ncomment torus (bench/mesh_scene.py)\nelement vertex %d\n"
-            "property float x\nproperty float y\nproperty float z\nelement face %d\n"
-            "property list uchar int vertex_indices\nend_header\n" % (len(vs), len(ts)))
+            "property float x\nproperty float y\nproperty float z\n%selement face %d\n"
+            "property list uchar int vertex_indices\nend_header\n"
+            % (len(vs), "property float nx\nproperty float ny\nproperty float nz\n" if smooth else "", len(ts)))
     with open(path, "wb") as f:
         f.write(head.encode("ascii"))
-        vertex = struct.Struct("<fff").pack
-        f.write(b"".join(vertex(*p) for p in vs))
+        if smooth:
+            vertex = struct.Struct("<ffffff").pack
+            f.write(b"".join(vertex(*p, *n) for p, n in zip(vs, normals(nu, nv))))
+        else:
+            vertex = struct.Struct("<fff").pack
+            f.write(b"".join(vertex(*p) for p in vs))
         face = struct.Struct("<Biii").pack
         f.write(b"".join(face(3, *t) for t in ts))
 
@@ -164,19 +183,20 @@ def main():
     parser.add_argument("out_dir")
     parser.add_argument("--formats", default="obj,ply,pov,dat")
     parser.add_argument("--keep", action="store_true", help="leave files that exist")
+    parser.add_argument("--normals", action="store_true", help="vertex normals in the OBJ and PLY files (smooth shading)")
     args = parser.parse_args()
     if args.triangles < 18:
         sys.exit("mesh_scene.py: N must be at least 18 (a 3 x 3 grid)")
     nu, nv = grid(args.triangles)
     n = 2 * nu * nv
     os.makedirs(args.out_dir, exist_ok=True)
-    base = os.path.join(args.out_dir, "torus-%d" % n)
+    base = os.path.join(args.out_dir, "torus-%d%s" % (n, "-smooth" if args.normals else ""))
     formats = set(args.formats.split(","))
     wanted = lambda path: not (args.keep and os.path.exists(path))
     for kind in ("obj", "ply"):
         if kind in formats:
             if wanted(base + "." + kind):
-                (write_obj if kind == "obj" else write_ply)(nu, nv, base + "." + kind)
+                (write_obj if kind == "obj" else write_ply)(nu, nv, base + "." + kind, args.normals)
             if wanted(base + "-" + kind + ".yaml"):
                 write_yaml(n, os.path.basename(base) + "." + kind, base + "-" + kind + ".yaml")
     if "pov" in formats and wanted(base + ".pov"):

@@ -231,12 +231,12 @@ TEST_CASE("a glass mesh must be closed and consistently wound; an opaque one may
     CHECK(load_scene("{mesh: {file: open.ply}, material: shell}", {{"open.ply", cube_ply(true, five)}}).scene.meshes.size() == 1);
     CHECK_THAT(scene_error("{mesh: {file: open.ply}, material: shell}", {{"open.ply", cube_ply(true, five)}}, glass),
                Catch::StartsWith("mesh.yaml:") && Catch::Contains("'open.ply': is not a closed surface") &&
-                   Catch::Contains("has a triangle on one side only"));
+                   Catch::Contains("has a triangle on one side only") && Catch::Contains("the edge from vertex "));
     // A face turned inside out: two triangles run along its edges the same way as their neighbours.
     auto flipped = cube_quads;
     flipped[1] = {7, 6, 5, 4};
     CHECK_THAT(scene_error("{mesh: {file: flipped.ply}, material: shell}", {{"flipped.ply", cube_ply(false, flipped)}}, glass),
-               Catch::Contains("is not a closed surface"));
+               Catch::Contains("is not a closed surface") && Catch::Contains("has two triangles wound the same way along it"));
 }
 
 TEST_CASE("a mesh entry's mistakes are refused at their keys, the file's own at its line", "[mesh][scene_file]") {
@@ -267,4 +267,45 @@ TEST_CASE("the triangles of all meshes together are bounded by the scene-file li
     } catch (const SceneFileError& e) {
         CHECK_THAT(std::string(e.what()), Catch::Contains("objects[1].mesh.file") && Catch::Contains("makes more than 8 triangles, what the scene-file limit 'triangles' leaves"));
     }
+}
+
+TEST_CASE("an OBJ file's vertex normals are kept for the faces that name them, flat for the others", "[mesh][scene_file]") {
+    const MeshArrays m = obj(cube_obj);
+    REQUIRE(m.normals.size() == 1);
+    CHECK(m.normals[0] == Vec3<double>{0, 0, 1});
+    REQUIRE(m.normal_triangles.size() == 12);
+    // Faces 3 and 4 (triangles 4-7) name normal 1 at every corner; the others none.
+    for (std::size_t t = 0; t < 12; ++t) {
+        if (t >= 4 && t < 8) CHECK(m.normal_triangles[t] == std::array<std::uint32_t, 3>{0, 0, 0});
+        else CHECK(m.normal_triangles[t][0] == MeshArrays::no_normal);
+    }
+    // A file without normals keeps none.
+    const MeshArrays plain = obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1 2 3\n");
+    CHECK(plain.normals.empty());
+    CHECK(plain.normal_triangles.empty());
+    const std::string three = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
+    CHECK(obj_error(three + "f 1//1 2 3\n") == "cube.obj:5:3: gives normals for 1 of its 3 corners (all or none)");
+    CHECK(obj_error(three + "vn 0 0 0\n") == "cube.obj:5:1: the normal is zero");
+    CHECK(obj_error(three + "vn 0 1\n") == "cube.obj:5:1: a normal needs three coordinates");
+}
+
+TEST_CASE("a PLY file's vertex normals nx, ny, nz are kept, one per vertex", "[mesh][scene_file]") {
+    const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const MeshArrays m = ply(head + "property float nx\nproperty float ny\nproperty float nz\n" + faces +
+                             "0 0 0 0 0 1\n1 0 0 0 0.6 0.8\n0 1 0 0 0 2\n3 0 1 2\n");
+    REQUIRE(m.normals.size() == 3);
+    CHECK(m.normals[1] == Vec3<double>{0, 0.6, 0.8});  // ASCII: the decimals as doubles
+    CHECK(m.normal_triangles.empty());  // one per vertex
+    try {
+        ply(head + "property float nx\n" + faces + "0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n");
+        FAIL("a vertex normal of one component was read");
+    } catch (const SceneFileError& e) {
+        CHECK_THAT(std::string(e.what()), Catch::Contains("needs all of nx, ny and nz, or none"));
+    }
+    // Placed: unit length in float, kept in the file's coordinates.
+    const std::shared_ptr<const TriangleMeshData> data = scene_file::placed(m, Transform<double>::scale(2.0), "m.ply");
+    REQUIRE(data->has_normals());
+    CHECK(double(length(Vec3<double>(data->normals()[2]))) == Approx(1.0).epsilon(1e-7));
+    CHECK(Vec3<double>(data->vertices()[1]) == Vec3<double>{2, 0, 0});
 }

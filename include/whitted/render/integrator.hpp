@@ -33,6 +33,7 @@
 #include <new>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "../math/lane_pow.hpp"
 #include "../scene/lane_queries.hpp"
@@ -60,6 +61,15 @@ public:
     static constexpr int width = Lanes<V>::size;
     static constexpr bool packets = is_packet_v<V>;
     static_assert(std::is_same_v<ScalarOf<V>, T>, "the lane type must hold the scene's scalar");
+    /// Whether an object type of the scene shades with normals of its own (SmoothSurface: a
+    /// mesh's vertex normals); only then is the shading normal computed and followed.
+    static constexpr bool smooth_shading = [] {
+        if constexpr (requires { SceneT::type_count; })
+            return []<std::size_t... I>(std::index_sequence<I...>) {
+                return (SmoothSurface<typename SceneT::template ObjectType<I>::ShapeType> || ...);
+            }(std::make_index_sequence<SceneT::type_count>{});
+        else return false;
+    }();
     static_assert(!packets || (PacketScene<SceneT> && PacketRecorder<Recorder>),
                   "packets need a scene with packet queries and a recorder that only counts");
 
@@ -182,6 +192,7 @@ private:
         PacketSurface<V> surface{};
         LightingProperties<V> props{};
         V curvature(T(0));
+        [[maybe_unused]] Vec3<V> shading{};  // smooth_shading: the normal to shade with, outward
         for (Mask remaining = active; any(remaining);) {
             const int first = first_lane(remaining);
             const auto type = lane_value(hit.type, first);
@@ -192,12 +203,15 @@ private:
             scene_.visit(hit.template scene_hit<T>(first), [&](const auto& object) {
                 if (whole) {
                     shade_object(object, ray, hit, same, cone_width, view, surface, props, curvature);
+                    if constexpr (smooth_shading) shading = shading_normal_on(object.shape, surface.at.point, hit.surface, surface.outward, same);
                     return;
                 }
                 PacketSurface<V> s;
                 LightingProperties<V> p;
                 V k;
                 shade_object(object, ray, hit, same, cone_width, view, s, p, k);
+                if constexpr (smooth_shading)
+                    shading = select(same, shading_normal_on(object.shape, s.at.point, hit.surface, s.outward, same), shading);
                 merge(same, s, surface);
                 props = select(same, p, props);
                 curvature = select(same, k, curvature);
@@ -210,6 +224,14 @@ private:
         const V facing_curvature = select(entering, curvature, V(-curvature));
         const Vec3<V> normal = select(entering, surface.outward, -surface.outward);
         const Vec3<V>& point = surface.at.point;
+        // The normal lighting, reflection and refraction follow: the outward normal, or a smooth
+        // surface's own, facing the ray as the outward one does (where it would face away from
+        // the ray, near a silhouette, the outward normal).
+        Vec3<V> facing = normal;
+        if constexpr (smooth_shading) {
+            const Vec3<V> smooth = select(entering, shading, -shading);
+            facing = select(dot(smooth, view) < T(0), smooth, normal);
+        }
 
         // Local illumination: ambient, then diffuse and specular per light that gets through.
         Rgb<V> local = props.ambient * Rgb<V>(scene_.ambient_light);
@@ -217,7 +239,7 @@ private:
         for (std::size_t i = 0; i < lights.size(); ++i) {
             const Vec3<V> light_position(lights[i].position);
             const Vec3<V> light_dir = normalize(light_position - point);
-            const V n_dot_l = dot(normal, light_dir);
+            const V n_dot_l = dot(facing, light_dir);
             Mask lit = active && n_dot_l > T(0);
             if (none(lit)) {  // the light is behind the surface
                 if constexpr (!packets) recorder_.light(LightRecord<T>{int(i), lights[i].position, lights[i].color, n_dot_l, false, zero, zero, zero});
@@ -228,7 +250,7 @@ private:
             Rgb<V> contribution = zero;
             V specular(T(0));
             if (any(lit)) {
-                const V r_dot_v = dot(reflect(-light_dir, normal), -view);
+                const V r_dot_v = dot(reflect(-light_dir, facing), -view);
                 const Mask facing_viewer = r_dot_v > T(0);
                 if (any(facing_viewer))  // pow is 7 % of a lab-demo frame: not for packets it adds nothing to
                     specular = select(facing_viewer, lane_pow(select(facing_viewer, r_dot_v, V(T(0))), props.shininess), V(T(0)));
@@ -264,7 +286,19 @@ private:
                     set_lane_value(eta_from, i, crossing.eta_from);
                     set_lane_value(eta_to, i, crossing.eta_to);
                 }
-                const Refracted<V> refracted = refract(view, normal, eta_from, eta_to);
+                Refracted<V> refracted = refract(view, facing, eta_from, eta_to);
+                if constexpr (smooth_shading) {
+                    // A direction the shading normal bends back out of the surface: the outward
+                    // normal's instead, so the ray enters the medium the stack says it does.
+                    const Mask back_out = !refracted.total_internal && dot(refracted.direction, normal) >= T(0);
+                    if (any(back_out)) {
+                        const Refracted<V> flat = refract(view, normal, eta_from, eta_to);
+                        refracted.direction = select(back_out, flat.direction, refracted.direction);
+                        refracted.cos_incident = select(back_out, flat.cos_incident, refracted.cos_incident);
+                        refracted.cos_transmitted = select(back_out, flat.cos_transmitted, refracted.cos_transmitted);
+                        refracted.total_internal = (back_out && flat.total_internal) || (!back_out && refracted.total_internal);
+                    }
+                }
                 const V reflectance = select(transmits, fresnel_reflectance(settings_.fresnel, refracted, eta_from, eta_to), V(T(0)));
                 if constexpr (!packets) recorder_.refraction(BoundaryRecord<T>{eta_from, eta_to, refracted.total_internal, reflectance});
                 reflected_weight += props.transparency * reflectance;
@@ -291,7 +325,9 @@ private:
             const Rgb<V> path_weight = b.weight * reflected_weight;
             const Mask goes_on = active && max_channel(reflected_weight) > T(0) && max_channel(path_weight) >= min_contribution_;
             if (any(goes_on)) {
-                const Vec3<V> direction = reflect(view, normal);
+                Vec3<V> direction = reflect(view, facing);
+                if constexpr (smooth_shading)  // one the shading normal sends into the surface: the outward normal's
+                    direction = select(dot(direction, normal) > T(0), direction, reflect(view, normal));
                 const Ray<V> ray_out{spawn(surface.at, normal, direction), direction};
                 const RayCone<V> cone_out = filter_ ? b.cone.reflected(hit.t, facing_curvature) : b.cone;
                 const int depth_out = b.depth + 1;

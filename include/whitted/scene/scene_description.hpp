@@ -249,7 +249,9 @@ inline SceneDescription translated(SceneDescription d, const Vec3<double>& by) {
         std::vector<Vec3<float>> vertices(m.mesh->vertices().begin(), m.mesh->vertices().end());
         for (Vec3<float>& v : vertices) v = Vec3<float>(Vec3<double>(v) + by);
         std::vector<TriangleMeshData::Triangle> triangles = m.mesh->triangles();
-        m.mesh = std::make_shared<const TriangleMeshData>(std::move(vertices), std::move(triangles));
+        std::vector<Vec3<float>> normals(m.mesh->normals().begin(), m.mesh->normals().end());  // in the file's frame: unmoved
+        m.mesh = std::make_shared<const TriangleMeshData>(std::move(vertices), std::move(triangles), std::move(normals),
+                                                          m.mesh->normal_triangles());
         m.frame.translate += by;
     }
     for (PointLight<double>& l : d.lights) l.position += by;

@@ -44,13 +44,35 @@ inline MeshArrays read_ply_mesh(const PlyFile& ply, std::uint64_t max_triangles 
     if (vertex->count >= std::numeric_limits<std::uint32_t>::max())
         throw SceneFileError(ply.file(), vertex->header_line, 1, "has more vertices than a mesh indexes (2^32 - 1)");
 
+    // Vertex normals when the vertices have all of nx, ny, nz.
+    int normal_columns = 0;
+    for (const char* name : {"nx", "ny", "nz"}) {
+        const int c = vertex->find(name);
+        if (c >= 0 && !vertex->properties[std::size_t(c)].is_list) {
+            xyz.push_back(c);
+            ++normal_columns;
+        }
+    }
+    if (normal_columns != 0 && normal_columns != 3)
+        throw SceneFileError(ply.file(), vertex->header_line, 1, "element 'vertex' needs all of nx, ny and nz, or none");
+    if (normal_columns == 0) xyz.resize(3);
+
     MeshArrays out;
     out.vertices.reserve(std::size_t(vertex->count));
+    if (normal_columns == 3) out.normals.reserve(std::size_t(vertex->count));
+    const auto within = [](const Vec3<double>& v) {
+        return std::fabs(v.x) <= coordinate_limit && std::fabs(v.y) <= coordinate_limit && std::fabs(v.z) <= coordinate_limit;
+    };
     ply.read(*vertex, xyz, [&](std::uint64_t i, const double* x) {
         const Vec3<double> p{x[0], x[1], x[2]};
-        if (!(std::fabs(p.x) <= coordinate_limit && std::fabs(p.y) <= coordinate_limit && std::fabs(p.z) <= coordinate_limit))
-            throw SceneFileError(ply.where(*vertex, i), 0, 0, "the vertex is not finite or lies beyond " + Value::shortest(coordinate_limit));
+        if (!within(p)) throw SceneFileError(ply.where(*vertex, i), 0, 0, "the vertex is not finite or lies beyond " + Value::shortest(coordinate_limit));
         out.vertices.push_back(p);
+        if (normal_columns == 3) {
+            const Vec3<double> n{x[3], x[4], x[5]};
+            if (!within(n) || (n.x == 0 && n.y == 0 && n.z == 0))
+                throw SceneFileError(ply.where(*vertex, i), 0, 0, "its normal is zero, not finite, or beyond " + Value::shortest(coordinate_limit));
+            out.normals.push_back(n);
+        }
     });
     if (face->count > max_triangles)
         throw SceneFileError(ply.file(), face->header_line, 1, "has more than " + std::to_string(max_triangles) + " faces, what the scene-file limit 'triangles' leaves for this mesh");
@@ -98,16 +120,23 @@ inline std::shared_ptr<const TriangleMeshData> placed(const MeshArrays& mesh, co
         if (!is_finite(v)) throw SceneFileError(file, 0, 0, "vertex " + std::to_string(i) + ", placed, is not finite in float");
         vertices.push_back(v);
     }
+    // Normals stay in the file's coordinates (the mesh's frame turns them), unit length in float.
+    std::vector<Vec3<float>> normals;
+    normals.reserve(mesh.normals.size());
+    for (const Vec3<double>& n : mesh.normals) normals.push_back(Vec3<float>(normalize(n)));
     try {
+        if (!normals.empty())
+            return std::make_shared<const TriangleMeshData>(std::move(vertices), mesh.triangles, std::move(normals), mesh.normal_triangles);
         return std::make_shared<const TriangleMeshData>(std::move(vertices), mesh.triangles);
     } catch (const std::invalid_argument& e) {
         throw SceneFileError(file, 0, 0, e.what());
     }
 }
 
-/// An edge of `triangles` that is not shared with exactly one other triangle wound the other way
-/// round ("a–b"), or empty if the mesh is closed and consistently oriented: what a glass mesh
-/// must be, for its triangles to say inside from outside.
+/// What is wrong with an edge of `triangles` that is not shared with exactly one other triangle
+/// wound the other way round ("the edge from vertex a to vertex b (counted from 0) has ..."), or
+/// empty if the mesh is closed and consistently oriented: what a glass mesh must be, for its
+/// triangles to say inside from outside.
 inline std::string open_edge(const std::vector<TriangleMeshData::Triangle>& triangles) {
     // Every directed edge a→b as one number; closed and oriented: each appears once, and so
     // does its reverse.
@@ -116,11 +145,13 @@ inline std::string open_edge(const std::vector<TriangleMeshData::Triangle>& tria
     for (const TriangleMeshData::Triangle& t : triangles)
         for (int k = 0; k < 3; ++k) edges.push_back(std::uint64_t(t[std::size_t(k)]) << 32 | t[std::size_t((k + 1) % 3)]);
     std::sort(edges.begin(), edges.end());
-    const auto name = [](std::uint64_t e) { return std::to_string(e >> 32) + "-" + std::to_string(e & 0xffffffffu); };
+    const auto name = [](std::uint64_t e) {
+        return "the edge from vertex " + std::to_string(e >> 32) + " to vertex " + std::to_string(e & 0xffffffffu) + " (counted from 0)";
+    };
     for (std::size_t i = 0; i < edges.size(); ++i) {
-        if (i + 1 < edges.size() && edges[i + 1] == edges[i]) return name(edges[i]) + " (two triangles run along it the same way)";
+        if (i + 1 < edges.size() && edges[i + 1] == edges[i]) return name(edges[i]) + " has two triangles wound the same way along it";
         const std::uint64_t reverse = (edges[i] & 0xffffffffu) << 32 | edges[i] >> 32;
-        if (!std::binary_search(edges.begin(), edges.end(), reverse)) return name(edges[i]) + " (it has a triangle on one side only)";
+        if (!std::binary_search(edges.begin(), edges.end(), reverse)) return name(edges[i]) + " has a triangle on one side only";
     }
     return {};
 }

@@ -1,11 +1,12 @@
 #pragma once
 // Wavefront OBJ files: the triangles of their polygons, read where they lie.
 //
-// Read: `v x y z` (a fourth number, w, and three more, a colour, are allowed and not used) and
-// `f` with corners `v`, `v/vt`, `v//vn` or `v/vt/vn`, counted from 1 or, negative, back from the
-// last vertex read; a polygon of n corners becomes the fan of n − 2 triangles from its first
-// (OBJ polygons are convex). `vt` and `vn` are counted, so that a corner naming one that does
-// not exist is an error. Grouping and materials (`o`, `g`, `s`, `usemtl`, `mtllib`) are the
+// Read: `v x y z` (a fourth number, w, and three more, a colour, are allowed and not used),
+// `vn x y z` (vertex normals, for smooth shading), and `f` with corners `v`, `v/vt`, `v//vn` or
+// `v/vt/vn`, counted from 1 or, negative, back from the last one read; a polygon of n corners
+// becomes the fan of n − 2 triangles from its first (OBJ polygons are convex). A face's corners
+// give normals all or none. `vt` is counted, so that a corner naming one that does not exist is
+// an error. Grouping and materials (`o`, `g`, `s`, `usemtl`, `mtllib`) are the
 // scene file's business and are passed over; other geometry (`l`, `p`, free-form curves and
 // surfaces) is not drawn, and each kind of it is reported once as a warning.
 //
@@ -29,10 +30,16 @@
 
 namespace whitted::scene_file {
 
-/// A mesh as a file gives it: vertices in the file's coordinates, triangles of vertex indices.
+/// A mesh as a file gives it: vertices in the file's coordinates, triangles of vertex indices,
+/// and vertex normals if it has them: `normals` with, for each triangle, the normals of its
+/// corners (`normal_triangles`; a first index of `no_normal`: shaded flat), or with one normal
+/// per vertex and no `normal_triangles`.
 struct MeshArrays {
+    static constexpr std::uint32_t no_normal = 0xffffffffu;
     std::vector<Vec3<double>> vertices;
     std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<Vec3<double>> normals;
+    std::vector<std::array<std::uint32_t, 3>> normal_triangles;
 };
 
 namespace obj_detail {
@@ -51,6 +58,10 @@ public:
             at_ = end < text_.size() ? end + 1 : end;
         }
         if (out_.triangles.empty()) throw SceneFileError(file_, 0, 0, "has no faces (an OBJ mesh needs at least one triangle)");
+        if (!any_normals_) {  // normals no face names are not kept
+            out_.normals.clear();
+            out_.normal_triangles.clear();
+        }
         return std::move(out_);
     }
 
@@ -93,7 +104,7 @@ private:
         if (keyword == "v") return vertex(rest, keyword);
         if (keyword == "f") return face(rest, keyword);
         if (keyword == "vt") return ++texture_coordinates_, void();
-        if (keyword == "vn") return ++normals_, void();
+        if (keyword == "vn") return normal(rest, keyword);
         if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" || keyword == "mtllib") return;
         for (const std::string& kind : ignored_)
             if (kind == keyword) return;
@@ -120,6 +131,20 @@ private:
         out_.vertices.push_back({c[0], c[1], c[2]});
     }
 
+    void normal(std::string_view rest, std::string_view keyword) {
+        double c[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::string_view w = word(rest);
+            if (w.empty()) fail(keyword, "a normal needs three coordinates");
+            c[k] = number(w, "coordinate");
+            if (!(std::fabs(c[k]) <= coordinate_limit)) fail(w, "the coordinate lies beyond " + Value::shortest(coordinate_limit));
+        }
+        if (const std::string_view w = word(rest); !w.empty()) fail(w, "a normal has three numbers");
+        if (c[0] == 0 && c[1] == 0 && c[2] == 0) fail(keyword, "the normal is zero");
+        if (out_.normals.size() == std::numeric_limits<std::uint32_t>::max() - 1) fail(keyword, "is more normals than a mesh indexes");
+        out_.normals.push_back({c[0], c[1], c[2]});
+    }
+
     /// One index of a corner: 1..count, or -count..-1 counted back from the last.
     std::uint32_t index(std::string_view w, std::string_view whole, std::size_t count, const char* what) const {
         long long i = 0;
@@ -141,7 +166,10 @@ private:
 
     void face(std::string_view rest, std::string_view keyword) {
         corners_.clear();
+        corner_normals_.clear();
+        std::string_view first_corner;
         for (std::string_view w = word(rest); !w.empty(); w = word(rest)) {
+            if (first_corner.empty()) first_corner = w;
             const std::size_t slash = w.find('/');
             corners_.push_back(index(w.substr(0, slash), w, out_.vertices.size(), "vertex"));
             if (slash == std::string_view::npos) continue;
@@ -153,12 +181,20 @@ private:
             if (second == std::string_view::npos) continue;
             const std::string_view vn = tail.substr(second + 1);
             if (vn.empty() && vt.empty()) fail(w, "corner '" + std::string(w.substr(0, 40)) + "' has a normal index missing after '//'");
-            if (!vn.empty()) index(vn, w, normals_, "normal");
+            if (!vn.empty()) corner_normals_.push_back(index(vn, w, out_.normals.size(), "normal"));
         }
         if (corners_.size() < 3) fail(keyword, "a face needs at least three corners (has " + std::to_string(corners_.size()) + ")");
+        if (!corner_normals_.empty() && corner_normals_.size() != corners_.size())
+            fail(first_corner, "gives normals for " + std::to_string(corner_normals_.size()) + " of its " + std::to_string(corners_.size()) +
+                                   " corners (all or none)");
         if (out_.triangles.size() + (corners_.size() - 2) > max_triangles_)
             fail(keyword, "makes more than " + std::to_string(max_triangles_) + " triangles, what the scene-file limit 'triangles' leaves for this mesh");
-        for (std::size_t k = 1; k + 1 < corners_.size(); ++k) out_.triangles.push_back({corners_[0], corners_[k], corners_[k + 1]});
+        for (std::size_t k = 1; k + 1 < corners_.size(); ++k) {
+            out_.triangles.push_back({corners_[0], corners_[k], corners_[k + 1]});
+            if (corner_normals_.empty()) out_.normal_triangles.push_back({MeshArrays::no_normal, 0, 0});
+            else out_.normal_triangles.push_back({corner_normals_[0], corner_normals_[k], corner_normals_[k + 1]});
+        }
+        any_normals_ = any_normals_ || !corner_normals_.empty();
     }
 
     std::string_view text_;
@@ -166,8 +202,9 @@ private:
     std::vector<std::string>& warnings_;
     std::uint64_t max_triangles_;
     std::size_t at_ = 0, line_start_ = 0, line_ = 0;
-    std::size_t texture_coordinates_ = 0, normals_ = 0;
-    std::vector<std::uint32_t> corners_;
+    std::size_t texture_coordinates_ = 0;
+    bool any_normals_ = false;
+    std::vector<std::uint32_t> corners_, corner_normals_;
     std::vector<std::string> ignored_;
     MeshArrays out_;
 };

@@ -628,8 +628,8 @@ private:
         triangle_count_ += m.mesh->triangle_count();
         if (materials[m.material].transmits())
             if (const std::string edge = open_edge(m.mesh->triangles()); !edge.empty())
-                file.fail("'" + file.string() + "': is not a closed surface, and a mesh that lets light through must be one (its triangles say inside from outside): the edge between vertices " +
-                          edge + ", counted from 0");
+                file.fail("'" + file.string() + "': is not a closed surface, as a mesh that lets light through must be (its triangles say inside from outside): " +
+                          edge);
         return m;
     }
 

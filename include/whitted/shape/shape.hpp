@@ -48,6 +48,14 @@ concept Shape = Surface<S> && requires(const S& shape, const Ray<typename S::Sca
     { shape.contains(p) } -> std::same_as<bool>;
 };
 
+/// A surface that shades with a normal of its own (a mesh with vertex normals interpolates
+/// them): lighting and the directions of reflection and refraction follow it, while spawned rays
+/// and the inside/outside decision follow the outward normal.
+template <class S>
+concept SmoothSurface = requires(const S& s, const Vec3<typename S::Scalar>& p, SurfaceId surface) {
+    { s.shading_normal(p, surface) } -> std::same_as<Vec3<typename S::Scalar>>;
+};
+
 /// A shape whose geometry at a point can also be asked for a packet of points (U): the packet
 /// path uses it where it exists and asks lane by lane elsewhere.
 template <class S, class U>

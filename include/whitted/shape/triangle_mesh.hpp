@@ -67,15 +67,61 @@ struct TriangleMeshData {
         for (const Vec3<float>& v : vertices_) box_.extend(v);
     }
 
+    /// With vertex normals for smooth shading: `normals`, and for each triangle the normals of
+    /// its corners (`normal_triangles`, indices into `normals`; a triangle whose first index is
+    /// `no_normal` is shaded flat). An empty `normal_triangles` with one normal per vertex gives
+    /// each corner its vertex's normal. Throws std::invalid_argument as above, and for a normal
+    /// that is zero or not finite, or an index past the normals.
+    TriangleMeshData(std::vector<Vec3<float>> vertices, std::vector<Triangle> triangles, std::vector<Vec3<float>> normals,
+                     std::vector<Triangle> normal_triangles = {})
+        : TriangleMeshData(std::move(vertices), std::move(triangles)) {
+        normals_ = std::move(normals);
+        normal_triangles_ = std::move(normal_triangles);
+        for (std::size_t i = 0; i < normals_.size(); ++i)
+            if (!is_finite(normals_[i]) || !(max_abs(normals_[i]) > 0.0f))
+                throw std::invalid_argument("whitted::TriangleMesh: normal " + std::to_string(i) + " is zero or not finite");
+        if (normal_triangles_.empty()) {
+            if (!normals_.empty() && normals_.size() != vertices_.size())
+                throw std::invalid_argument("whitted::TriangleMesh: " + std::to_string(normals_.size()) + " vertex normals for " +
+                                            std::to_string(vertices_.size()) + " vertices");
+            return;
+        }
+        if (normal_triangles_.size() != triangles_.size())
+            throw std::invalid_argument("whitted::TriangleMesh: corner normals for " + std::to_string(normal_triangles_.size()) + " of " +
+                                        std::to_string(triangles_.size()) + " triangles");
+        for (std::size_t i = 0; i < normal_triangles_.size(); ++i) {
+            if (normal_triangles_[i][0] == no_normal) continue;
+            for (const std::uint32_t n : normal_triangles_[i])
+                if (n >= normals_.size())
+                    throw std::invalid_argument("whitted::TriangleMesh: triangle " + std::to_string(i) + " names normal " + std::to_string(n) +
+                                                " of " + std::to_string(normals_.size()));
+        }
+    }
+
+    /// A triangle of normal_triangles without normals of its own (shaded flat).
+    static constexpr std::uint32_t no_normal = 0xffffffffu;
+
     std::size_t vertex_count() const { return vertices_.size(); }
     std::size_t triangle_count() const { return triangles_.size(); }
     std::span<const Vec3<float>> vertices() const { return vertices_; }
     const std::vector<Triangle>& triangles() const { return triangles_; }
     const Bounds3<float>& box() const { return box_; }
+    bool has_normals() const { return !normals_.empty(); }
+    std::span<const Vec3<float>> normals() const { return normals_; }
+    const std::vector<Triangle>& normal_triangles() const { return normal_triangles_; }
+    /// The normals of triangle i's corners, or null if it is shaded flat.
+    const Vec3<float>* corner_normal(std::size_t i, int corner) const {
+        if (normals_.empty()) return nullptr;
+        if (normal_triangles_.empty()) return &normals_[triangles_[i][std::size_t(corner)]];
+        const std::uint32_t n = normal_triangles_[i][std::size_t(corner)];
+        return n == no_normal ? nullptr : &normals_[n];
+    }
 
 private:
     std::vector<Vec3<float>> vertices_;
     std::vector<Triangle> triangles_;
+    std::vector<Vec3<float>> normals_;
+    std::vector<Triangle> normal_triangles_;
     Bounds3<float> box_;
 };
 
@@ -154,9 +200,12 @@ public:
 
     /// `data` in the world; `frame` takes the mesh's own coordinates (its file's) to the world,
     /// where materials are evaluated: the vertices are not moved by it.
+    /// Vertex normals are in the frame's coordinates (the file's), as the vertices were before
+    /// they were placed.
     explicit TriangleMesh(std::shared_ptr<const TriangleMeshData> data, const Transform<T>& frame = {})
         : data_(std::move(data)), frame_(frame) {
         if (!data_) throw std::invalid_argument("whitted::TriangleMesh: no data");
+        inverse_scale_ = T(1) / std::cbrt(std::fabs(frame_.linear().determinant()));
     }
     TriangleMesh(std::vector<Vec3<float>> vertices, std::vector<TriangleMeshData::Triangle> triangles)
         : TriangleMesh(std::make_shared<const TriangleMeshData>(std::move(vertices), std::move(triangles))) {}
@@ -245,14 +294,30 @@ public:
         return normalize(cross(p1 - p0, p2 - p0));
     }
 
+    /// The normal to shade with at p on triangle `surface`: its corners' normals interpolated
+    /// by p's barycentric coordinates (the outward normal where the mesh has none), turned to
+    /// the outward side where a file's normals point against the winding.
+    Vec3<T> shading_normal(const Vec3<T>& p, SurfaceId surface) const {
+        const Vec3<T> outward = normal(p, surface);
+        const Vec3<float>* n0 = data_->corner_normal(surface, 0);
+        if (!n0) return outward;
+        const auto [p0, p1, p2] = triangle(surface);
+        const std::optional<std::array<T, 3>> b = barycentric(p0, p1, p2, p);
+        if (!b) return outward;
+        const Vec3<T> n = frame_.normal_to_world(Vec3<T>(*n0) * (*b)[0] + Vec3<T>(*data_->corner_normal(surface, 1)) * (*b)[1] +
+                                                 Vec3<T>(*data_->corner_normal(surface, 2)) * (*b)[2]);
+        const T length_squared = dot(n, n);
+        if (!(length_squared > T(0)) || !(length_squared < infinity<T>())) return outward;
+        const Vec3<T> unit = n * (T(1) / std::sqrt(length_squared));
+        return dot(unit, outward) < T(0) ? -unit : unit;
+    }
+
     /// p reprojected onto triangle `surface` through its barycentric coordinates.
     SurfacePosition<T> refine(const Vec3<T>& p, SurfaceId surface) const {
         const auto [p0, p1, p2] = triangle(surface);
-        const Vec3<T> u = p1 - p0, v = p2 - p0, w = p - p0;
-        const T uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
-        const T det = uu * vv - uv * uv;
-        if (!(det > T(0))) return {p, T(0)};  // degenerate: never hit
-        const T b1 = (vv * wu - uv * wv) / det, b2 = (uu * wv - uv * wu) / det, b0 = T(1) - b1 - b2;
+        const std::optional<std::array<T, 3>> b = barycentric(p0, p1, p2, p);
+        if (!b) return {p, T(0)};  // degenerate: never hit
+        const auto [b0, b1, b2] = *b;
         const Vec3<T> point = p0 * b0 + p1 * b1 + p2 * b2;
         const Vec3<T> sum = abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2);
         return {point, gamma<T>(10) * max_component(sum)};
@@ -261,6 +326,8 @@ public:
     /// p in the mesh's own coordinates (its frame's), where materials are evaluated.
     Vec3<T> local_point(const Vec3<T>& p) const { return frame_.point_to_local(p); }
     const Transform<T>& frame() const { return frame_; }
+    /// Local units per world unit (materials are evaluated in the frame's coordinates).
+    T local_length_scale() const { return inverse_scale_; }
 
     std::optional<Bounds3<T>> bounds() const {
         const Bounds3<float>& b = data_->box();
@@ -268,8 +335,20 @@ public:
     }
 
 private:
+    /// The barycentric coordinates of p's projection onto the triangle's plane (none for a
+    /// degenerate triangle, which no ray hits).
+    static std::optional<std::array<T, 3>> barycentric(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2, const Vec3<T>& p) {
+        const Vec3<T> u = p1 - p0, v = p2 - p0, w = p - p0;
+        const T uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
+        const T det = uu * vv - uv * uv;
+        if (!(det > T(0))) return std::nullopt;
+        const T b1 = (vv * wu - uv * wv) / det, b2 = (uu * wv - uv * wu) / det;
+        return std::array<T, 3>{T(1) - b1 - b2, b1, b2};
+    }
+
     std::shared_ptr<const TriangleMeshData> data_;
     Transform<T> frame_;
+    T inverse_scale_ = 1;  ///< 1 / the geometric mean of the frame's scales
 };
 
 /// Whether a surface type is a triangle mesh (EmbreeScene makes each one a geometry of its triangles).

@@ -58,4 +58,22 @@ PacketSurface<P> surface_packet(const S& shape, const Ray<P>& ray, const PacketH
     return s;
 }
 
+/// The normal to shade with at the active lanes' points: a SmoothSurface's shading normal, asked
+/// lane by lane, else the outward normal `outward` itself.
+template <class S, class P>
+Vec3<P> shading_normal_on(const S& shape, const Vec3<P>& p, const P& surface, const Vec3<P>& outward, const MaskOf<P>& active) {
+    if constexpr (SmoothSurface<S>) {
+        using T = ScalarOf<P>;
+        if constexpr (!is_packet_v<P>) {
+            return shape.shading_normal(p, SurfaceId(surface));
+        } else {
+            Vec3<P> n = outward;
+            for_each_lane(active, [&](int i) { set_lane(n, i, shape.shading_normal(lane(p, i), SurfaceId(T(surface[i])))); });
+            return n;
+        }
+    } else {
+        return outward;
+    }
+}
+
 }  // namespace whitted
