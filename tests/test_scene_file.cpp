@@ -323,7 +323,7 @@ TEST_CASE("a glass material that no object uses leaves the scene opaque and rend
     with_described_scene<float>(loaded.scene, 0.0, [](const auto& scene) {
         using SceneT = std::remove_cvref_t<decltype(scene)>;
         // Opaque, unless the build compiles one described scene type for all (the sanitizer's).
-        CHECK(std::is_same_v<SceneT, DescribedScene<float, !described_scene_types_by_transparency>>);
+        CHECK(std::is_same_v<SceneT, DescribedScene<float, !described_scene_types_by_transparency, !described_scene_types_by_transparency>>);
         CHECK(scene.object_count() == 1);
     });
 }
