@@ -182,11 +182,11 @@ TEMPLATE_TEST_CASE("a smooth icosphere renders closer to the sphere it approxima
     const Image flat = render_with([&](auto& s) { s.add(Mesh{TriangleMesh<T>(a.vertices, a.triangles), SimpleMaterial<T>(p), "flat"}); });
     // Over the pixels all three cover (the outlines are the same polygon for both meshes): the
     // shading is what differs.
-    const auto inside_rms = [&](const Image& a) {
+    const auto inside_rms = [&](const Image& image) {
         double squares = 0;
         int n = 0;
         for (std::size_t i = 0; i < sphere.pixels().size(); ++i) {
-            const Rgb<float> b = sphere.pixels()[i], f = flat.pixels()[i], x = a.pixels()[i];
+            const Rgb<float> b = sphere.pixels()[i], f = flat.pixels()[i], x = image.pixels()[i];
             const Rgb<float> sky(0.3f, 0.4f, 0.5f);
             if (b == sky || f == sky || x == sky) continue;
             const Rgb<float> d = x - b;
