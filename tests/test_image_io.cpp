@@ -158,7 +158,15 @@ TEST_CASE("encoders stop at a raised cancel flag, and encode whole in bands when
         INFO(name);
         const fs::path other = scratch(name);
         CHECK_THROWS_AS(encode_image_file(image, other, {}, nullptr, openimageio_formats(), &raised), WriteCancelled);
-        CHECK(encode_image_file(image, other, {}, nullptr, openimageio_formats(), &down) == encode_image(image, other));
+        // Decoded, not byte for byte: OpenImageIO stamps a TIFF with the second it is written,
+        // and two encodings may straddle one (a sanitizer build takes seconds for each).
+        const auto decoded = [&](const std::vector<std::byte>& bytes, const char* copy) {
+            const fs::path at = scratch(std::string(copy) + name);
+            std::ofstream(at, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+            return read_image(at).pixels();
+        };
+        CHECK(decoded(encode_image_file(image, other, {}, nullptr, openimageio_formats(), &down), "banded-") ==
+              decoded(encode_image(image, other), "whole-"));
     }
     const fs::path path = scratch("banded.exr");
     write_image(image, path);
