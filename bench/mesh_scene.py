@@ -22,6 +22,8 @@ import os
 import struct
 import sys
 
+from spheres_scene import mirrored, tachyon_header
+
 MAJOR, MINOR, LIFT = 1.0, 0.4, 0.45  # the torus's radii, and its centre's height above the floor
 CAMERA = {"target": (0.0, 0.0, 0.3), "yaw": -1.2, "pitch": 0.5, "distance": 4.2, "vertical_fov": 0.8}
 LIGHT = (3.0, -4.0, 6.0)
@@ -145,25 +147,12 @@ def write_pov(nu, nv, path, width=640, height=480):
 
 
 def write_tachyon(nu, nv, path, width=640, height=480):
-    """As bench/spheres_scene.py writes a Tachyon scene: Tachyon is left-handed, so x is mirrored."""
-    e, t = eye(), CAMERA["target"]
-    look = tuple(b - a for a, b in zip(e, t))
-    norm = math.sqrt(sum(c * c for c in look))
-    look = tuple(c / norm for c in look)
-    right = (look[1], -look[0], 0.0)
-    up = (right[1] * look[2] - right[2] * look[1], right[2] * look[0] - right[0] * look[2], right[0] * look[1] - right[1] * look[0])
-    norm = math.sqrt(sum(c * c for c in up))
-    up = tuple(c / norm for c in up)
-    zoom = 0.5 / math.tan(CAMERA["vertical_fov"] / 2)  # the image plane spans ±0.5/zoom vertically
-    mirror = lambda p: (-p[0], p[1], p[2])
+    """As bench/spheres_scene.py writes a Tachyon scene (x mirrored: Tachyon is left-handed)."""
     vs = list(vertices(nu, nv))
     with open(path, "w") as f:
-        f.write("BEGIN_SCENE\nRESOLUTION %d %d\n" % (width, height))
-        f.write("CAMERA\n  ZOOM %.6f\n  ASPECTRATIO 1.0\n  ANTIALIASING 0\n  RAYDEPTH 5\n" % zoom)
-        f.write("  CENTER %.6f %.6f %.6f\n  VIEWDIR %.6f %.6f %.6f\n  UPDIR %.6f %.6f %.6f\nEND_CAMERA\n"
-                % (*mirror(e), *mirror(look), *mirror(up)))
+        f.write(tachyon_header(eye(), CAMERA["target"], CAMERA["vertical_fov"], width, height))
         f.write("BACKGROUND %g %g %g\n" % BACKGROUND)
-        f.write("LIGHT CENTER %g %g %g RAD 0.0 COLOR 0.9 0.9 0.9\n" % mirror(LIGHT))
+        f.write("LIGHT CENTER %g %g %g RAD 0.0 COLOR 0.9 0.9 0.9\n" % mirrored(LIGHT))
         fl, to = FLOOR, TORUS
         f.write("TEXDEF floor AMBIENT %g DIFFUSE %g SPECULAR %g OPACITY 1.0\n  COLOR 1 1 1\n  TEXFUNC 0\n"
                 % (fl["ambient"], fl["diffuse"], fl["reflectivity"]))
@@ -173,7 +162,7 @@ def write_tachyon(nu, nv, path, width=640, height=480):
         # Vertices mirrored, so each triangle's winding is reversed to stay outward.
         for a, b, c in triangles(nu, nv):
             f.write("TRI V0 %.7g %.7g %.7g V1 %.7g %.7g %.7g V2 %.7g %.7g %.7g torus\n"
-                    % (*mirror(vs[a]), *mirror(vs[c]), *mirror(vs[b])))
+                    % (*mirrored(vs[a]), *mirrored(vs[c]), *mirrored(vs[b])))
         f.write("END_SCENE\n")
 
 

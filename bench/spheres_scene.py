@@ -95,22 +95,36 @@ def write_ply(n, path, scene_path):
         f.write(f"  - {{spheres: {{file: {os.path.basename(path)}, material: sphere}}}}\n")
 
 
-def write_tachyon(n, path, width=640, height=480):
-    """As bench/tachyon_scene.cpp writes a scene: Tachyon is left-handed, so x is mirrored."""
-    v = view(n)
-    yaw, pitch, d, fov = -1.2, 0.5, v["distance"], 0.8
-    eye = (-d * math.cos(pitch) * math.cos(yaw), d * math.cos(pitch) * math.sin(yaw), d * math.sin(pitch))
-    look = tuple(-c / d for c in eye)
+def mirrored(p):
+    """Tachyon is left-handed: a point of whitted's world with x mirrored."""
+    return (-p[0], p[1], p[2])
+
+
+def tachyon_header(eye, target, vertical_fov, width, height):
+    """BEGIN_SCENE, the resolution and the camera of a Tachyon scene that frames what whitted's
+    camera at `eye` looking at `target` frames (z up)."""
+    look = tuple(b - a for a, b in zip(eye, target))
+    norm = math.sqrt(sum(c * c for c in look))
+    look = tuple(c / norm for c in look)
     right = (look[1], -look[0], 0.0)  # view × +z
     up = (right[1] * look[2] - right[2] * look[1], right[2] * look[0] - right[0] * look[2], right[0] * look[1] - right[1] * look[0])
     norm = math.sqrt(sum(c * c for c in up))
     up = tuple(c / norm for c in up)
-    zoom = 0.5 / math.tan(fov / 2)  # the image plane spans ±0.5/zoom vertically (checked against whitted's frame)
+    zoom = 0.5 / math.tan(vertical_fov / 2)  # the image plane spans ±0.5/zoom vertically (checked against whitted's frame)
+    return ("BEGIN_SCENE\nRESOLUTION %d %d\n" % (width, height) +
+            "CAMERA\n  ZOOM %.6f\n  ASPECTRATIO 1.0\n  ANTIALIASING 0\n  RAYDEPTH 5\n" % zoom +
+            "  CENTER %.6f %.6f %.6f\n  VIEWDIR %.6f %.6f %.6f\n  UPDIR %.6f %.6f %.6f\nEND_CAMERA\n"
+            % (*mirrored(eye), *mirrored(look), *mirrored(up)))
+
+
+def write_tachyon(n, path, width=640, height=480):
+    """As bench/tachyon_scene.cpp writes a scene."""
+    v = view(n)
+    yaw, pitch, d, fov = -1.2, 0.5, v["distance"], 0.8
+    eye = (d * math.cos(pitch) * math.cos(yaw), d * math.cos(pitch) * math.sin(yaw), d * math.sin(pitch))
     lx, ly, lz = v["light"]
     with open(path, "w") as f:
-        f.write("BEGIN_SCENE\nRESOLUTION %d %d\n" % (width, height))
-        f.write("CAMERA\n  ZOOM %.6f\n  ASPECTRATIO 1.0\n  ANTIALIASING 0\n  RAYDEPTH 5\n" % zoom)
-        f.write("  CENTER %.6f %.6f %.6f\n  VIEWDIR %.6f %.6f %.6f\n  UPDIR %.6f %.6f %.6f\nEND_CAMERA\n" % (*eye, *look, *up))
+        f.write(tachyon_header(eye, (0.0, 0.0, 0.0), fov, width, height))
         f.write("BACKGROUND 0.02 0.03 0.06\n")
         f.write("LIGHT CENTER %.6f %.6f %.6f RAD 0.0 COLOR 0.9 0.9 0.9\n" % (-lx, ly, lz))
         f.write("PLANE CENTER 0 0 0 NORMAL 0 0 1\n  TEXTURE AMBIENT 0.06 DIFFUSE 0.55 SPECULAR 0.1 OPACITY 1.0\n"

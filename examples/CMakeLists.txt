@@ -32,7 +32,8 @@ add_dependencies(whitted_program_image_formats whitted-image-formats)
 find_package(CLI11 2 CONFIG QUIET)
 if(TARGET CLI11::CLI11)
     add_library(whitted_command_line INTERFACE)
-    target_link_libraries(whitted_command_line INTERFACE CLI11::CLI11 whitted::scene_file)  # --scene FILE.yaml
+    # --scene FILE.yaml, whose image textures are read through the image formats' module
+    target_link_libraries(whitted_command_line INTERFACE CLI11::CLI11 whitted::scene_file whitted_program_image_formats)
     # GCC 12 reports a false -Wrestrict in std::string's operator+ as inlined into CLI11's help
     # formatter (GCC bug 105651, fixed in 13); it points into libstdc++, so no pragma reaches it.
     target_compile_options(whitted_command_line INTERFACE

@@ -45,7 +45,8 @@ add_executable(whitted-tests
     test_settings.cpp
     test_extend.cpp
     test_triangle_mesh.cpp
-    test_mesh_file.cpp)
+    test_mesh_file.cpp
+    test_texture_coordinates.cpp)
 target_link_libraries(whitted-tests PRIVATE whitted::whitted whitted_scenes ${whitted_catch_main} whitted_project_options)
 # GCC's AddressSanitizer marks the scope of every temporary; in test_packet.cpp (each lab scene
 # rendered in packets, much of it inlined into a few test functions) that made the one file
@@ -111,8 +112,8 @@ if(TARGET whitted_allocation_counter)
 endif()
 
 if(TARGET whitted::image_io)
-    add_executable(whitted-io-tests test_image_io.cpp)
-    target_link_libraries(whitted-io-tests PRIVATE whitted::image_io ${whitted_catch_main} whitted_project_options)
+    add_executable(whitted-io-tests test_image_io.cpp test_image_texture.cpp)
+    target_link_libraries(whitted-io-tests PRIVATE whitted::image_io whitted::scene_file ${whitted_catch_main} whitted_project_options)
     catch_discover_tests(whitted-io-tests TEST_PREFIX "io: ")
 endif()
 

@@ -223,6 +223,7 @@ TEMPLATE_TEST_CASE("a scene file's OBJ cube, placed, is met where the analytic b
                 const Vec3<T> normal = object.shape.normal(ray.at(h.t), h.surface);
                 const double along = double(axis == 0 ? normal.x : axis == 1 ? normal.y : normal.z);
                 CHECK(std::fabs(along) == Approx(1.0).epsilon(1e-5));
+                CHECK(dot(normal, ray.direction) < T(0));  // outward: the ray arrives from outside
             });
             ++hits;
         }

@@ -109,13 +109,13 @@ TEMPLATE_TEST_CASE("a mesh's vertex normals, interpolated, are the sphere's norm
         REQUIRE(h.hit());
         const Vec3<T> p = ray.at(h.t);
         const Vec3<double> sphere = normalize(Vec3<double>(p) - centre);
-        const Vec3<T> shading = smooth.shading_normal(p, h.surface);
+        const Vec3<T> shading = smooth.shading_normal(p, h.surface, smooth.normal(p, h.surface));
         CHECK(double(length(shading)) == Approx(1.0).epsilon(1e-5));
         CHECK(dot(shading, smooth.normal(p, h.surface)) > T(0));  // on the outward side
         worst_smooth = std::min(worst_smooth, dot(Vec3<double>(shading), sphere));
-        worst_flat = std::min(worst_flat, dot(Vec3<double>(flat.shading_normal(p, h.surface)), sphere));
+        worst_flat = std::min(worst_flat, dot(Vec3<double>(flat.shading_normal(p, h.surface, flat.normal(p, h.surface))), sphere));
         // Without normals the shading normal is the triangle's own.
-        CHECK(flat.shading_normal(p, h.surface) == flat.normal(p, h.surface));
+        CHECK(flat.shading_normal(p, h.surface, flat.normal(p, h.surface)) == flat.normal(p, h.surface));
     }
     // 1 280 triangles: the facets' normals are up to 4.6 degrees off the sphere's, the
     // interpolated ones under 0.5.
@@ -138,14 +138,14 @@ TEMPLATE_TEST_CASE("a placed mesh's vertex normals turn with its frame and face 
                                frame);
     const Vec3<T> p = (Vec3<T>(world[0]) + Vec3<T>(world[1]) + Vec3<T>(world[2])) / T(3);
     const Vec3<T> expected = normalize(frame.normal_to_world(Vec3<T>(tilted)));
-    const Vec3<T> got = mesh.shading_normal(p, 0);
+    const Vec3<T> got = mesh.shading_normal(p, 0, mesh.normal(p, 0));
     CHECK(double(dot(got, expected)) == Approx(1.0).epsilon(1e-6));
     // Normals against the winding are turned to the outward side.
     const Vec3<float> down = -tilted;
     const TriangleMesh<T> reversed(std::make_shared<const TriangleMeshData>(world, std::vector<TriangleMeshData::Triangle>{{0, 1, 2}},
                                                                             std::vector<Vec3<float>>{down, down, down}),
                                    frame);
-    CHECK(double(dot(reversed.shading_normal(p, 0), expected)) == Approx(1.0).epsilon(1e-6));
+    CHECK(double(dot(reversed.shading_normal(p, 0, reversed.normal(p, 0)), expected)) == Approx(1.0).epsilon(1e-6));
     // Bad normals are refused.
     CHECK_THROWS_WITH(TriangleMeshData(model, {{0, 1, 2}}, {{0, 0, 1}, {0, 0, 0}, {0, 0, 1}}),
                       "whitted::TriangleMesh: normal 1 is zero or not finite");

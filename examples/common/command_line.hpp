@@ -22,8 +22,10 @@
 
 #include <whitted/version.hpp>
 #include <whitted/render/provenance.hpp>
+#include <whitted/scene_file/image_material.hpp>
 #include <whitted/scene_file/scene_file.hpp>
 
+#include "image_formats.hpp"
 #include "lanes_description.hpp"
 #include "options.hpp"
 
@@ -216,6 +218,7 @@ inline void read_scene_file(int argc, char** argv, CommonOptions& o) {
         }
     }
     if (name.empty() || !(name.ends_with(".yaml") || name.ends_with(".yml"))) return;
+    if (!scene_file::texture_reader()) scene_file::texture_reader() = texture_reader();
     try {
         scene_file::LoadedScene loaded;
         {

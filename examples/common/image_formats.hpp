@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <whitted/io/image_file.hpp>
+#include <whitted/material/textured.hpp>
 
 namespace whitted::cli {
 
@@ -22,6 +23,7 @@ namespace image_formats_detail {
 
 struct Module {
     const ImageFormats* formats = nullptr;
+    TextureReader textures = nullptr;
     std::string why;  ///< why it could not be loaded
 };
 
@@ -61,6 +63,8 @@ inline const Module& module() {
                 continue;
             }
             m.formats = entry();  // the module stays loaded for the process's life
+            using TextureEntry = TextureReader (*)();
+            if (const auto textures = reinterpret_cast<TextureEntry>(::dlsym(handle, "whitted_image_textures_v1"))) m.textures = textures();
             return m;
         }
         if (m.why.empty()) m.why = "whitted-image-formats is not installed";
@@ -85,7 +89,18 @@ inline bool has_windows(const std::filesystem::path& path) {
     return module().formats->has_windows(path);
 }
 
+inline std::shared_ptr<const ColourTexture> read_texture(const std::filesystem::path& path, TextureEncoding encoding, TextureWrap wrap) {
+    if (!module().textures)
+        throw TextureImageError("cannot read texture '" + path.string() + "': image textures need OpenImageIO, which this program could not load (" +
+                                (module().why.empty() ? std::string("its module has no texture reader") : module().why) + ")");
+    return module().textures(path, encoding, wrap);
+}
+
 }  // namespace image_formats_detail
+
+/// Image textures for scene files' `image` materials, read by OpenImageIO in the same module
+/// (loaded the first time a scene names one).
+inline TextureReader texture_reader() { return &image_formats_detail::read_texture; }
 
 /// Every format the programs write: EXR and PNG at once, the others when first asked for.
 inline ImageFormats image_formats() { return {&image_formats_detail::encode, &image_formats_detail::has_windows}; }

@@ -218,11 +218,8 @@ public:
     }
 
 private:
-    /// One ray's query: its collector, and where Embree's float copy of its ray starts.
-    struct Query {
-        HitCollector<T> hits;
-        T shift = 0;        ///< where along the query ray Embree's float ray starts
-        float slack = 0;    ///< the time Embree's ray takes to cross the box padding
+    /// What a query keeps of the meshes it meets (a scene without mesh types keeps nothing).
+    struct MeshNotes {
         /// transmit: the nearest crossing of each transparent mesh met, offered after the
         /// traversal (more meshes than this: every transparent mesh is tested directly).
         struct Crossing {
@@ -237,13 +234,22 @@ private:
         const TriangleMeshData* moved_near = nullptr;
         typename TriangleMesh<T>::MovedRay moved{};
 
-        const typename TriangleMesh<T>::MovedRay& ray_near(const TriangleMesh<T>& mesh) {
+        const typename TriangleMesh<T>::MovedRay& ray_near(const TriangleMesh<T>& mesh, const Ray<T>& ray) {
             if (moved_near != &mesh.data()) {
-                moved = mesh.move_near(hits.ray());
+                moved = mesh.move_near(ray);
                 moved_near = &mesh.data();
             }
             return moved;
         }
+    };
+    struct NoMeshNotes {};
+
+    /// One ray's query: its collector, and where Embree's float copy of its ray starts.
+    struct Query {
+        HitCollector<T> hits;
+        T shift = 0;        ///< where along the query ray Embree's float ray starts
+        float slack = 0;    ///< the time Embree's ray takes to cross the box padding
+        [[no_unique_address]] std::conditional_t<Objects_::has_mesh_type, MeshNotes, NoMeshNotes> meshes;
 
         Query(const QueryRay<T>& ray, QueryMode mode, T caller_tmax, const MaterialOptions* options = nullptr)
             : hits(mode, ray, caller_tmax, options) {}
@@ -440,7 +446,7 @@ private:
     template <std::size_t I>
     bool offer_triangle(std::uint32_t object_index, unsigned primitive, Query& q) const {
         const auto& object = objects_.template objects<I>()[object_index];
-        const ShapeHit<T> h = object.shape.intersect_triangle(SurfaceId(primitive), q.ray_near(object.shape), q.hits.limit());
+        const ShapeHit<T> h = object.shape.intersect_triangle(SurfaceId(primitive), q.meshes.ray_near(object.shape, q.hits.ray()), q.hits.limit());
         if (!h.hit()) return false;
         if constexpr (material_may_transmit<typename ObjectType<I>::MaterialType>()) {
             if (q.hits.mode() == QueryMode::transmit) {
@@ -452,28 +458,34 @@ private:
     }
 
     static void note_crossing(Query& q, std::uint32_t type, std::uint32_t object, const ShapeHit<T>& h) {
-        for (std::uint8_t i = 0; i < q.crossing_count; ++i) {
-            auto& c = q.crossings[i];
+        MeshNotes& m = q.meshes;
+        for (std::uint8_t i = 0; i < m.crossing_count; ++i) {
+            auto& c = m.crossings[i];
             if (c.type == type && c.object == object) {
                 if (h.t < c.hit.t) c.hit = h;
                 return;
             }
         }
-        if (q.crossing_count == q.crossings.size()) q.crossings_overflow = true;
-        else q.crossings[q.crossing_count++] = {type, object, h};
+        if (m.crossing_count == m.crossings.size()) m.crossings_overflow = true;
+        else m.crossings[m.crossing_count++] = {type, object, h};
     }
 
     /// transmit: each transparent mesh met, offered once at its nearest crossing.
     void offer_crossings(Query& q) const {
-        if (q.crossings_overflow) {
+        if constexpr (!Objects_::has_mesh_type) return;
+        else offer_noted_crossings(q);
+    }
+    void offer_noted_crossings(Query& q) const {
+        const MeshNotes& m = q.meshes;
+        if (m.crossings_overflow) {
             Scene<T, Objects...>::for_each_type([&]<std::size_t I>() {
                 if constexpr (is_mesh_type<I> && material_may_transmit<typename ObjectType<I>::MaterialType>())
                     for (std::uint32_t k = 0; k < objects_.template objects<I>().size() && q.hits.open(); ++k) test_object<I>(k, q);
             });
             return;
         }
-        for (std::uint8_t i = 0; i < q.crossing_count && q.hits.open(); ++i) {
-            const auto& c = q.crossings[i];
+        for (std::uint8_t i = 0; i < m.crossing_count && q.hits.open(); ++i) {
+            const auto& c = m.crossings[i];
             with_type(c.type, [&]<std::size_t I>() { (void)offer<I>(c.object, {c.hit.t, T(c.hit.surface)}, q); });
         }
     }

@@ -28,6 +28,8 @@ public:
     std::string name() const { return held_->name(); }
     /// Whether the held material may let light through (its material_may_transmit).
     bool may_transmit() const { return held_->may_transmit(); }
+    /// Whether the held material reads texture coordinates (material_reads_texture_coordinates).
+    bool reads_texture_coordinates() const { return held_->reads_texture_coordinates(); }
 
     LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const { return held_->properties(p, o); }
     /// The lanes in `active` of a packet of points (V), one at a time.
@@ -42,6 +44,7 @@ private:
         virtual ~Concept() = default;
         virtual std::string name() const = 0;
         virtual bool may_transmit() const = 0;
+        virtual bool reads_texture_coordinates() const = 0;
         virtual LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const = 0;
     };
     template <class M>
@@ -49,6 +52,7 @@ private:
         explicit Model(M m) : material(std::move(m)) {}
         std::string name() const override { return M::type_name(); }
         bool may_transmit() const override { return material_may_transmit<M>(); }
+        bool reads_texture_coordinates() const override { return material_reads_texture_coordinates(material); }
         LightingProperties<T> properties(const SurfacePoint<T>& p, const MaterialOptions& o) const override {
             return material.properties(p, o);
         }

@@ -6,6 +6,7 @@
 
 #include "../math/vec3.hpp"
 #include "../math/vec3_lanes.hpp"
+#include "../shape/texture_coordinates.hpp"
 #include "lighting_properties.hpp"
 
 namespace whitted {
@@ -19,6 +20,9 @@ struct SurfacePoint {
     /// Width of the surface a sample stands for (its ray footprint), in the object's frame: the
     /// material averages what varies faster (render/ray_cone.hpp). 0: a point.
     T footprint{};
+    /// Where the point lies on the surface's map; set only for a material that reads it
+    /// (material_reads_texture_coordinates), (0, 0) otherwise.
+    TextureCoordinates<T> texture{};
 };
 
 /// Quality knobs that materials honour.
@@ -34,6 +38,19 @@ template <class M>
 constexpr bool material_may_transmit() {
     if constexpr (requires { M::may_transmit; }) return M::may_transmit;
     else return false;
+}
+
+/// Whether a material reads SurfacePoint::texture (only then is it computed for its hits). A
+/// material type that does says `static constexpr bool reads_texture_coordinates = true`; one
+/// that holds materials of several types (erased, described) answers for the one it holds.
+template <class M>
+bool material_reads_texture_coordinates(const M& material) {
+    if constexpr (requires { { material.reads_texture_coordinates() } -> std::convertible_to<bool>; })
+        return material.reads_texture_coordinates();
+    else if constexpr (requires { { M::reads_texture_coordinates } -> std::convertible_to<bool>; })
+        return M::reads_texture_coordinates;
+    else
+        return false;
 }
 
 template <class M>
@@ -52,7 +69,12 @@ LightingProperties<V> properties_lane_by_lane(const M& material, const SurfacePo
     using T = ScalarOf<V>;
     LightingProperties<V> props;
     for_each_lane(active, [&](int i) {
-        set_lane(props, i, material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i), T(lane_value(p.footprint, i))}, options));
+        const TextureCoordinates<T> texture{T(lane_value(p.texture.u, i)),     T(lane_value(p.texture.v, i)),
+                                            T(lane_value(p.texture.du_dx, i)), T(lane_value(p.texture.dv_dx, i)),
+                                            T(lane_value(p.texture.du_dy, i)), T(lane_value(p.texture.dv_dy, i))};
+        set_lane(props, i,
+                 material.properties(SurfacePoint<T>{lane(p.world, i), lane(p.local, i), lane(p.normal, i), T(lane_value(p.footprint, i)), texture},
+                                     options));
     });
     return props;
 }

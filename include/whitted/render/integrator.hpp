@@ -391,8 +391,12 @@ private:
             PacketSurface<V>(surface_at(object.shape, ray, hit.t, hit.surface, error_bound_, lanes));
         const V footprint =
             filter_ ? surface_footprint(cone_width, dot(surface.outward, view)) * local_length_scale(object.shape) : V(T(0));
-        ::new (static_cast<void*>(&props)) LightingProperties<V>(properties_at(
-            object.material, SurfacePoint<V>{surface.at.point, surface.local, surface.outward, footprint}, settings_.material, lanes));
+        SurfacePoint<V> point{surface.at.point, surface.local, surface.outward, footprint};
+        if constexpr (MappedSurface<typename O::ShapeType>)
+            if (material_reads_texture_coordinates(object.material))
+                point.texture = texture_coordinates_on(object.shape, surface.at.point, hit.surface, surface.outward, view,
+                                                       filter_ ? cone_width : V(T(0)), lanes);
+        ::new (static_cast<void*>(&props)) LightingProperties<V>(properties_at(object.material, point, settings_.material, lanes));
         curvature = filter_ ? curvature_on(object.shape, surface.at.point, hit.surface) : V(T(0));
         if constexpr (!packets) {
             const bool entering = dot(surface.outward, ray.direction) < T(0);

@@ -48,7 +48,12 @@ public:
     void add(O object) {
         static_assert(holds<O>, "Scene::add: the object's type (O, in the note below) is not one of this Scene's object "
                                 "types (Objects...): list it in the Scene's template arguments");
-        if constexpr (holds<O>) std::get<std::vector<O>>(objects_).push_back(std::move(object));  // one error, not two
+        if constexpr (holds<O>) {  // one error, not two
+            if (material_reads_texture_coordinates(object.material) && !has_texture_coordinates(object.shape))
+                throw std::invalid_argument("whitted::Scene: object '" + object.name + "': its material reads texture coordinates, and its shape (" +
+                                            O::ShapeType::type_name() + ") has no texture map");
+            std::get<std::vector<O>>(objects_).push_back(std::move(object));
+        }
     }
     template <class O>
     void reserve(std::size_t count) {
@@ -73,14 +78,11 @@ public:
     O& object(std::size_t i) { return std::get<std::vector<O>>(objects_).at(i); }
     const std::vector<PointLight<T>>& lights() const { return lights_; }
     std::size_t object_count() const { return (std::get<std::vector<Objects>>(objects_).size() + ...); }
-    /// The objects made of many primitives (a triangle mesh, which says how many with
-    /// triangle_count()): only a BVH such as Embree's traverses one well.
+    /// Whether an object type is a triangle mesh (is_triangle_mesh).
+    static constexpr bool has_mesh_type = (is_triangle_mesh<typename Objects::ShapeType> || ...);
+    /// The triangle meshes among the objects: only a BVH such as Embree's traverses one well.
     std::size_t mesh_count() const {
-        std::size_t n = 0;
-        for_each_type([&]<std::size_t I>() {
-            if constexpr (requires(const typename ObjectType<I>::ShapeType& s) { s.triangle_count(); }) n += std::get<I>(objects_).size();
-        });
-        return n;
+        return ((is_triangle_mesh<typename Objects::ShapeType> ? std::get<std::vector<Objects>>(objects_).size() : 0) + ...);
     }
 
     // Every query goes through a HitCollector (hit_collector.hpp): the caller's ray checked and

@@ -315,6 +315,12 @@ public:
         else return std::holds_alternative<Boxed<M>>(model_);
     }
 
+    /// Whether the material reads texture coordinates (a custom one may).
+    bool reads_texture_coordinates() const {
+        const auto* custom = std::get_if<ErasedMaterial<T>>(&model_);
+        return custom && custom->reads_texture_coordinates();
+    }
+
     /// V is T or a packet of T; a custom material is asked lane by lane, for the lanes in `active`.
     template <class V>
     LightingProperties<V> properties(const SurfacePoint<V>& p, const MaterialOptions& o, const MaskOf<V>& active = MaskOf<V>(true)) const {
@@ -441,12 +447,15 @@ public:
         for (const PointLight<double>& l : d.lights) scene.add(PointLight<T>{Vec3<T>(l.position), Rgb<T>(l.color)});
         // Only the materials objects use: an unused glass must not refuse an opaque scene type.
         std::vector<std::optional<Material>> materials(d.materials.size());
+        const auto material_at = [&](std::size_t i) -> const Material& {
+            std::optional<Material>& used = materials.at(i);
+            if (!used) used.emplace(d.materials[i]);
+            return *used;
+        };
         std::size_t built = 0;
         for (const ObjectDescription& o : d.objects) {
             check_cancel(cancel, ++built);
-            std::optional<Material>& used = materials.at(o.material);
-            if (!used) used.emplace(d.materials[o.material]);
-            const Material& material = *used;
+            const Material& material = material_at(o.material);
             std::visit(
                 [&](auto shape) {
                     using S = decltype(shape);
@@ -461,11 +470,8 @@ public:
         add_sphere_sets(scene, d, cancel);
         if (d.has_meshes()) {
             if constexpr (Meshes) {
-                for (const MeshDescription& m : d.meshes) {
-                    std::optional<Material>& used = materials.at(m.material);
-                    if (!used) used.emplace(d.materials[m.material]);
-                    scene.add(Object<TriangleMesh<T>, Material>{TriangleMesh<T>(m.mesh, m.frame.template to_world<T>()), *used, m.name});
-                }
+                for (const MeshDescription& m : d.meshes)
+                    scene.add(Object<TriangleMesh<T>, Material>{TriangleMesh<T>(m.mesh, m.frame.template to_world<T>()), material_at(m.material), m.name});
             } else {
                 throw std::invalid_argument("the description has triangle meshes but its scene type has none (DescribedScene<T, Transmissive, true> has)");
             }

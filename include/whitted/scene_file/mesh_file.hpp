@@ -29,12 +29,7 @@ inline MeshArrays read_ply_mesh(const PlyFile& ply, std::uint64_t max_triangles 
     const PlyFile::Element* face = ply.element("face");
     if (!face) throw SceneFileError(ply.file(), 0, 0, "has no 'face' element (a mesh's faces; a particle set is read with 'spheres')");
     std::vector<int> xyz;
-    for (const char* name : {"x", "y", "z"}) {
-        const int c = vertex->find(name);
-        if (c < 0 || vertex->properties[std::size_t(c)].is_list)
-            throw SceneFileError(ply.file(), vertex->header_line, 1, std::string("element 'vertex' has no number property '") + name + "'");
-        xyz.push_back(c);
-    }
+    for (const char* name : {"x", "y", "z"}) xyz.push_back(ply.number_property(*vertex, name, true));
     int indices = face->find("vertex_indices");
     if (indices < 0) indices = face->find("vertex_index");
     if (indices < 0 || !face->properties[std::size_t(indices)].is_list)
@@ -46,20 +41,31 @@ inline MeshArrays read_ply_mesh(const PlyFile& ply, std::uint64_t max_triangles 
 
     // Vertex normals when the vertices have all of nx, ny, nz.
     int normal_columns = 0;
-    for (const char* name : {"nx", "ny", "nz"}) {
-        const int c = vertex->find(name);
-        if (c >= 0 && !vertex->properties[std::size_t(c)].is_list) {
+    for (const char* name : {"nx", "ny", "nz"})
+        if (const int c = ply.number_property(*vertex, name, false); c >= 0) {
             xyz.push_back(c);
             ++normal_columns;
         }
-    }
     if (normal_columns != 0 && normal_columns != 3)
         throw SceneFileError(ply.file(), vertex->header_line, 1, "element 'vertex' needs all of nx, ny and nz, or none");
-    if (normal_columns == 0) xyz.resize(3);
+    // Texture coordinates when the vertices have a pair of them, by one of the names in use.
+    int uv_columns = 0;
+    for (const auto& [u_name, v_name] : {std::pair{"u", "v"}, std::pair{"s", "t"}, std::pair{"texture_u", "texture_v"}, std::pair{"texture_s", "texture_t"}}) {
+        const int u = ply.number_property(*vertex, u_name, false), v = ply.number_property(*vertex, v_name, false);
+        if (u < 0 && v < 0) continue;
+        if (u < 0 || v < 0)
+            throw SceneFileError(ply.file(), vertex->header_line, 1,
+                                 std::string("element 'vertex' has '") + (u < 0 ? v_name : u_name) + "' without '" + (u < 0 ? u_name : v_name) + "'");
+        xyz.push_back(u);
+        xyz.push_back(v);
+        uv_columns = 2;
+        break;
+    }
 
     MeshArrays out;
     out.vertices.reserve(std::size_t(vertex->count));
     if (normal_columns == 3) out.normals.reserve(std::size_t(vertex->count));
+    if (uv_columns == 2) out.uvs.reserve(std::size_t(vertex->count));
     const auto within = [](const Vec3<double>& v) {
         return std::fabs(v.x) <= coordinate_limit && std::fabs(v.y) <= coordinate_limit && std::fabs(v.z) <= coordinate_limit;
     };
@@ -72,6 +78,12 @@ inline MeshArrays read_ply_mesh(const PlyFile& ply, std::uint64_t max_triangles 
             if (!within(n) || (n.x == 0 && n.y == 0 && n.z == 0))
                 throw SceneFileError(ply.where(*vertex, i), 0, 0, "its normal is zero, not finite, or beyond " + Value::shortest(coordinate_limit));
             out.normals.push_back(n);
+        }
+        if (uv_columns == 2) {
+            const double* uv = x + 3 + normal_columns;
+            if (!(std::fabs(uv[0]) <= 1e9) || !(std::fabs(uv[1]) <= 1e9))
+                throw SceneFileError(ply.where(*vertex, i), 0, 0, "its texture coordinates are not finite or lie beyond 1e9");
+            out.uvs.push_back({float(uv[0]), float(uv[1])});
         }
     });
     if (face->count > max_triangles)
@@ -125,9 +137,10 @@ inline std::shared_ptr<const TriangleMeshData> placed(const MeshArrays& mesh, co
     normals.reserve(mesh.normals.size());
     for (const Vec3<double>& n : mesh.normals) normals.push_back(Vec3<float>(normalize(n)));
     try {
-        if (!normals.empty())
-            return std::make_shared<const TriangleMeshData>(std::move(vertices), mesh.triangles, std::move(normals), mesh.normal_triangles);
-        return std::make_shared<const TriangleMeshData>(std::move(vertices), mesh.triangles);
+        auto data = normals.empty() ? std::make_shared<TriangleMeshData>(std::move(vertices), mesh.triangles)
+                                    : std::make_shared<TriangleMeshData>(std::move(vertices), mesh.triangles, std::move(normals), mesh.normal_triangles);
+        if (!mesh.uvs.empty()) data->set_texture_coordinates(mesh.uvs, mesh.uv_triangles);
+        return data;
     } catch (const std::invalid_argument& e) {
         throw SceneFileError(file, 0, 0, e.what());
     }

@@ -105,6 +105,16 @@ public:
         return file_ + ": " + what;
     }
 
+    /// The index of `e`'s number property `name`, or -1 if it has none and need not; throws
+    /// SceneFileError if `required` and it has none, or if it is a list.
+    int number_property(const Element& e, std::string_view name, bool required) const {
+        const int c = e.find(name);
+        if (c < 0 && required) fail_header(e.header_line, "element '" + e.name + "' has no property '" + std::string(name) + "'");
+        if (c >= 0 && e.properties[std::size_t(c)].is_list)
+            fail_header(e.header_line, e.name + " property '" + std::string(name) + "' is a list, not a number");
+        return c;
+    }
+
     /// Calls row(i, values) for every item i of `e`, where values[k] is the item's property
     /// columns[k] (which must not be a list) as a double: exact for every PLY type.
     template <class F>

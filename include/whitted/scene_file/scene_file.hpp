@@ -637,14 +637,7 @@ private:
     static void read_particles(const PlyFile& ply, const Value& v, SphereSetDescription& set) {
         const PlyFile::Element* vertex = ply.element("vertex");
         if (!vertex) throw SceneFileError(ply.file(), 0, 0, "has no 'vertex' element (the spheres' centres)");
-        const auto column = [&](std::string_view property, bool required) {
-            const int c = vertex->find(property);
-            if (c < 0 && required)
-                throw SceneFileError(ply.file(), vertex->header_line, 1, "element 'vertex' has no property '" + std::string(property) + "'");
-            if (c >= 0 && vertex->properties[std::size_t(c)].is_list)
-                throw SceneFileError(ply.file(), vertex->header_line, 1, "vertex property '" + std::string(property) + "' is a list, not a number");
-            return c;
-        };
+        const auto column = [&](std::string_view property, bool required) { return ply.number_property(*vertex, property, required); };
         std::vector<int> columns{column("x", true), column("y", true), column("z", true)};
         const int radius = column("radius", false);
         const int red = column("red", false), green = column("green", false), blue = column("blue", false);

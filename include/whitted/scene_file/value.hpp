@@ -243,6 +243,9 @@ public:
         throw SceneFileError(*file_, m.line, m.column, (where.empty() ? std::string("the document") : where) + " " + message);
     }
 
+    /// The scene file the value is in (paths in it are relative to its directory).
+    const std::string& file() const { return *file_; }
+
     /// The same node under a path of its own (a value kept after its parents are gone).
     Value rooted(std::string path) const { return Value(*doc_, index_, std::move(path), file_); }
 

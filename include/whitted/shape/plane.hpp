@@ -12,6 +12,7 @@
 #include "../math/ray.hpp"
 #include "span.hpp"
 #include "surface_position.hpp"
+#include "texture_coordinates.hpp"
 
 namespace whitted {
 
@@ -92,6 +93,12 @@ public:
     Vec3<U> local_point(const Vec3<U>& p) const {
         const Vec3<U> rel = p - Vec3<U>(anchor_);
         return {dot(rel, Vec3<U>(tangent_u_)), dot(rel, Vec3<U>(tangent_v_)), dot(rel, Vec3<U>(normal_))};
+    }
+    /// The planar map: the point's coordinates along the plane's two tangents from its anchor
+    /// (local_point's x and y), in the plane's units.
+    MapPoint<T> map_point(const Vec3<T>& p, SurfaceId = 0) const {
+        const Vec3<T> rel = p - anchor_;
+        return {dot(rel, tangent_u_), dot(rel, tangent_v_), tangent_u_, tangent_v_};
     }
     std::optional<Bounds3<T>> bounds() const { return std::nullopt; }
 

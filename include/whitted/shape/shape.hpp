@@ -25,6 +25,7 @@
 #include "../math/ray.hpp"
 #include "span.hpp"
 #include "surface_position.hpp"
+#include "texture_coordinates.hpp"
 
 namespace whitted {
 
@@ -52,9 +53,35 @@ concept Shape = Surface<S> && requires(const S& shape, const Ray<typename S::Sca
 /// them): lighting and the directions of reflection and refraction follow it, while spawned rays
 /// and the inside/outside decision follow the outward normal.
 template <class S>
-concept SmoothSurface = requires(const S& s, const Vec3<typename S::Scalar>& p, SurfaceId surface) {
-    { s.shading_normal(p, surface) } -> std::same_as<Vec3<typename S::Scalar>>;
+concept SmoothSurface = requires(const S& s, const Vec3<typename S::Scalar>& p, SurfaceId surface, const Vec3<typename S::Scalar>& outward) {
+    { s.shading_normal(p, surface, outward) } -> std::same_as<Vec3<typename S::Scalar>>;
 };
+
+/// A surface with a texture map: where a point p of it (in the surface's own coordinates, as
+/// normal takes it) lies on the map, and the map's gradients there (MapPoint). Spheres map
+/// spherically, planes along their tangents, meshes by their vertices' coordinates. A surface
+/// that has a map only sometimes (a mesh read from a file without one) also says
+/// `has_texture_coordinates()`.
+template <class S>
+concept MappedSurface = requires(const S& s, const Vec3<typename S::Scalar>& p, SurfaceId surface) {
+    { s.map_point(p, surface) } -> std::same_as<MapPoint<typename S::Scalar>>;
+};
+
+/// Whether this surface has a texture map.
+template <class S>
+bool has_texture_coordinates(const S& surface) {
+    if constexpr (!MappedSurface<S>) return false;
+    else if constexpr (requires { { surface.has_texture_coordinates() } -> std::convertible_to<bool>; })
+        return surface.has_texture_coordinates();
+    else
+        return true;
+}
+
+/// Whether a surface type is a triangle mesh, a surface of many primitives (specialised by
+/// shape/triangle_mesh.hpp): Scene counts them, EmbreeScene makes each one a geometry of its
+/// triangles.
+template <class S>
+inline constexpr bool is_triangle_mesh = false;
 
 /// A shape whose geometry at a point can also be asked for a packet of points (U): the packet
 /// path uses it where it exists and asks lane by lane elsewhere.

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,7 @@
 #include "../math/ray.hpp"
 #include "span.hpp"
 #include "surface_position.hpp"
+#include "texture_coordinates.hpp"
 
 namespace whitted {
 
@@ -139,6 +141,18 @@ public:
     bool contains(const Vec3<T>& p) const { return length_squared(p - center_) <= radius_ * radius_; }
     template <class U = T>
     Vec3<U> local_point(const Vec3<U>& p) const { return p - Vec3<U>(center_); }
+    /// The spherical map, as an equirectangular image wraps a globe: u the longitude about z
+    /// from −x (0 to 1, eastward), v the latitude from the south pole (0) to the north (1). u
+    /// changes by 1/(2πρ) a unit eastward at distance ρ from the axis, v by 1/(πr) northward.
+    MapPoint<T> map_point(const Vec3<T>& p, SurfaceId = 0) const {
+        constexpr T pi = std::numbers::pi_v<T>;
+        const Vec3<T> q = p - center_;
+        const T ring = std::fmax(std::hypot(q.x, q.y), radius_ * T(1e-6));  // at the poles, any east
+        const Vec3<T> east{-q.y / ring, q.x / ring, T(0)};
+        const Vec3<T> north = Vec3<T>{-q.z * q.x / ring, -q.z * q.y / ring, ring} * (T(1) / radius_);
+        return {T(0.5) + std::atan2(q.y, q.x) / (2 * pi), T(0.5) + std::atan2(q.z, std::hypot(q.x, q.y)) / pi, east * (T(1) / (2 * pi * ring)),
+                north * (T(1) / (pi * radius_))};
+    }
     /// c ± r, rounded outward.
     std::optional<Bounds3<T>> bounds() const {
         return widened(Bounds3<T>{center_ - Vec3<T>(radius_), center_ + Vec3<T>(radius_)});

@@ -103,6 +103,20 @@ public:
     /// Local units per world unit, for footprints (the same geometric mean of the scales).
     T local_length_scale() const { return inverse_scale_ * whitted::local_length_scale(shape_); }
 
+    /// The inner shape's map; its gradients turned to the world as normals are (a gradient
+    /// is a covector).
+    MapPoint<T> map_point(const Vec3<T>& p, SurfaceId surface) const
+        requires MappedSurface<S>
+    {
+        const MapPoint<T> inner = shape_.map_point(to_world_.point_to_local(p), surface);
+        return {inner.u, inner.v, to_world_.normal_to_world(inner.du_dp), to_world_.normal_to_world(inner.dv_dp)};
+    }
+    bool has_texture_coordinates() const
+        requires MappedSurface<S>
+    {
+        return whitted::has_texture_coordinates(shape_);
+    }
+
     /// The ray of each lane as the placed shape's test starts it (see `approach`): its hits are
     /// the caller's at `shift` + t, and `misses` lanes meet nothing (they pass the bounding ball,
     /// or it lies behind them).

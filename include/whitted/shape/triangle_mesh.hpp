@@ -40,6 +40,7 @@
 #include "../math/lanes.hpp"
 #include "../math/ray.hpp"
 #include "../math/transform.hpp"
+#include "shape.hpp"
 #include "span.hpp"
 #include "surface_position.hpp"
 
@@ -101,6 +102,39 @@ struct TriangleMeshData {
     /// A triangle of normal_triangles without normals of its own (shaded flat).
     static constexpr std::uint32_t no_normal = 0xffffffffu;
 
+    /// A point of the texture map: (u, v), v up, as OBJ's vt.
+    using Uv = std::array<float, 2>;
+    /// A triangle of uv_triangles without texture coordinates ((0, 0) all over).
+    static constexpr std::uint32_t no_uv = 0xffffffffu;
+
+    /// Gives the mesh a texture map: `uvs`, and for each triangle those of its corners
+    /// (`uv_triangles`, indices into `uvs`, or no_uv); an empty `uv_triangles` with one point
+    /// per vertex gives each corner its vertex's. Throws std::invalid_argument for a point that
+    /// is not finite or an index past the points.
+    void set_texture_coordinates(std::vector<Uv> uvs, std::vector<Triangle> uv_triangles = {}) {
+        for (std::size_t i = 0; i < uvs.size(); ++i)
+            if (!std::isfinite(uvs[i][0]) || !std::isfinite(uvs[i][1]))
+                throw std::invalid_argument("whitted::TriangleMesh: texture coordinate " + std::to_string(i) + " is not finite");
+        if (uv_triangles.empty()) {
+            if (!uvs.empty() && uvs.size() != vertices_.size())
+                throw std::invalid_argument("whitted::TriangleMesh: " + std::to_string(uvs.size()) + " vertex texture coordinates for " +
+                                            std::to_string(vertices_.size()) + " vertices");
+        } else {
+            if (uv_triangles.size() != triangles_.size())
+                throw std::invalid_argument("whitted::TriangleMesh: corner texture coordinates for " + std::to_string(uv_triangles.size()) +
+                                            " of " + std::to_string(triangles_.size()) + " triangles");
+            for (std::size_t i = 0; i < uv_triangles.size(); ++i) {
+                if (uv_triangles[i][0] == no_uv) continue;
+                for (const std::uint32_t c : uv_triangles[i])
+                    if (c >= uvs.size())
+                        throw std::invalid_argument("whitted::TriangleMesh: triangle " + std::to_string(i) + " names texture coordinate " +
+                                                    std::to_string(c) + " of " + std::to_string(uvs.size()));
+            }
+        }
+        uvs_ = std::move(uvs);
+        uv_triangles_ = std::move(uv_triangles);
+    }
+
     std::size_t vertex_count() const { return vertices_.size(); }
     std::size_t triangle_count() const { return triangles_.size(); }
     std::span<const Vec3<float>> vertices() const { return vertices_; }
@@ -117,11 +151,24 @@ struct TriangleMeshData {
         return n == no_normal ? nullptr : &normals_[n];
     }
 
+    bool has_texture_coordinates() const { return !uvs_.empty(); }
+    std::span<const Uv> uvs() const { return uvs_; }
+    const std::vector<Triangle>& uv_triangles() const { return uv_triangles_; }
+    /// The texture coordinates of triangle i's corners, or null if it has none.
+    const Uv* corner_uv(std::size_t i, int corner) const {
+        if (uvs_.empty()) return nullptr;
+        if (uv_triangles_.empty()) return &uvs_[triangles_[i][std::size_t(corner)]];
+        const std::uint32_t c = uv_triangles_[i][std::size_t(corner)];
+        return c == no_uv ? nullptr : &uvs_[c];
+    }
+
 private:
     std::vector<Vec3<float>> vertices_;
     std::vector<Triangle> triangles_;
     std::vector<Vec3<float>> normals_;
     std::vector<Triangle> normal_triangles_;
+    std::vector<Uv> uvs_;
+    std::vector<Triangle> uv_triangles_;
     Bounds3<float> box_;
 };
 
@@ -286,7 +333,6 @@ public:
     /// origin as `intersect` (so a mesh tested triangle by triangle, as Embree's callbacks test
     /// it, answers as the loop does, and stays watertight).
     ShapeHit<T> intersect_triangle(SurfaceId i, const MovedRay& moved, T tmax) const { return moved.test(*this, i, tmax); }
-    ShapeHit<T> intersect_triangle(SurfaceId i, const Ray<T>& ray, T tmax) const { return move_near(ray).test(*this, i, tmax); }
 
     /// The outward normal of triangle `surface` (by its winding).
     Vec3<T> normal(const Vec3<T>&, SurfaceId surface) const {
@@ -294,11 +340,11 @@ public:
         return normalize(cross(p1 - p0, p2 - p0));
     }
 
-    /// The normal to shade with at p on triangle `surface`: its corners' normals interpolated
-    /// by p's barycentric coordinates (the outward normal where the mesh has none), turned to
-    /// the outward side where a file's normals point against the winding.
-    Vec3<T> shading_normal(const Vec3<T>& p, SurfaceId surface) const {
-        const Vec3<T> outward = normal(p, surface);
+    /// The normal to shade with at p on triangle `surface`, whose outward normal is `outward`:
+    /// its corners' normals interpolated by p's barycentric coordinates (`outward` itself where
+    /// the mesh has none), turned to the outward side where a file's normals point against the
+    /// winding.
+    Vec3<T> shading_normal(const Vec3<T>& p, SurfaceId surface, const Vec3<T>& outward) const {
         const Vec3<float>* n0 = data_->corner_normal(surface, 0);
         if (!n0) return outward;
         const auto [p0, p1, p2] = triangle(surface);
@@ -310,6 +356,29 @@ public:
         if (!(length_squared > T(0)) || !(length_squared < infinity<T>())) return outward;
         const Vec3<T> unit = n * (T(1) / std::sqrt(length_squared));
         return dot(unit, outward) < T(0) ? -unit : unit;
+    }
+
+    bool has_texture_coordinates() const { return data_->has_texture_coordinates(); }
+    /// The corners' texture coordinates interpolated by p's barycentric coordinates ((0, 0) on a
+    /// triangle without them), and their gradients over the triangle's plane: the vectors g in
+    /// it with g · (p1 − p0) and g · (p2 − p0) the coordinates' changes along those edges.
+    MapPoint<T> map_point(const Vec3<T>& p, SurfaceId surface) const {
+        const TriangleMeshData::Uv* c0 = data_->corner_uv(surface, 0);
+        if (!c0) return {};
+        const TriangleMeshData::Uv &c1 = *data_->corner_uv(surface, 1), &c2 = *data_->corner_uv(surface, 2);
+        const auto [p0, p1, p2] = triangle(surface);
+        const std::optional<std::array<T, 3>> b = barycentric(p0, p1, p2, p);
+        if (!b) return {};
+        const auto [b0, b1, b2] = *b;
+        const Vec3<T> e1 = p1 - p0, e2 = p2 - p0;
+        const T a = dot(e1, e1), m = dot(e1, e2), c = dot(e2, e2), det = a * c - m * m;
+        const auto gradient = [&](T d1, T d2) {
+            if (!(det > T(0))) return Vec3<T>{};
+            return (e1 * (d1 * c - d2 * m) + e2 * (d2 * a - d1 * m)) * (T(1) / det);
+        };
+        const T u0 = T((*c0)[0]), v0 = T((*c0)[1]);
+        return {u0 * b0 + T(c1[0]) * b1 + T(c2[0]) * b2, v0 * b0 + T(c1[1]) * b1 + T(c2[1]) * b2, gradient(T(c1[0]) - u0, T(c2[0]) - u0),
+                gradient(T(c1[1]) - v0, T(c2[1]) - v0)};
     }
 
     /// p reprojected onto triangle `surface` through its barycentric coordinates.
@@ -351,9 +420,6 @@ private:
     T inverse_scale_ = 1;  ///< 1 / the geometric mean of the frame's scales
 };
 
-/// Whether a surface type is a triangle mesh (EmbreeScene makes each one a geometry of its triangles).
-template <class S>
-inline constexpr bool is_triangle_mesh = false;
 template <class T>
 inline constexpr bool is_triangle_mesh<TriangleMesh<T>> = true;
 

@@ -65,14 +65,43 @@ Vec3<P> shading_normal_on(const S& shape, const Vec3<P>& p, const P& surface, co
     if constexpr (SmoothSurface<S>) {
         using T = ScalarOf<P>;
         if constexpr (!is_packet_v<P>) {
-            return shape.shading_normal(p, SurfaceId(surface));
+            return shape.shading_normal(p, SurfaceId(surface), outward);
         } else {
             Vec3<P> n = outward;
-            for_each_lane(active, [&](int i) { set_lane(n, i, shape.shading_normal(lane(p, i), SurfaceId(T(surface[i])))); });
+            for_each_lane(active, [&](int i) { set_lane(n, i, shape.shading_normal(lane(p, i), SurfaceId(T(surface[i])), lane(outward, i))); });
             return n;
         }
     } else {
         return outward;
+    }
+}
+
+/// Where the active lanes' points lie on a MappedSurface's map, and the footprints there of
+/// ray cones `width` wide arriving along `view` at surfaces of outward normal `normal`
+/// (footprint_on_map), asked lane by lane; (0, 0) elsewhere and on a surface without a map.
+template <class S, class P>
+TextureCoordinates<P> texture_coordinates_on(const S& shape, const Vec3<P>& p, const P& surface, const Vec3<P>& normal, const Vec3<P>& view,
+                                             const P& width, const MaskOf<P>& active) {
+    if constexpr (MappedSurface<S>) {
+        using T = ScalarOf<P>;
+        if constexpr (!is_packet_v<P>) {
+            return footprint_on_map(shape.map_point(p, SurfaceId(surface)), normal, view, width);
+        } else {
+            TextureCoordinates<P> c;
+            for_each_lane(active, [&](int i) {
+                const TextureCoordinates<T> one =
+                    footprint_on_map(shape.map_point(lane(p, i), SurfaceId(T(surface[i]))), lane(normal, i), lane(view, i), T(width[i]));
+                set_lane_value(c.u, i, one.u);
+                set_lane_value(c.v, i, one.v);
+                set_lane_value(c.du_dx, i, one.du_dx);
+                set_lane_value(c.dv_dx, i, one.dv_dx);
+                set_lane_value(c.du_dy, i, one.du_dy);
+                set_lane_value(c.dv_dy, i, one.dv_dy);
+            });
+            return c;
+        }
+    } else {
+        return {};
     }
 }
 
