@@ -309,3 +309,54 @@ TEST_CASE("a PLY file's vertex normals nx, ny, nz are kept, one per vertex", "[m
     CHECK(double(length(Vec3<double>(data->normals()[2]))) == Approx(1.0).epsilon(1e-7));
     CHECK(Vec3<double>(data->vertices()[1]) == Vec3<double>{2, 0, 0});
 }
+
+TEST_CASE("an OBJ file's texture coordinates are kept for the faces that name them, none for the others", "[mesh][scene_file][texture]") {
+    const MeshArrays m = obj(cube_obj);
+    REQUIRE(m.uvs.size() == 3);
+    CHECK(m.uvs[1] == TriangleMeshData::Uv{1, 0});
+    REQUIRE(m.uv_triangles.size() == 12);
+    // Face 2 (triangles 2, 3: "5/1 6/2 7/3 8/1") and face 4 (6, 7: "3/1/1 4/2/1 8/3/1 7/1/1")
+    // name them, fanned as their vertices are; the others none.
+    CHECK(m.uv_triangles[2] == std::array<std::uint32_t, 3>{0, 1, 2});
+    CHECK(m.uv_triangles[3] == std::array<std::uint32_t, 3>{0, 2, 0});
+    CHECK(m.uv_triangles[6] == std::array<std::uint32_t, 3>{0, 1, 2});
+    for (const std::size_t t : {0u, 1u, 4u, 5u, 8u, 11u}) CHECK(m.uv_triangles[t][0] == MeshArrays::no_uv);
+    // Placed, the mesh has them (and a file without any has none).
+    const auto data = scene_file::placed(m, Transform<double>{}, "cube.obj");
+    REQUIRE(data->has_texture_coordinates());
+    CHECK(data->corner_uv(3, 1) == &data->uvs()[2]);
+    CHECK(data->corner_uv(0, 0) == nullptr);
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1 2 3\n").uvs.empty());
+
+    const std::string three = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0 0\n";
+    CHECK(obj(three + "f 1/1 2/2 3/1\n").uvs.size() == 2);  // a w after u v is allowed
+    CHECK(obj_error(three + "f 1/1 2 3\n") == "cube.obj:6:3: gives texture coordinates for 1 of its 3 corners (all or none)");
+    CHECK(obj_error(three + "f 1/3 2/1 3/1\n") == "cube.obj:6:3: texture coordinate index 3 names none of the 2 read so far");
+    CHECK(obj_error(three + "vt 0\n") == "cube.obj:6:1: a texture coordinate needs two numbers (u v)");
+    CHECK(obj_error(three + "vt 0 1 0 4\n") == "cube.obj:6:10: a texture coordinate has at most three numbers");
+    CHECK(obj_error(three + "vt 0 1e10\n") == "cube.obj:6:6: the texture coordinate lies beyond 1e9");
+}
+
+TEST_CASE("a PLY file's texture coordinates (u v, s t or texture_u texture_v) are kept, one pair per vertex", "[mesh][scene_file][texture]") {
+    const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const std::string body = "0 0 0 0.25 0.5\n1 0 0 0.75 0.5\n0 1 0 0.25 1\n3 0 1 2\n";
+    for (const std::string names : {"u v", "s t", "texture_u texture_v"}) {
+        const std::string u = names.substr(0, names.find(' ')), v = names.substr(names.find(' ') + 1);
+        const MeshArrays m = ply(head + "property float " + u + "\nproperty float " + v + "\n" + faces + body);
+        REQUIRE(m.uvs.size() == 3);
+        CHECK(m.uvs[1] == TriangleMeshData::Uv{0.75f, 0.5f});
+        CHECK(m.uv_triangles.empty());  // one per vertex
+    }
+    // With normals before them.
+    const MeshArrays both = ply(head + "property float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float v\n" + faces +
+                                "0 0 0 0 0 1 0.25 0.5\n1 0 0 0 0 1 0.75 0.5\n0 1 0 0 0 1 0.25 1\n3 0 1 2\n");
+    CHECK(both.uvs[2] == TriangleMeshData::Uv{0.25f, 1.0f});
+    CHECK(both.normals[2] == Vec3<double>{0, 0, 1});
+    try {
+        ply(head + "property float u\n" + faces + "0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n");
+        FAIL("a texture coordinate without its pair was read");
+    } catch (const SceneFileError& e) {
+        CHECK_THAT(std::string(e.what()), Catch::Contains("element 'vertex' has 'u' without 'v'"));
+    }
+}

@@ -1,8 +1,7 @@
-# lab-mesh: lab-demo with a glazed vase (a triangle mesh) and a tiled globe on the floor.
+# lab-mesh: lab-full with a glazed vase (a triangle mesh) and a tiled globe on the floor.
 # The format is docs/scene-format.md; the models are made by models/make_models.py.
-include: lab-demo.yaml
-camera: {target: [-0.4, 0.2, 0.9], yaw: -1.2, pitch: 0.3, distance: 9.6, vertical_fov: 0.75}
-
+include: lab-full.yaml
+camera: {target: [-0.2, 0.1, 0.9], yaw: -1.2, pitch: 0.3, distance: 10.2, vertical_fov: 0.75}
 materials:
   # Blue-and-white glaze: the tiles' colours, glossy, with a little mirror.
   glaze:
@@ -14,13 +13,12 @@ materials:
       file: models/tiles.png
       scale: [2, 1]
       base: {phong: {ambient: 0.1, diffuse: 0.85, specular: 0.3, shininess: 40}}
-
 objects:
   - mesh:
       file: models/vase.obj
-      transform: {translate: [-3.0, -1.7, 0], rotate: {axis: [0, 0, 1], degrees: 200}, scale: 1.35}
+      transform: {translate: [-3.9, 0.2, 0], rotate: {axis: [0, 0, 1], degrees: 200}, scale: 1.35}
     material: glaze
     name: vase
   - name: globe
-    shape: {sphere: {centre: [0.5, -2.3, 0.55], radius: 0.55}}
+    shape: {sphere: {centre: [2.6, -1.9, 0.55], radius: 0.55}}
     material: tiled globe

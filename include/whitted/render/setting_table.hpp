@@ -129,7 +129,7 @@ inline constexpr std::array<SettingRow, 12> setting_rows{{
     {"noise_octaves", "noise octaves of procedural materials", SettingKind::integer, 1, 16, {}, {"--octaves"}, {}, {4, 4, 8},
      [](const Settings& s) { return double(s.material.noise_octaves); },
      [](Settings& s, double v) { s.material.noise_octaves = int(v); }},
-    {"texture_filter", "average procedural textures over each sample's ray footprint (off: point samples)",
+    {"texture_filter", "filter textures, procedural and image, over each sample's ray footprint (off: point samples)",
      SettingKind::toggle, 0, 0, {}, {}, {}, {1, 1, 1},
      [](const Settings& s) { return s.material.texture_filter ? 1.0 : 0.0; },
      [](Settings& s, double v) { s.material.texture_filter = v != 0; }},
