@@ -18,33 +18,13 @@
 
 #include <whitted/io/image_io.hpp>
 
+#include "scratch_directory.hpp"
+
 using namespace whitted;
 namespace fs = std::filesystem;
 
 namespace {
-/// This process's scratch directory, removed when the process ends (ctest runs each test case in a
-/// process of its own, and a directory per process left behind piles up in /tmp).
-class ScratchDirectory {
-public:
-    ScratchDirectory() : path_(fs::temp_directory_path() / ("whitted-io-tests-" + std::to_string(::getpid()))) {
-        fs::create_directories(path_);
-    }
-    ~ScratchDirectory() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    ScratchDirectory(const ScratchDirectory&) = delete;
-    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-fs::path scratch(const std::string& name) {
-    static const ScratchDirectory directory;
-    return directory.path() / name;
-}
+using test::scratch;
 
 Image random_image(int w, int h, unsigned seed, float hi) {
     std::mt19937 rng(seed);

@@ -7,8 +7,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -26,30 +24,13 @@
 #include <whitted/scene_file/scene_file.hpp>
 #include <whitted/whitted.hpp>
 
+#include "scratch_directory.hpp"
+
 using namespace whitted;
+using test::scratch;
 namespace fs = std::filesystem;
 
 namespace {
-
-class ScratchDirectory {
-public:
-    ScratchDirectory() : path_(fs::temp_directory_path() / ("whitted-texture-tests-" + std::to_string(::getpid()))) { fs::create_directories(path_); }
-    ~ScratchDirectory() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    ScratchDirectory(const ScratchDirectory&) = delete;
-    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-const fs::path& scratch() {
-    static const ScratchDirectory directory;
-    return directory.path();
-}
 
 /// Random linear texels, 3 a texel.
 std::vector<float> random_texels(int width, int height, unsigned seed) {
@@ -127,13 +108,13 @@ TEST_CASE("MIP levels halve to one texel and keep the mean, which a footprint wi
 }
 
 TEST_CASE("an 8-bit sRGB file is decoded to linear light before it is filtered; encoding: linear keeps its values", "[texture]") {
-    const fs::path checker = scratch() / "checker.png";
+    const fs::path checker = scratch("checker.png");
     // Black and white texels in a checkerboard: light averages to a half, its encoding to 0.5
     // encoded, which is 0.214 of the light.
     write_8bit(checker, 32, 32, 3, [](int x, int y, int) { return std::uint8_t((x + y) % 2 ? 255 : 0); });
     const auto light = ImageTexture::read(checker);
     CHECK(double(light->colour({0.3, 0.3, 1.0, 0, 0, 1.0}, true).g) == Approx(0.5).margin(0.01));
-    const fs::path grey = scratch() / "grey.png";
+    const fs::path grey = scratch("grey.png");
     write_8bit(grey, 4, 4, 1, [](int, int, int) { return std::uint8_t(128); });
     CHECK(double(ImageTexture::read(grey)->colour({0.5, 0.5, 0, 0}, false).b) == Approx(srgb_decoded(128.0 / 255.0)).epsilon(1e-5));
     CHECK(double(ImageTexture::read(grey, TextureEncoding::linear)->colour({0.5, 0.5, 0, 0}, false).r) == Approx(128.0 / 255.0).epsilon(1e-5));
@@ -141,13 +122,13 @@ TEST_CASE("an 8-bit sRGB file is decoded to linear light before it is filtered; 
 }
 
 TEST_CASE("a file that cannot be a texture is refused, naming it and what is wrong", "[texture][errors]") {
-    CHECK_THROWS_WITH(ImageTexture::read(scratch() / "absent.png"), Catch::Contains("absent.png': no such file"));
+    CHECK_THROWS_WITH(ImageTexture::read(scratch("absent.png")), Catch::Contains("absent.png': no such file"));
     CHECK_THROWS_WITH(ImageTexture::read(scratch()), Catch::Contains("is a directory"));
-    const fs::path text = scratch() / "not-an-image.png";
+    const fs::path text = scratch("not-an-image.png");
     std::ofstream(text) << "this is text\n";
     CHECK_THROWS_WITH(ImageTexture::read(text), Catch::StartsWith("cannot read texture '" + text.string() + "': "));
     // A float image with a NaN texel.
-    const fs::path nan = scratch() / "nan.exr";
+    const fs::path nan = scratch("nan.exr");
     {
         std::vector<float> pixels(4 * 2 * 3, 0.5f);
         pixels[(1 * 4 + 2) * 3 + 1] = std::nanf("");
@@ -244,7 +225,7 @@ TEST_CASE("a filtered texture seen at grazing angles does not shimmer from frame
 
 TEST_CASE("scene files' image materials read their files relative to the scene file, and name a bad one at its key", "[texture][scene_file]") {
     scene_file::texture_reader() = &read_image_texture;
-    const fs::path dir = scratch() / "scene";
+    const fs::path dir = scratch("scene");
     fs::create_directories(dir / "maps");
     write_8bit(dir / "maps" / "wood.png", 8, 8, 3, [](int x, int, int c) { return std::uint8_t(c == 0 ? 30 * x : 200); });
     const auto scene_text = [](const std::string& material) {

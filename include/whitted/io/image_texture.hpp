@@ -64,8 +64,9 @@ inline OIIO::ImageSpec spec_of(const MipChain::Level& level) {
 class Library {
 public:
     static Library& instance() {
-        static Library library;
-        return library;
+        // Never destroyed: a texture held by a static object may outlive every other static.
+        static Library* const library = new Library;
+        return *library;
     }
     Library(const Library&) = delete;
     Library& operator=(const Library&) = delete;
