@@ -213,6 +213,12 @@ inline OIIO::TextureOpt::Wrap oiio_wrap(TextureWrap wrap) {
 
 class ImageTexture final : public ColourTexture {
 public:
+    /// The longest footprint filtered along its length, in widths; a longer one is blurred
+    /// across too. A floor seen towards the horizon against a 64-sample point-sampled reference
+    /// (320×240, 2-core AMD EPYC, Zen 5): RMS 0.150 point-sampled in 7 ms; filtered with at
+    /// most 1, 2, 4, 8 or 32:1, RMS 0.063, 0.044, 0.031, 0.035, 0.035 in 14, 16, 22, 28, 41 ms.
+    static constexpr int max_anisotropy = 4;
+
     /// The most texels an image may have (2^28: 3 GB of linear float with its MIP levels).
     static constexpr std::size_t max_texels = std::size_t(1) << 28;
 
@@ -286,7 +292,7 @@ public:
     std::size_t mip_levels() const { return chain_->levels.size(); }
 
     /// The colour at `at` (u across the image from its left, v up from its bottom), filtered over
-    /// the footprint's ellipse when `filter` (anisotropically, up to 32:1); bilinear between the
+    /// the footprint's ellipse when `filter` (anisotropically, up to max_anisotropy); bilinear between the
     /// four nearest texels of the image itself otherwise. A lookup that fails (it cannot, short of running out of memory)
     /// gives black.
     Rgb<float> colour(const TextureCoordinates<double>& at, bool filter) const override {
@@ -294,6 +300,7 @@ public:
         OIIO::TextureOpt options;
         options.swrap = options.twrap = image_texture_detail::oiio_wrap(wrap_);
         options.interpmode = OIIO::TextureOpt::InterpBilinear;
+        options.anisotropic = max_anisotropy;
         options.mipmode = filter ? OIIO::TextureOpt::MipModeAniso : OIIO::TextureOpt::MipModeNoMIP;
         // Periodic coordinates are wrapped in double first: far along a plane, float would
         // have lost the position within the image.
