@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -105,6 +106,22 @@ TEST_CASE("MIP levels halve to one texel and keep the mean, which a footprint wi
         return std::sqrt(std::max(0.0, squares / k - (sum / k) * (sum / k)));
     };
     CHECK(spread_of(4.0 / n) < 0.5 * spread_of(0.0));
+}
+
+TEST_CASE("a lookup at a point or with a footprint that is not finite gives the image's mean, never a NaN", "[texture][errors]") {
+    const int n = 16;
+    const std::vector<float> rgb = random_texels(n, n, 9);
+    double mean = 0;
+    for (std::size_t i = 1; i < rgb.size(); i += 3) mean += double(rgb[i]) / double(n * n);
+    const auto texture = ImageTexture::from_linear(rgb, n, n);
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    for (const TextureCoordinates<double> at : {TextureCoordinates<double>{nan, 0.5}, TextureCoordinates<double>{0.5, inf},
+                                                TextureCoordinates<double>{0.5, 0.5, inf, 0, 0, 0.1}, TextureCoordinates<double>{0.5, 0.5, 0, nan, 0.1, 0}})
+        for (const bool filter : {true, false}) {
+            const Rgb<float> c = texture->colour(at, filter);
+            CHECK(std::isfinite(c.r));
+            CHECK(double(c.g) == Approx(mean).margin(1e-5));
+        }
 }
 
 TEST_CASE("an 8-bit sRGB file is decoded to linear light before it is filtered; encoding: linear keeps its values", "[texture]") {

@@ -290,12 +290,22 @@ public:
     int width() const { return chain_->levels.front().width; }
     int height() const { return chain_->levels.front().height; }
     std::size_t mip_levels() const { return chain_->levels.size(); }
+    /// The image's mean colour (its last MIP level).
+    Rgb<float> mean() const {
+        const std::vector<float>& m = chain_->levels.back().rgb;
+        return {m[0], m[1], m[2]};
+    }
 
     /// The colour at `at` (u across the image from its left, v up from its bottom), filtered over
     /// the footprint's ellipse when `filter` (anisotropically, up to max_anisotropy); bilinear between the
     /// four nearest texels of the image itself otherwise. A lookup that fails (it cannot, short of running out of memory)
     /// gives black.
     Rgb<float> colour(const TextureCoordinates<double>& at, bool filter) const override {
+        // A point or a footprint that is not finite (a degenerate hit) gets the image's mean,
+        // what a footprint over all of it would: never a NaN pixel.
+        if (!std::isfinite(at.u) || !std::isfinite(at.v) || !std::isfinite(at.du_dx) || !std::isfinite(at.dv_dx) || !std::isfinite(at.du_dy) ||
+            !std::isfinite(at.dv_dy))
+            return mean();
         auto& system = image_texture_detail::Library::instance().system();
         OIIO::TextureOpt options;
         options.swrap = options.twrap = image_texture_detail::oiio_wrap(wrap_);
