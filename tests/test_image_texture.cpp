@@ -254,12 +254,23 @@ TEST_CASE("scene files' image materials read their files relative to the scene f
     const scene_file::LoadedScene loaded =
         scene_file::parse(scene_text("{file: maps/wood.png, base: {phong: {specular: 0.5}}, scale: [2, 1], wrap: clamp}"), file);
     REQUIRE(loaded.scene.objects.size() == 2);
-    const auto built = DescribedSceneBuilder<float, false>::build(loaded.scene, 0.0);
-    CHECK(built.object_count() == 2);
+    // The material the description holds, asked at texel (3, 4)'s centre: the image's red there
+    // (30 · 3 of 255, sRGB) times the base's diffuse (a phong set's default, 0.7), scaled
+    // twice along u.
+    const MaterialDescription& described = loaded.scene.materials.at(loaded.scene.objects[0].material);
+    const auto* custom = std::get_if<std::shared_ptr<const CustomMaterialDescription>>(&described.model);
+    REQUIRE(custom);
+    const ErasedMaterial<float> material = (*custom)->material(std::type_identity<float>{});
+    CHECK(material.reads_texture_coordinates());
+    SurfacePoint<float> p;
+    p.texture = {float(3.5 / 8 / 2), float(1 - 4.5 / 8)};
+    const LightingProperties<float> props = material.properties(p, MaterialOptions{});
+    CHECK(double(props.diffuse.r) == Approx(0.7 * srgb_decoded(90.0 / 255.0)).epsilon(1e-4));
+    CHECK(double(props.specular.r) == Approx(0.5));
 
-    const auto error_of = [&](const std::string& material) {
+    const auto error_of = [&](const std::string& entry) {
         try {
-            scene_file::parse(scene_text(material), file);
+            scene_file::parse(scene_text(entry), file);
         } catch (const scene_file::SceneFileError& e) {
             return std::string(e.what());
         }
