@@ -42,6 +42,13 @@ std::vector<float> random_texels(int width, int height, unsigned seed) {
     return rgb;
 }
 
+/// The mean of one channel (0 red, 1 green, 2 blue) of linear texels, in double.
+double channel_mean(const std::vector<float>& rgb, std::size_t channel) {
+    double sum = 0;
+    for (std::size_t i = channel; i < rgb.size(); i += 3) sum += double(rgb[i]);
+    return sum / double(rgb.size() / 3);
+}
+
 /// An 8-bit image file written by OpenImageIO (`channels` of each texel from `value`).
 void write_8bit(const fs::path& path, int width, int height, int channels, const std::function<std::uint8_t(int, int, int)>& value) {
     std::vector<std::uint8_t> pixels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
@@ -84,15 +91,14 @@ TEST_CASE("without a footprint, a lookup at a texel's centre is that texel (u fr
 TEST_CASE("MIP levels halve to one texel and keep the mean, which a footprint wider than the image sees", "[texture]") {
     const int n = 64;
     const std::vector<float> rgb = random_texels(n, n, 5);
-    double mean = 0;
-    for (std::size_t i = 0; i < rgb.size(); i += 3) mean += double(rgb[i]) / double(n * n);
+    const double mean = channel_mean(rgb, 0);
     const auto texture = ImageTexture::from_linear(rgb, n, n);
     CHECK(texture->mip_levels() == 7);  // 64, 32, ..., 1
+    CHECK(double(texture->mean().r) == Approx(mean).margin(1e-6));  // the last level, 2 × 2 means of 2 × 2 means
     CHECK(ImageTexture::from_linear(random_texels(37, 20, 1), 37, 20)->mip_levels() == 6);  // 37×20, 18×10, 9×5, 4×2, 2×1, 1×1
     for (const double u : {0.1, 0.45, 0.8}) {
         const Rgb<float> wide = texture->colour({u, 0.6, 2.0, 0, 0, 2.0}, true);
         CHECK(double(wide.r) == Approx(mean).margin(2e-3));
-        // And the point sample is a texel's, far from the mean of random values in general.
     }
     // A footprint a few texels wide averages them: the variance across lookups falls.
     const auto spread_of = [&](double width) {
@@ -111,8 +117,7 @@ TEST_CASE("MIP levels halve to one texel and keep the mean, which a footprint wi
 TEST_CASE("a lookup at a point or with a footprint that is not finite gives the image's mean, never a NaN", "[texture][errors]") {
     const int n = 16;
     const std::vector<float> rgb = random_texels(n, n, 9);
-    double mean = 0;
-    for (std::size_t i = 1; i < rgb.size(); i += 3) mean += double(rgb[i]) / double(n * n);
+    const double mean = channel_mean(rgb, 1);
     const auto texture = ImageTexture::from_linear(rgb, n, n);
     const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
     for (const TextureCoordinates<double> at : {TextureCoordinates<double>{nan, 0.5}, TextureCoordinates<double>{0.5, inf},
